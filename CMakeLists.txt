@@ -1,0 +1,57 @@
+cmake_minimum_required(VERSION 3.25)
+project(hrlnav VERSION 0.1.0 LANGUAGES CXX)
+
+# Architecture: one library per concept, dependencies point one way:
+#   core -> geometry -> map -> sensor -> sim -> render -> apps
+# Nothing below `learn` (later) knows about learning; `learn` knows nothing of navigation.
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(HRLNAV_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(HRLNAV_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+option(HRLNAV_BUILD_TESTS "Build the tests" ON)
+
+include(cmake/Warnings.cmake)
+include(cmake/Sanitizers.cmake)
+
+find_package(PkgConfig REQUIRED)
+find_package(OpenMP REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(fmt REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(PNG REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+find_package(benchmark REQUIRED)
+
+# Reproducible floating point: the determinism test pins a trajectory hash, so the
+# compiler must not fuse multiply-adds differently between builds.
+add_compile_options(-ffp-contract=off)
+
+include(cmake/HrlnavLibrary.cmake)
+
+add_subdirectory(src/hrlnav/core)
+add_subdirectory(src/hrlnav/geometry)
+add_subdirectory(src/hrlnav/map)
+add_subdirectory(src/hrlnav/sensor)
+add_subdirectory(src/hrlnav/sim)
+add_subdirectory(src/hrlnav/render)
+add_subdirectory(bench)
+add_subdirectory(apps/hrlnav)
+
+if(HRLNAV_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()
+if(HRLNAV_FUZZ)
+  add_subdirectory(fuzz)
+endif()

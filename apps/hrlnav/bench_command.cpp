@@ -1,0 +1,76 @@
+// hrlnav bench sim [--json]: the simulator's headline speed figures, measured by
+// the same Google Benchmark code as the hrlnav_benchmarks binary.
+#include <benchmark/benchmark.h>
+#include <fmt/core.h>
+
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "sim_benchmarks.hpp"
+
+namespace hrlnav::cli {
+
+namespace {
+
+/// Collects items/s and time per iteration of each benchmark run.
+class CollectingReporter : public benchmark::BenchmarkReporter {
+ public:
+  bool ReportContext(const Context&) override { return true; }
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const Run& run : runs) {
+      if (run.error_occurred) throw std::runtime_error("benchmark " + run.benchmark_name() + " failed: " + run.error_message);
+      const auto items = run.counters.find("items_per_second");
+      if (items != run.counters.end()) items_per_s[run.benchmark_name()] = items->second.value;
+      seconds_per_iter[run.benchmark_name()] =
+          run.GetAdjustedRealTime() / benchmark::GetTimeUnitMultiplier(run.time_unit);
+    }
+  }
+  std::map<std::string, double> items_per_s;
+  std::map<std::string, double> seconds_per_iter;
+};
+
+}  // namespace
+
+void add_bench_command(CLI::App& app) {
+  auto* bench = app.add_subcommand("bench", "Measure speed");
+  bench->require_subcommand(1);
+  auto* sim = bench->add_subcommand("sim", "Simulator: scan rays/s, reset time, steps/s, VecEnv scaling");
+  auto json = std::make_shared<bool>(false);
+  auto min_time = std::make_shared<double>(0.5);
+  sim->add_flag("--json", *json, "print JSON");
+  sim->add_option("--min-time", *min_time, "seconds per benchmark")->capture_default_str();
+  sim->callback([json, min_time] {
+    hrlnav::bench::register_sim_benchmarks();
+    std::string min_time_flag = fmt::format("--benchmark_min_time={}", *min_time);
+    std::vector<char*> argv{const_cast<char*>("hrlnav"), min_time_flag.data()};
+    int argc = static_cast<int>(argv.size());
+    benchmark::Initialize(&argc, argv.data());
+    CollectingReporter reporter;
+    benchmark::RunSpecifiedBenchmarks(&reporter);
+    const auto& ips = reporter.items_per_s;
+    const auto& spi = reporter.seconds_per_iter;
+    const double vec1 = ips.at("vecenv/threads:1/real_time");
+    const double vec2 = ips.at("vecenv/threads:2/real_time");
+    const std::vector<std::pair<std::string, double>> figures = {
+        {"scan_rays_per_s", ips.at("scan/indoor")},
+        {"reset_ms_indoor", spi.at("reset/indoor") * 1e3},
+        {"reset_ms_outdoor", spi.at("reset/outdoor") * 1e3},
+        {"step_per_s", ips.at("step/single")},
+        {"vecenv_step_per_s_1thread", vec1},
+        {"vecenv_step_per_s_2threads", vec2},
+        {"vecenv_scaling_2threads", vec2 / vec1},
+    };
+    if (*json) {
+      nlohmann::json j;
+      for (const auto& [name, value] : figures) j[name] = value;
+      fmt::print("{}\n", j.dump(2));
+    } else {
+      for (const auto& [name, value] : figures) fmt::print("{:<28} {:>14.6g}\n", name, value);
+    }
+  });
+}
+
+}  // namespace hrlnav::cli

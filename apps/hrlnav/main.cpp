@@ -1,0 +1,25 @@
+// hrlnav: hierarchical deep-RL robot navigation (simulator, training, evaluation).
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include <exception>
+
+#include "commands.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"hrlnav: adaptive and explainable navigation skills via hierarchical deep RL"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "hrlnav 0.1.0");
+  hrlnav::cli::add_map_command(app);
+  hrlnav::cli::add_render_command(app);
+  hrlnav::cli::add_bench_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return 1;
+  }
+  return 0;
+}

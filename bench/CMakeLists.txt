@@ -1,0 +1,7 @@
+add_library(hrlnav_bench_sim sim_benchmarks.cpp)
+target_include_directories(hrlnav_bench_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hrlnav_bench_sim PUBLIC benchmark::benchmark PRIVATE hrlnav::sim)
+hrlnav_warnings(hrlnav_bench_sim)
+
+add_executable(hrlnav_benchmarks benchmarks_main.cpp)
+target_link_libraries(hrlnav_benchmarks PRIVATE hrlnav_bench_sim)

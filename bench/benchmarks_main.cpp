@@ -1,0 +1,13 @@
+// Stand-alone Google Benchmark binary for all hrlnav benchmarks.
+#include <benchmark/benchmark.h>
+
+#include "sim_benchmarks.hpp"
+
+int main(int argc, char** argv) {
+  hrlnav::bench::register_sim_benchmarks();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

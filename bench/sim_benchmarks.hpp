@@ -1,0 +1,10 @@
+#pragma once
+// Benchmarks of the simulator's hot paths, registered explicitly so that the
+// `hrlnav bench sim` command and the stand-alone benchmark binary run the same code.
+
+namespace hrlnav::bench {
+
+/// Registers: scan/indoor, reset/indoor, reset/outdoor, step/single, vecenv/threads:1|2.
+void register_sim_benchmarks();
+
+}  // namespace hrlnav::bench

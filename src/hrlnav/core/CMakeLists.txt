@@ -1,0 +1,1 @@
+hrlnav_library(core SOURCES random.cpp error.cpp atomic_file.cpp)

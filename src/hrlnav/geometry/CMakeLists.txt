@@ -1,0 +1,1 @@
+hrlnav_library(geometry SOURCES shapes.cpp DEPS hrlnav::core)

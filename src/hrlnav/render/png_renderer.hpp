@@ -1,0 +1,22 @@
+#pragma once
+// Drawing scenes with Cairo and writing them as PNG.
+#include <filesystem>
+#include <optional>
+
+#include "hrlnav/render/scene.hpp"
+
+namespace hrlnav {
+
+struct RenderOptions {
+  double pixels_per_metre = 20.0;
+  /// World window to draw; the whole map when unset.
+  std::optional<Rect> view;
+  bool draw_outlines = true;  ///< collision and discomfort footprints
+  bool draw_scan = true;
+  bool draw_planned_path = true;
+};
+
+/// Renders `scene` and writes it to `path` (atomically). Throws on I/O errors.
+void render_png(const Scene& scene, const RenderOptions& options, const std::filesystem::path& path);
+
+}  // namespace hrlnav

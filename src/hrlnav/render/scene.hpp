@@ -1,0 +1,34 @@
+#pragma once
+// What a picture of the simulator shows, independent of how it is drawn.
+#include <optional>
+#include <vector>
+
+#include "hrlnav/geometry/shapes.hpp"
+#include "hrlnav/map/occupancy_grid.hpp"
+#include "hrlnav/sim/nav_env.hpp"
+
+namespace hrlnav {
+
+struct RobotView {
+  Pose2 pose;
+  Rect body;
+  Rect collision;
+  Rect discomfort;
+};
+
+struct Scene {
+  const OccupancyGrid* map = nullptr;
+  std::optional<RobotView> robot;
+  std::optional<Vec2> goal;
+  double goal_tolerance = 0.0;
+  std::vector<Vec2> scan_hits;     ///< world points where LiDAR rays returned
+  std::vector<Vec2> trail;         ///< path driven so far
+  std::vector<Vec2> planned_path;  ///< e.g. the A* reference route
+  std::vector<Circle> circles;     ///< dynamic obstacles
+  std::vector<OrientedBox> boxes;
+};
+
+/// The current state of an environment (after reset()).
+Scene scene_of(const NavEnv& env);
+
+}  // namespace hrlnav
