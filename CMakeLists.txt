@@ -21,7 +21,6 @@ include(cmake/Warnings.cmake)
 include(cmake/Sanitizers.cmake)
 
 find_package(PkgConfig REQUIRED)
-find_package(OpenMP REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(fmt REQUIRED)
 find_package(spdlog REQUIRED)

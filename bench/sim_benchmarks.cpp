@@ -17,7 +17,7 @@ namespace hrlnav::bench {
 
 namespace {
 
-constexpr int kVecEnvs = 32;
+constexpr int kVecEnvs = 16;
 
 /// A reactive command that keeps the robot moving without crashing often: drive
 /// when the front sector is clear, otherwise turn. Only for load generation.
@@ -78,7 +78,7 @@ void BM_Step(benchmark::State& state) {
 
 void BM_VecEnv(benchmark::State& state) {
   const NavEnv prototype{NavEnvConfig{}};
-  VecEnv vec(prototype, kVecEnvs, static_cast<int>(state.range(0)));
+  VecEnv vec(prototype, kVecEnvs, {.threads = static_cast<int>(state.range(0))});
   std::vector<Observation> obs = vec.reset(1);
   std::vector<Twist> actions(kVecEnvs);
   for (auto _ : state) {

@@ -8,3 +8,20 @@ function(hrlnav_test name)
     HRLNAV_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
   gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${name})
 endfunction()
+
+hrlnav_test(core SOURCES core/random_test.cpp core/atomic_file_test.cpp core/thread_pool_test.cpp DEPS hrlnav::core)
+hrlnav_test(geometry SOURCES geometry/shapes_test.cpp DEPS hrlnav::geometry)
+hrlnav_test(map SOURCES map/gray_image_test.cpp map/ros_map_test.cpp map/distance_transform_test.cpp
+  map/cost_map_test.cpp map/grid_planner_test.cpp map/procedural_worlds_test.cpp DEPS hrlnav::map)
+hrlnav_test(sensor SOURCES sensor/grid_ray_caster_test.cpp sensor/lidar_test.cpp DEPS hrlnav::sensor)
+hrlnav_test(sim SOURCES sim/robot_test.cpp sim/nav_env_test.cpp sim/vec_env_test.cpp DEPS hrlnav::sim)
+hrlnav_test(render SOURCES render/png_renderer_test.cpp DEPS hrlnav::render PNG::PNG)
+
+# The CLI, end to end.
+add_test(NAME cli.map_info_json COMMAND hrlnav map info ${CMAKE_CURRENT_SOURCE_DIR}/data/small_map.yaml --json)
+set_tests_properties(cli.map_info_json PROPERTIES PASS_REGULAR_EXPRESSION "\"width_cells\": 8")
+add_test(NAME cli.map_info_bad_resolution COMMAND hrlnav map info ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_resolution.yaml)
+set_tests_properties(cli.map_info_bad_resolution PROPERTIES WILL_FAIL OFF
+  PASS_REGULAR_EXPRESSION "bad_resolution.yaml: resolution: must be positive")
+add_test(NAME cli.render_outdoor COMMAND hrlnav render --world outdoor --seed 3 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_outdoor.png)
+set_tests_properties(cli.render_outdoor PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*cli_outdoor.png")

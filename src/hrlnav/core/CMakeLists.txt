@@ -1,1 +1,2 @@
-hrlnav_library(core SOURCES random.cpp error.cpp atomic_file.cpp)
+find_package(Threads REQUIRED)
+hrlnav_library(core SOURCES random.cpp error.cpp atomic_file.cpp thread_pool.cpp DEPS Threads::Threads)

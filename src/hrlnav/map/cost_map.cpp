@@ -36,7 +36,7 @@ CostMap::CostMap(const OccupancyGrid& grid, const CostMapConfig& config) {
   blocked_.resize(geometry_.size());
   const auto radius_cells = static_cast<float>(config.inflation_radius / config.resolution);
   for (std::size_t i = 0; i < blocked_.size(); ++i) {
-    blocked_[i] = clearance_[i] < radius_cells ? 1 : 0;
+    blocked_[i] = (obstacle[i] != 0 || clearance_[i] < radius_cells) ? 1 : 0;
     clearance_[i] *= static_cast<float>(config.resolution);
     if (blocked_[i] == 0) free_cells_.push_back(static_cast<std::uint32_t>(i));
   }

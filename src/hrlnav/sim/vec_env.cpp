@@ -1,69 +1,69 @@
 #include "hrlnav/sim/vec_env.hpp"
 
-#include <exception>
-#include <mutex>
 #include <stdexcept>
+#include <utility>
 
 #include "hrlnav/core/random.hpp"
 
 namespace hrlnav {
 
-namespace {
-
-/// Runs body(i) for i in [0, n) on `threads` OpenMP threads; the first exception
-/// thrown by any iteration is rethrown on the caller's thread.
-template <typename Body>
-void parallel_for(int n, int threads, const Body& body) {
-  std::exception_ptr error;
-  std::mutex error_mutex;
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
-  for (int i = 0; i < n; ++i) {
-    try {
-      body(i);
-    } catch (...) {
-      const std::lock_guard lock(error_mutex);
-      if (!error) error = std::current_exception();
-    }
-  }
-  if (error) std::rethrow_exception(error);
-}
-
-}  // namespace
-
-VecEnv::VecEnv(const NavEnv& prototype, int count, int threads) {
+VecEnv::VecEnv(const NavEnv& prototype, int count, const VecEnvOptions& options) : auto_reset_(options.auto_reset) {
   if (count < 1) throw std::invalid_argument("VecEnv: count must be >= 1");
-  set_threads(threads);
-  envs_.reserve(static_cast<std::size_t>(count));
-  for (int i = 0; i < count; ++i) envs_.emplace_back(prototype);
-  episode_.assign(static_cast<std::size_t>(count), 0);
-  final_observations_.resize(static_cast<std::size_t>(count));
+  slots_.resize(static_cast<std::size_t>(count));
+  for (Slot& s : slots_) {
+    s.active = std::make_unique<NavEnv>(prototype);
+    if (auto_reset_) s.next = std::make_unique<NavEnv>(prototype);
+  }
+  final_observations_.resize(slots_.size());
+  pool_ = std::make_unique<ThreadPool>(options.threads);
 }
 
-void VecEnv::set_threads(int threads) {
-  if (threads < 1) throw std::invalid_argument("VecEnv: threads must be >= 1");
-  threads_ = threads;
+VecEnv::~VecEnv() { cancel_pending(); }
+
+void VecEnv::cancel_pending() {
+  for (Slot& s : slots_) {
+    if (s.prepare) s.prepare->cancel();
+    s.prepare.reset();
+  }
+}
+
+void VecEnv::prepare_next(std::size_t k) {
+  Slot& s = slots_[k];
+  NavEnv* next = s.next.get();
+  const std::uint64_t seed = derive_seed(seed_, k, s.episode + 1);
+  s.prepare = std::make_shared<DeferredJob>([next, seed] { next->reset(seed); });
+  pool_->submit_background(s.prepare);
 }
 
 std::vector<Observation> VecEnv::reset(std::uint64_t seed) {
+  cancel_pending();
   seed_ = seed;
-  std::vector<Observation> obs(envs_.size());
-  parallel_for(size(), threads_, [&](int i) {
+  std::vector<Observation> obs(slots_.size());
+  pool_->parallel_for(size(), [&](int i) {
     const auto k = static_cast<std::size_t>(i);
-    episode_[k] = 1;
-    obs[k] = envs_[k].reset(derive_seed(seed_, k, 0));
+    slots_[k].episode = 0;
+    obs[k] = slots_[k].active->reset(derive_seed(seed_, k, 0));
   });
+  if (auto_reset_) {
+    for (std::size_t k = 0; k < slots_.size(); ++k) prepare_next(k);
+  }
   return obs;
 }
 
 std::vector<StepResult> VecEnv::step(std::span<const Twist> actions) {
-  if (actions.size() != envs_.size()) throw std::invalid_argument("VecEnv::step: one action per environment needed");
-  std::vector<StepResult> results(envs_.size());
-  parallel_for(size(), threads_, [&](int i) {
+  if (actions.size() != slots_.size()) throw std::invalid_argument("VecEnv::step: one action per environment needed");
+  std::vector<StepResult> results(slots_.size());
+  pool_->parallel_for(size(), [&](int i) {
     const auto k = static_cast<std::size_t>(i);
-    results[k] = envs_[k].step(actions[k]);
-    if (auto_reset && (results[k].terminated || results[k].truncated)) {
+    Slot& s = slots_[k];
+    results[k] = s.active->step(actions[k]);
+    if (auto_reset_ && (results[k].terminated || results[k].truncated)) {
+      s.prepare->run_or_wait();  // usually done already, in the background
+      std::swap(s.active, s.next);
+      ++s.episode;
       final_observations_[k] = std::move(results[k].observation);
-      results[k].observation = envs_[k].reset(derive_seed(seed_, k, episode_[k]++));
+      results[k].observation = s.active->observation();
+      prepare_next(k);
     }
   });
   return results;

@@ -1,44 +1,65 @@
 #pragma once
-// N environments stepped in parallel (OpenMP threads). Each environment owns its
+// N environments stepped in parallel on a thread pool. Each environment owns its
 // generator and its episodes' seeds derive from (base seed, env index, episode
 // number), so results are bit-identical for any thread count.
+//
+// With auto_reset, every slot keeps a second environment whose next episode is
+// prepared in the background (world generation takes ~40 steps' time); a slot
+// whose episode ends swaps it in, so one long reset does not stall the others.
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <vector>
 
+#include "hrlnav/core/thread_pool.hpp"
 #include "hrlnav/sim/nav_env.hpp"
 
 namespace hrlnav {
 
+struct VecEnvOptions {
+  int threads = 1;
+  /// An environment whose episode ended starts its next one at once (see step()).
+  bool auto_reset = true;
+};
+
 class VecEnv {
  public:
-  /// `count` copies of `prototype`; `threads` workers (>= 1).
-  VecEnv(const NavEnv& prototype, int count, int threads);
+  VecEnv(const NavEnv& prototype, int count, const VecEnvOptions& options = {});
+  ~VecEnv();
+  VecEnv(const VecEnv&) = delete;
+  VecEnv& operator=(const VecEnv&) = delete;
 
-  int size() const noexcept { return static_cast<int>(envs_.size()); }
-  int threads() const noexcept { return threads_; }
-  void set_threads(int threads);
+  int size() const noexcept { return static_cast<int>(slots_.size()); }
+  int threads() const noexcept { return pool_->size(); }
 
-  /// Resets every environment: env i's k-th episode uses derive_seed(seed, i, k).
+  /// Resets every environment: env i's k-th episode (k from 0) uses derive_seed(seed, i, k).
   std::vector<Observation> reset(std::uint64_t seed);
-  /// Steps env i with actions[i]. With auto_reset, an environment whose episode
-  /// ended starts its next episode at once: its result keeps the final step's
-  /// terms and flags, while `observation` becomes the new episode's first one and
-  /// the last observation of the old episode moves to final_observations()[i].
+  /// Steps env i with actions[i]. With auto_reset, a slot whose episode ended
+  /// starts the next at once: its result keeps the final step's terms and flags,
+  /// `observation` is the new episode's first one, and the old episode's last
+  /// observation is in final_observations()[i].
   std::vector<StepResult> step(std::span<const Twist> actions);
 
-  bool auto_reset = true;
   const std::vector<Observation>& final_observations() const noexcept { return final_observations_; }
-  NavEnv& env(int i) { return envs_.at(static_cast<std::size_t>(i)); }
-  const NavEnv& env(int i) const { return envs_.at(static_cast<std::size_t>(i)); }
-  std::uint64_t episodes_started(int i) const { return episode_.at(static_cast<std::size_t>(i)); }
+  const NavEnv& env(int i) const { return *slots_.at(static_cast<std::size_t>(i)).active; }
+  /// Episodes started so far in slot i.
+  std::uint64_t episodes_started(int i) const { return slots_.at(static_cast<std::size_t>(i)).episode + 1; }
 
  private:
-  std::vector<NavEnv> envs_;
-  std::vector<std::uint64_t> episode_;
-  std::vector<Observation> final_observations_;
+  struct Slot {
+    std::unique_ptr<NavEnv> active;
+    std::unique_ptr<NavEnv> next;      ///< being reset for episode+1 (auto_reset only)
+    std::shared_ptr<DeferredJob> prepare;
+    std::uint64_t episode = 0;         ///< index of the active episode
+  };
+  void prepare_next(std::size_t k);
+  void cancel_pending();
+
+  bool auto_reset_;
   std::uint64_t seed_ = 0;
-  int threads_ = 1;
+  std::vector<Slot> slots_;
+  std::vector<Observation> final_observations_;
+  std::unique_ptr<ThreadPool> pool_;  // last: its workers stop before the slots go
 };
 
 }  // namespace hrlnav

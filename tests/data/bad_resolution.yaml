@@ -1,0 +1,3 @@
+image: small_map.pgm
+resolution: -0.05
+origin: [0.0, 0.0, 0.0]

@@ -1,0 +1,110 @@
+#include "hrlnav/map/grid_planner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <queue>
+
+#include "hrlnav/core/random.hpp"
+
+namespace hrlnav {
+namespace {
+
+/// A cost map with no inflation, so blocked == occupied.
+CostMap as_cost_map(const OccupancyGrid& grid) { return CostMap(grid, {grid.resolution(), 0.0}); }
+
+/// Breadth-first search path length (4-connected), or -1.
+int bfs_length(const CostMap& cost, CellIndex s, CellIndex t) {
+  const GridGeometry& g = cost.geometry();
+  if (cost.is_blocked(s) || cost.is_blocked(t)) return -1;
+  std::vector<int> dist(g.size(), -1);
+  std::queue<CellIndex> q;
+  dist[g.index(s)] = 0;
+  q.push(s);
+  while (!q.empty()) {
+    const CellIndex c = q.front();
+    q.pop();
+    if (c == t) return dist[g.index(c)];
+    const CellIndex nbs[4] = {{c.x + 1, c.y}, {c.x - 1, c.y}, {c.x, c.y + 1}, {c.x, c.y - 1}};
+    for (const CellIndex nb : nbs) {
+      if (cost.is_blocked(nb) || dist[g.index(nb)] >= 0) continue;
+      dist[g.index(nb)] = dist[g.index(c)] + 1;
+      q.push(nb);
+    }
+  }
+  return -1;
+}
+
+TEST(GridPlanner, FourConnectedIsShortestOnRandomMaps) {
+  Rng rng(5);
+  for (int trial = 0; trial < 30; ++trial) {
+    OccupancyGrid grid(GridGeometry{30, 25, 1.0, {0, 0}});
+    for (int y = 0; y < 25; ++y) {
+      for (int x = 0; x < 30; ++x) {
+        if (rng.bernoulli(0.3)) grid.set({x, y}, OccupancyGrid::kOccupied);
+      }
+    }
+    const CostMap cost = as_cost_map(grid);
+    GridPlanner planner(cost, Connectivity::kFour);
+    for (int q = 0; q < 10; ++q) {
+      const CellIndex s{static_cast<int>(rng.uniform_int(0, 29)), static_cast<int>(rng.uniform_int(0, 24))};
+      const CellIndex t{static_cast<int>(rng.uniform_int(0, 29)), static_cast<int>(rng.uniform_int(0, 24))};
+      const int ref = bfs_length(cost, s, t);
+      const auto path = planner.plan(s, t);
+      ASSERT_EQ(path.has_value(), ref >= 0);
+      if (!path) continue;
+      EXPECT_NEAR(path->length_m, ref, 1e-9);
+      ASSERT_EQ(path->cells.front(), s);
+      ASSERT_EQ(path->cells.back(), t);
+      for (std::size_t i = 1; i < path->cells.size(); ++i) {
+        const int step = std::abs(path->cells[i].x - path->cells[i - 1].x) + std::abs(path->cells[i].y - path->cells[i - 1].y);
+        ASSERT_EQ(step, 1);
+        ASSERT_FALSE(cost.is_blocked(path->cells[i]));
+      }
+    }
+  }
+}
+
+TEST(GridPlanner, EightConnectedTakesDiagonalsWithoutCuttingCorners) {
+  OccupancyGrid grid(GridGeometry{10, 10, 1.0, {0, 0}});
+  const CostMap open = as_cost_map(grid);
+  GridPlanner planner(open, Connectivity::kEight);
+  const auto path = planner.plan(CellIndex{0, 0}, CellIndex{9, 9});
+  ASSERT_TRUE(path);
+  EXPECT_NEAR(path->length_m, 9 * std::numbers::sqrt2, 1e-9);
+
+  grid.set({1, 0}, OccupancyGrid::kOccupied);
+  const CostMap corner = as_cost_map(grid);
+  GridPlanner p2(corner, Connectivity::kEight);
+  const auto around = p2.plan(CellIndex{0, 0}, CellIndex{1, 1});
+  ASSERT_TRUE(around);
+  EXPECT_NEAR(around->length_m, 2.0, 1e-9);  // up, then right: no diagonal past the corner
+}
+
+TEST(GridPlanner, BlockedEndsOrNoRouteGiveNothing) {
+  OccupancyGrid grid(GridGeometry{10, 10, 1.0, {0, 0}});
+  grid.fill_rect({5, 0}, {5, 9}, OccupancyGrid::kOccupied);
+  const CostMap cost = as_cost_map(grid);
+  GridPlanner planner(cost);
+  EXPECT_FALSE(planner.plan(CellIndex{0, 0}, CellIndex{9, 9}));
+  EXPECT_FALSE(planner.plan(CellIndex{5, 5}, CellIndex{0, 0}));
+  EXPECT_FALSE(planner.plan(CellIndex{-1, 0}, CellIndex{0, 0}));
+  EXPECT_TRUE(planner.plan(Vec2{0.5, 0.5}, Vec2{4.5, 9.5}));
+}
+
+TEST(Waypoints, EvenlySpacedEndingAtTheGoal) {
+  const std::vector<Vec2> path{{0, 0}, {3, 0}, {3, 4.5}};
+  const auto wps = extract_waypoints(path, 2.0);
+  ASSERT_EQ(wps.size(), 4U);  // at 2, 4, 6 m of arc length, then the end (7.5 m)
+  EXPECT_NEAR(wps[0].x, 2.0, 1e-12);
+  EXPECT_NEAR(wps[1].x, 3.0, 1e-12);
+  EXPECT_NEAR(wps[1].y, 1.0, 1e-12);
+  EXPECT_NEAR(wps[2].y, 3.0, 1e-12);
+  EXPECT_EQ(wps[3], (Vec2{3, 4.5}));
+  EXPECT_NEAR(polyline_length(path), 7.5, 1e-12);
+  EXPECT_THROW(extract_waypoints(path, 0.0), std::invalid_argument);
+  EXPECT_TRUE(extract_waypoints({}, 1.0).empty());
+}
+
+}  // namespace
+}  // namespace hrlnav

@@ -1,0 +1,70 @@
+#include "hrlnav/render/png_renderer.hpp"
+
+#include <gtest/gtest.h>
+
+#include <png.h>
+
+#include <cstring>
+#include <filesystem>
+
+namespace hrlnav {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Rgba {
+  int width = 0;
+  int height = 0;
+  std::vector<unsigned char> px;
+  const unsigned char* at(int x, int y) const { return &px[static_cast<std::size_t>((y * width + x) * 4)]; }
+};
+
+Rgba read_png(const fs::path& p) {
+  png_image image;
+  std::memset(&image, 0, sizeof image);
+  image.version = PNG_IMAGE_VERSION;
+  EXPECT_NE(png_image_begin_read_from_file(&image, p.c_str()), 0);
+  image.format = PNG_FORMAT_RGBA;
+  Rgba out;
+  out.width = static_cast<int>(image.width);
+  out.height = static_cast<int>(image.height);
+  out.px.resize(PNG_IMAGE_SIZE(image));
+  EXPECT_NE(png_image_finish_read(&image, nullptr, out.px.data(), 0, nullptr), 0);
+  return out;
+}
+
+TEST(RenderPng, DrawsMapRobotAndGoalWhereTheyAre) {
+  OccupancyGrid g(GridGeometry{100, 50, 0.1, {0, 0}});  // 10 m x 5 m
+  g.fill_rect({0, 0}, {9, 49}, OccupancyGrid::kOccupied);  // wall: x in [0, 1) m
+  Scene s;
+  s.map = &g;
+  s.robot = RobotView{{5.0, 2.5, 0.0}, {-0.7, 0.3, -0.4, 0.4}, {-0.7, 0.6, -0.6, 0.6}, {-0.7, 1.1, -1.1, 1.1}};
+  s.goal = Vec2{8.5, 4.0};
+  s.goal_tolerance = 0.3;
+  const fs::path out = fs::temp_directory_path() / "hrlnav_render_test.png";
+  render_png(s, {.pixels_per_metre = 10.0}, out);
+  const Rgba img = read_png(out);
+  ASSERT_EQ(img.width, 100);
+  ASSERT_EQ(img.height, 50);
+  const auto* wall = img.at(5, 25);
+  EXPECT_LT(wall[0], 100);  // dark
+  const auto* free_px = img.at(30, 10);
+  EXPECT_GT(free_px[0], 240);  // white
+  const auto* body = img.at(48, 25);  // robot body around x = 4.8 m
+  EXPECT_GT(body[2], body[0] + 60);   // blue
+  const auto* goal = img.at(85, 10);  // y = 4 m is 10 px from the top
+  EXPECT_GT(goal[1], goal[0] + 30);   // green
+  fs::remove(out);
+}
+
+TEST(RenderPng, RejectsEmptySceneAndAbsurdScale) {
+  Scene s;
+  EXPECT_THROW(render_png(s, {}, "x.png"), std::invalid_argument);
+  OccupancyGrid g(GridGeometry{10, 10, 1.0, {0, 0}});
+  s.map = &g;
+  EXPECT_THROW(render_png(s, {.pixels_per_metre = 1e6}, "x.png"), std::invalid_argument);
+  EXPECT_FALSE(fs::exists("x.png"));
+}
+
+}  // namespace
+}  // namespace hrlnav
