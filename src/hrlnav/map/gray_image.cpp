@@ -63,7 +63,7 @@ void check_dimensions(std::uint64_t w, std::uint64_t h, const std::string& sourc
   if (w == 0 || h == 0) throw InputError(source, "width/height", "image has zero size");
   if (w > 65536 || h > 65536 || w * h > kMaxImagePixels) {
     throw InputError(source, "width/height",
-                     "absurd image size " + std::to_string(w) + "x" + std::to_string(h) + " (limit 2^28 pixels)");
+                     "absurd image size " + std::to_string(w) + "x" + std::to_string(h) + " (limit 2^26 pixels)");
   }
 }
 
@@ -81,10 +81,16 @@ GrayImage decode_pgm(std::string_view bytes, const std::string& source) {
   const std::uint64_t maxval = header.number("maxval");
   if (maxval == 0 || maxval > 65535) throw InputError(source, "maxval", "must be in 1..65535, got " + std::to_string(maxval));
 
+  const std::size_t n = static_cast<std::size_t>(w * h);
+  // Check the data can be there before allocating for it (a header may lie).
+  const std::size_t min_bytes = ascii ? 2 * n - 1 : n * (maxval > 255 ? 2 : 1);
+  if (bytes.size() < header.position() + min_bytes) {
+    throw InputError(source, "pixels", "file is truncated: the header promises " + std::to_string(w) + "x" +
+                                           std::to_string(h) + " pixels");
+  }
   GrayImage img;
   img.width = static_cast<int>(w);
   img.height = static_cast<int>(h);
-  const std::size_t n = static_cast<std::size_t>(w * h);
   img.value.resize(n);
   const double scale = 255.0 / static_cast<double>(maxval);
 
@@ -93,7 +99,7 @@ GrayImage decode_pgm(std::string_view bytes, const std::string& source) {
     for (std::size_t i = 0; i < n; ++i) {
       const std::uint64_t v = body.number("pixels");
       if (v > maxval) throw InputError(source, "pixels", "value " + std::to_string(v) + " exceeds maxval");
-      img.value[i] = static_cast<double>(v) * scale;
+      img.value[i] = static_cast<float>(static_cast<double>(v) * scale);
     }
     return img;
   }
@@ -111,7 +117,7 @@ GrayImage decode_pgm(std::string_view bytes, const std::string& source) {
     std::uint64_t v = raster[i * bytes_per_pixel];
     if (bytes_per_pixel == 2) v = (v << 8U) | raster[i * 2 + 1];
     if (v > maxval) throw InputError(source, "pixels", "value " + std::to_string(v) + " exceeds maxval");
-    img.value[i] = static_cast<double>(v) * scale;
+    img.value[i] = static_cast<float>(static_cast<double>(v) * scale);
   }
   return img;
 }
@@ -145,7 +151,7 @@ GrayImage decode_png(std::string_view bytes, const std::string& source) {
   if (has_alpha) img.opaque.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     const png_byte* p = &rgba[i * 4];
-    img.value[i] = (static_cast<double>(p[0]) + p[1] + p[2]) / 3.0;
+    img.value[i] = static_cast<float>((static_cast<double>(p[0]) + p[1] + p[2]) / 3.0);
     if (has_alpha) img.opaque[i] = p[3] == 255;
   }
   return img;

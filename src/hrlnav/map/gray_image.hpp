@@ -15,12 +15,12 @@ namespace hrlnav {
 struct GrayImage {
   int width = 0;
   int height = 0;
-  std::vector<double> value;   ///< row-major, row 0 at the top, values in [0, 255]
+  std::vector<float> value;    ///< row-major, row 0 at the top, values in [0, 255]
   std::vector<bool> opaque;    ///< empty when the image has no alpha channel
 };
 
 /// Images larger than this (in pixels) are refused as absurd.
-inline constexpr std::uint64_t kMaxImagePixels = 1ULL << 28;  // 16384 x 16384
+inline constexpr std::uint64_t kMaxImagePixels = 1ULL << 26;  // 8192 x 8192
 
 /// Decodes a PGM image held in memory; `source` names it in errors.
 GrayImage decode_pgm(std::string_view bytes, const std::string& source);

@@ -102,7 +102,7 @@ OccupancyGrid occupancy_from_image(const GrayImage& image, const RosMapMetadata&
     const int y = image.height - 1 - row;  // image top row is the grid's last row
     for (int x = 0; x < image.width; ++x) {
       const std::size_t i = static_cast<std::size_t>(row) * static_cast<std::size_t>(image.width) + static_cast<std::size_t>(x);
-      double color = image.value[i];
+      double color = image.value[i];  // float -> double: exact
       if (meta.negate) color = 255.0 - color;
       const bool opaque = image.opaque.empty() || image.opaque[i];
       std::int8_t v = OccupancyGrid::kUnknown;

@@ -1,0 +1,5 @@
+# libFuzzer targets (clang only): cmake -DHRLNAV_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++
+add_executable(fuzz_map_loader map_loader_fuzz.cpp)
+target_compile_options(fuzz_map_loader PRIVATE -fsanitize=fuzzer)
+target_link_options(fuzz_map_loader PRIVATE -fsanitize=fuzzer)
+target_link_libraries(fuzz_map_loader PRIVATE hrlnav::map)
