@@ -1,6 +1,6 @@
 add_library(hrlnav_bench_sim sim_benchmarks.cpp)
 target_include_directories(hrlnav_bench_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hrlnav_bench_sim PUBLIC benchmark::benchmark PRIVATE hrlnav::sim)
+target_link_libraries(hrlnav_bench_sim PUBLIC benchmark::benchmark PRIVATE hrlnav::crowd hrlnav::sim)
 hrlnav_warnings(hrlnav_bench_sim)
 
 add_executable(hrlnav_benchmarks benchmarks_main.cpp)

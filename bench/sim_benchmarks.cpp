@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "hrlnav/core/random.hpp"
+#include "hrlnav/crowd/pedestrians.hpp"
 #include "hrlnav/map/cost_map.hpp"
 #include "hrlnav/map/procedural_worlds.hpp"
 #include "hrlnav/sensor/lidar.hpp"
@@ -61,7 +62,13 @@ void BM_Reset(benchmark::State& state, WorldKind kind) {
 }
 
 void BM_Step(benchmark::State& state) {
-  NavEnv env(NavEnvConfig{});
+  std::unique_ptr<Population> crowd;
+  if (state.range(0) > 0) {
+    PedestrianConfig pc;
+    pc.min_count = pc.max_count = static_cast<int>(state.range(0));
+    crowd = std::make_unique<Pedestrians>(pc);
+  }
+  NavEnv env(NavEnvConfig{}, std::move(crowd));
   std::uint64_t seed = 0;
   Observation obs = env.reset(seed++);
   for (auto _ : state) {
@@ -95,7 +102,7 @@ void register_sim_benchmarks() {
   benchmark::RegisterBenchmark("scan/indoor", BM_ScanIndoor);
   benchmark::RegisterBenchmark("reset/indoor", BM_Reset, WorldKind::kIndoor)->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("reset/outdoor", BM_Reset, WorldKind::kOutdoor)->Unit(benchmark::kMillisecond);
-  benchmark::RegisterBenchmark("step/single", BM_Step)->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("step", BM_Step)->ArgName("humans")->Arg(0)->Arg(5)->Arg(10)->Arg(15)->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("vecenv", BM_VecEnv)->ArgName("threads")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMicrosecond);
 }
 

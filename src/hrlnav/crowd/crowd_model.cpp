@@ -1,0 +1,48 @@
+#include "hrlnav/crowd/crowd_model.hpp"
+
+#include <cmath>
+#include <numbers>
+
+namespace hrlnav {
+
+std::vector<Vec2> OrcaCrowd::velocities(const std::vector<CrowdAgent>& agents, const CrowdContext& context) {
+  std::vector<Vec2> out(agents.size());
+  const double nd_sq = config_.neighbour_distance * config_.neighbour_distance;
+  OrcaParams params = config_.orca;
+  params.dt = context.dt;
+  for (std::size_t i = 0; i < agents.size(); ++i) {
+    const CrowdAgent& a = agents[i];
+    neighbours_.clear();
+    for (std::size_t j = 0; j < agents.size(); ++j) {
+      if (j == i) continue;
+      const CrowdAgent& b = agents[j];
+      if ((b.position - a.position).dot(b.position - a.position) > nd_sq) continue;
+      neighbours_.push_back({b.position, b.velocity, b.radius, 0.5});
+    }
+    for (const OrcaNeighbour& o : context.others) {
+      if ((o.position - a.position).dot(o.position - a.position) <= nd_sq) neighbours_.push_back(o);
+    }
+    walls_.clear();
+    if (context.map != nullptr) {
+      const GridGeometry& g = context.map->geometry();
+      const CellIndex c = g.world_to_cell(a.position);
+      const int reach = static_cast<int>(std::ceil((config_.wall_distance + a.radius) / g.resolution));
+      const double cell_radius = g.resolution * std::numbers::sqrt2 * 0.5;
+      const double limit = config_.wall_distance + a.radius + cell_radius;
+      for (int y = c.y - reach; y <= c.y + reach; ++y) {
+        for (int x = c.x - reach; x <= c.x + reach; ++x) {
+          const CellIndex cell{x, y};
+          if (!g.contains(cell) || !context.map->is_obstacle(cell)) continue;
+          const Vec2 centre = g.cell_center(cell);
+          if (distance(centre, a.position) > limit) continue;
+          walls_.push_back({centre, cell_radius});
+        }
+      }
+    }
+    out[i] = orca_velocity(a.position, a.velocity, a.radius, a.preferred_velocity, a.max_speed, neighbours_, walls_,
+                           params);
+  }
+  return out;
+}
+
+}  // namespace hrlnav

@@ -1,0 +1,86 @@
+#pragma once
+// Pedestrians for NavEnv (PAPER.md section 3): spawned away from the robot, each
+// walking an A* route of 2 m waypoints to a far goal (a new one on arrival, or back
+// and forth along a scripted route), steered by a crowd model, seen by the LiDAR as
+// a box or as two walking legs.
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "hrlnav/crowd/crowd_model.hpp"
+#include "hrlnav/sim/population.hpp"
+#include "hrlnav/sim/robot.hpp"
+
+namespace hrlnav {
+
+/// A pedestrian who walks start -> goal -> start ... (scenario files).
+struct ScriptedPedestrian {
+  Vec2 start;
+  Vec2 goal;
+  std::optional<double> speed;  ///< preferred speed; drawn from the range if unset
+};
+
+struct PedestrianConfig {
+  int min_count = 5;  ///< random pedestrians per episode, drawn in [min, max]
+  int max_count = 15;
+  std::vector<ScriptedPedestrian> scripted;  ///< if not empty: exactly these, no random ones
+  double min_speed = 0.0;  ///< preferred speed ~ U[min, max] (m/s)
+  double max_speed = 0.6;
+  double legs_fraction = 0.5;  ///< share seen by the LiDAR as two legs instead of a box
+  Rect footprint{-0.19, 0.19, -0.22, 0.22};  ///< 0.38 m deep x 0.44 m wide, in the walking frame
+  double leg_radius = 0.07;
+  double leg_separation = 0.2;  ///< m between the legs' centres, sideways
+  double stride = 0.6;          ///< m walked per full gait cycle
+  double spawn_min_robot_distance = 4.0;
+  double min_goal_distance = 10.0;
+  double waypoint_spacing = 2.0;
+  double waypoint_reached = 0.5;  ///< m: move on to the next waypoint within this
+  double stuck_time = 8.0;        ///< s without 0.5 m of progress: pick a new route
+  int max_spawn_attempts = 200;
+  Rect robot_body = RobotConfig{}.body;  ///< pedestrians keep clear of a disc around it
+};
+
+class Pedestrians : public Population {
+ public:
+  explicit Pedestrians(PedestrianConfig config, std::unique_ptr<CrowdModel> model = std::make_unique<OrcaCrowd>());
+  Pedestrians(const Pedestrians& other);
+
+  void reset(const World& world, const Pose2& robot_start, Rng& rng) override;
+  void step(const World& world, const Pose2& robot, double dt, Rng& rng) override;
+  DynamicObstacles obstacles() const override { return {circles_, boxes_}; }
+  std::unique_ptr<Population> clone() const override { return std::make_unique<Pedestrians>(*this); }
+
+  struct Person {
+    Vec2 position;
+    Vec2 velocity;
+    double heading = 0.0;
+    double speed = 0.0;  ///< preferred
+    bool legs = false;
+    double gait_phase = 0.0;
+    std::vector<Vec2> waypoints;
+    std::size_t next_waypoint = 0;
+    Vec2 route_goal;
+    Vec2 home;  ///< scripted: the other end of the route
+    bool scripted = false;
+    double stuck_timer = 0.0;
+    Vec2 stuck_anchor;
+  };
+  const std::vector<Person>& people() const noexcept { return people_; }
+  /// Disc radius used for avoidance: the footprint's half diagonal.
+  double radius() const noexcept;
+
+ private:
+  bool plan_route(Person& p, const World& world, Vec2 goal);
+  bool random_route(Person& p, const World& world, Rng& rng);
+  bool position_is_clear(const World& world, Vec2 p, std::size_t self) const;
+  void update_shapes();
+
+  PedestrianConfig config_;
+  std::unique_ptr<CrowdModel> model_;
+  std::vector<Person> people_;
+  std::vector<Circle> circles_;
+  std::vector<OrientedBox> boxes_;
+  std::optional<Pose2> last_robot_;
+};
+
+}  // namespace hrlnav

@@ -1,0 +1,330 @@
+#include "hrlnav/scenario/scenario.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <memory>
+#include <set>
+
+#include "hrlnav/core/atomic_file.hpp"
+#include "hrlnav/core/error.hpp"
+#include "hrlnav/map/grid_planner.hpp"
+#include "hrlnav/map/ros_map.hpp"
+
+#ifndef HRLNAV_WORLDS_DIR
+#define HRLNAV_WORLDS_DIR "worlds"
+#endif
+
+namespace hrlnav {
+
+namespace {
+
+/// Reads typed values out of YAML nodes, naming the file and key path in errors.
+class Reader {
+ public:
+  explicit Reader(std::string source) : source_(std::move(source)) {}
+
+  [[noreturn]] void fail(const std::string& key, const std::string& problem) const {
+    throw InputError(source_, key, problem);
+  }
+
+  void only_keys(const YAML::Node& node, const std::string& key, const std::set<std::string>& allowed) const {
+    if (!node.IsMap()) fail(key, "expected a mapping");
+    for (const auto& kv : node) {
+      const std::string k = kv.first.as<std::string>();
+      if (allowed.count(k) == 0) {
+        std::string list;
+        for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+        fail(key.empty() ? k : key + "." + k, "unknown key (expected one of: " + list + ")");
+      }
+    }
+  }
+
+  double number(const YAML::Node& node, const std::string& key) const {
+    if (!node.IsScalar()) fail(key, "expected a number");
+    double v = 0.0;
+    try {
+      v = node.as<double>();
+    } catch (const YAML::Exception&) {
+      fail(key, "cannot read '" + node.Scalar() + "' as a number");
+    }
+    if (!std::isfinite(v)) fail(key, "must be finite");
+    return v;
+  }
+
+  int integer(const YAML::Node& node, const std::string& key) const {
+    const double v = number(node, key);
+    if (v != std::floor(v) || std::abs(v) > 1e9) fail(key, "expected an integer");
+    return static_cast<int>(v);
+  }
+
+  bool boolean(const YAML::Node& node, const std::string& key) const {
+    if (!node.IsScalar()) fail(key, "expected true or false");
+    try {
+      return node.as<bool>();
+    } catch (const YAML::Exception&) {
+      fail(key, "expected true or false, got '" + node.Scalar() + "'");
+    }
+  }
+
+  std::string text(const YAML::Node& node, const std::string& key) const {
+    if (!node.IsScalar()) fail(key, "expected a string");
+    return node.Scalar();
+  }
+
+  std::vector<double> numbers(const YAML::Node& node, const std::string& key, std::size_t min_n, std::size_t max_n) const {
+    if (!node.IsSequence() || node.size() < min_n || node.size() > max_n) {
+      fail(key, min_n == max_n ? "expected a list of " + std::to_string(min_n) + " numbers"
+                               : "expected a list of " + std::to_string(min_n) + " to " + std::to_string(max_n) + " numbers");
+    }
+    std::vector<double> out;
+    for (std::size_t i = 0; i < node.size(); ++i) out.push_back(number(node[i], key));
+    return out;
+  }
+
+  Vec2 point(const YAML::Node& node, const std::string& key) const {
+    const auto v = numbers(node, key, 2, 2);
+    return {v[0], v[1]};
+  }
+
+  /// [lo, hi] or a single number (lo = hi).
+  std::pair<double, double> range(const YAML::Node& node, const std::string& key) const {
+    if (node.IsScalar()) {
+      const double v = number(node, key);
+      return {v, v};
+    }
+    const auto v = numbers(node, key, 2, 2);
+    if (v[0] > v[1]) fail(key, "range [lo, hi] needs lo <= hi");
+    return {v[0], v[1]};
+  }
+
+  const std::string& source() const { return source_; }
+
+ private:
+  std::string source_;
+};
+
+void parse_map(const YAML::Node& node, const Reader& r, const std::filesystem::path& base_dir, Scenario& s) {
+  r.only_keys(node, "map", {"file", "resolution_scale", "origin", "unknown_is_occupied", "generate"});
+  if (node["generate"]) {
+    if (node["file"]) r.fail("map", "give either 'file' or 'generate', not both");
+    const YAML::Node gen = node["generate"];
+    r.only_keys(gen, "map.generate", {"type", "seed"});
+    const std::string type = gen["type"] ? r.text(gen["type"], "map.generate.type") : "mixed";
+    WorldKind kind = WorldKind::kMixed;
+    if (type == "indoor") kind = WorldKind::kIndoor;
+    else if (type == "outdoor") kind = WorldKind::kOutdoor;
+    else if (type != "mixed") r.fail("map.generate.type", "unknown world type '" + type + "' (indoor, outdoor or mixed)");
+    if (gen["seed"]) {  // one fixed world
+      const auto seed = static_cast<std::uint64_t>(r.integer(gen["seed"], "map.generate.seed"));
+      Rng rng(seed);
+      if (kind == WorldKind::kMixed) kind = rng.bernoulli(s.env.indoor_probability) ? WorldKind::kIndoor : WorldKind::kOutdoor;
+      s.env.fixed_map = std::make_shared<const OccupancyGrid>(kind == WorldKind::kIndoor ? generate_indoor_world(s.env.indoor, rng)
+                                                                                         : generate_outdoor_world(s.env.outdoor, rng));
+      s.env.world = WorldKind::kFixedMap;
+    } else {
+      s.env.world = kind;  // a new world every episode
+    }
+    return;
+  }
+  if (!node["file"]) r.fail("map", "needs 'file' (a map_server YAML) or 'generate'");
+  MapLoadOptions options;
+  if (node["resolution_scale"]) {
+    options.resolution_scale = r.number(node["resolution_scale"], "map.resolution_scale");
+    if (options.resolution_scale <= 0.0) r.fail("map.resolution_scale", "must be positive");
+  }
+  if (node["origin"]) options.origin = r.point(node["origin"], "map.origin");
+  if (node["unknown_is_occupied"]) options.unknown_is_occupied = r.boolean(node["unknown_is_occupied"], "map.unknown_is_occupied");
+  std::filesystem::path file = r.text(node["file"], "map.file");
+  if (file.is_relative()) file = base_dir / file;
+  if (!std::filesystem::exists(file)) r.fail("map.file", "map file '" + file.string() + "' does not exist");
+  s.env.fixed_map = std::make_shared<const OccupancyGrid>(load_ros_map(file, options));
+  s.env.world = WorldKind::kFixedMap;
+}
+
+void parse_robot(const YAML::Node& node, const Reader& r, Scenario& s) {
+  if (node.IsScalar()) {
+    if (r.text(node, "robot") != "random") r.fail("robot", "expected 'random' or a mapping with start and goal");
+    return;  // sampled as in training
+  }
+  r.only_keys(node, "robot", {"start", "goal", "goal_tolerance", "random", "min_goal_distance", "max_goal_distance"});
+  const bool random = node["random"] && r.boolean(node["random"], "robot.random");
+  if (node["goal_tolerance"]) {
+    s.env.goal_tolerance = r.number(node["goal_tolerance"], "robot.goal_tolerance");
+    if (s.env.goal_tolerance <= 0.0) r.fail("robot.goal_tolerance", "must be positive");
+  }
+  if (node["min_goal_distance"]) s.env.min_goal_distance = r.number(node["min_goal_distance"], "robot.min_goal_distance");
+  if (node["max_goal_distance"]) s.env.max_goal_distance = r.number(node["max_goal_distance"], "robot.max_goal_distance");
+  if (s.env.min_goal_distance < 0.0 || s.env.max_goal_distance <= s.env.min_goal_distance) {
+    r.fail("robot.max_goal_distance", "need 0 <= min_goal_distance < max_goal_distance");
+  }
+  if (random) {
+    if (node["start"] || node["goal"]) r.fail("robot", "a random robot takes no start or goal");
+    return;
+  }
+  if (!node["start"]) r.fail("robot.start", "missing ([x, y, heading])");
+  if (!node["goal"]) r.fail("robot.goal", "missing ([x, y])");
+  const auto start = r.numbers(node["start"], "robot.start", 2, 3);
+  s.env.start = Pose2{start[0], start[1], start.size() == 3 ? start[2] : 0.0};
+  s.env.goal = r.point(node["goal"], "robot.goal");
+  s.env.goal_tolerance = node["goal_tolerance"] ? s.env.goal_tolerance : 1.0;  // the paper's evaluation tolerance
+}
+
+void parse_humans(const YAML::Node& node, const Reader& r, Scenario& s) {
+  s.has_humans = true;
+  if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      const std::string key = "humans[" + std::to_string(i) + "]";
+      r.only_keys(node[i], key, {"start", "goal", "speed"});
+      if (!node[i]["start"] || !node[i]["goal"]) r.fail(key, "needs start and goal");
+      ScriptedPedestrian p;
+      p.start = r.point(node[i]["start"], key + ".start");
+      p.goal = r.point(node[i]["goal"], key + ".goal");
+      if (node[i]["speed"]) {
+        p.speed = r.number(node[i]["speed"], key + ".speed");
+        if (*p.speed < 0.0) r.fail(key + ".speed", "must be >= 0");
+      }
+      s.humans.scripted.push_back(p);
+    }
+    return;
+  }
+  r.only_keys(node, "humans", {"count", "legs_fraction"});
+  if (!node["count"]) r.fail("humans", "expected a list of {start, goal} or {count: N | [lo, hi]}");
+  const auto [lo, hi] = r.range(node["count"], "humans.count");
+  if (lo < 0 || lo != std::floor(lo) || hi != std::floor(hi) || hi > 200) r.fail("humans.count", "expected whole numbers in 0..200");
+  s.humans.min_count = static_cast<int>(lo);
+  s.humans.max_count = static_cast<int>(hi);
+  if (node["legs_fraction"]) {
+    s.humans.legs_fraction = r.number(node["legs_fraction"], "humans.legs_fraction");
+    if (s.humans.legs_fraction < 0.0 || s.humans.legs_fraction > 1.0) r.fail("humans.legs_fraction", "must be in [0, 1]");
+  }
+}
+
+/// Fixed start/goal and scripted routes must be usable: checked once, here.
+void validate_fixed_world(const Reader& r, Scenario& s) {
+  if (s.env.world != WorldKind::kFixedMap) return;
+  const OccupancyGrid& map = *s.env.fixed_map;
+  const World world(s.env.fixed_map, s.env.cost_map);
+  const GridGeometry& g = map.geometry();
+  const auto inside = [&](Vec2 p) { return g.contains(g.world_to_cell(p)); };
+  if (s.env.start) {
+    const Vec2 start = s.env.start->position();
+    if (!inside(start)) r.fail("robot.start", "outside the map");
+    const Lidar lidar(s.env.lidar);
+    std::vector<float> scan(static_cast<std::size_t>(lidar.rays()));
+    lidar.scan(world.caster, *s.env.start, {}, scan);
+    const auto thr = lidar.threshold_scan(s.env.robot.collision);
+    for (std::size_t i = 0; i < scan.size(); ++i) {
+      if (scan[i] < thr[i]) r.fail("robot.start", "the robot's footprint overlaps an obstacle there");
+    }
+  }
+  if (s.env.goal) {
+    if (!inside(*s.env.goal)) r.fail("robot.goal", "outside the map");
+    if (map.is_obstacle(*s.env.goal)) r.fail("robot.goal", "inside an obstacle");
+  }
+  if (s.env.start && s.env.goal) {
+    // Reachable for a robot as wide as its collision footprint.
+    const double half_width = 0.5 * (s.env.robot.collision.y_max - s.env.robot.collision.y_min);
+    const CostMap narrow(map, {s.env.cost_map.resolution, half_width});
+    GridPlanner planner(narrow, Connectivity::kEight);
+    if (!planner.plan(s.env.start->position(), *s.env.goal)) {
+      r.fail("robot.goal", "unreachable from robot.start (no path as wide as the robot's collision footprint)");
+    }
+  }
+  GridPlanner planner(world.cost_map, Connectivity::kEight);
+  for (std::size_t i = 0; i < s.humans.scripted.size(); ++i) {
+    const std::string key = "humans[" + std::to_string(i) + "]";
+    const ScriptedPedestrian& p = s.humans.scripted[i];
+    if (!inside(p.start)) r.fail(key + ".start", "outside the map");
+    if (!inside(p.goal)) r.fail(key + ".goal", "outside the map");
+    if (world.cost_map.is_blocked(world.cost_map.geometry().world_to_cell(p.start))) {
+      r.fail(key + ".start", "inside an obstacle or too close to one (within planning_inflation)");
+    }
+    if (world.cost_map.is_blocked(world.cost_map.geometry().world_to_cell(p.goal))) {
+      r.fail(key + ".goal", "inside an obstacle or too close to one (within planning_inflation)");
+    }
+    if (!planner.plan(p.start, p.goal)) r.fail(key + ".goal", "no walkable route from the start");
+  }
+}
+
+}  // namespace
+
+NavEnv Scenario::make_env() const {
+  std::unique_ptr<Population> crowd;
+  if (has_humans) {
+    PedestrianConfig pc = humans;
+    pc.robot_body = env.robot.body;
+    crowd = std::make_unique<Pedestrians>(std::move(pc));
+  }
+  return NavEnv(env, std::move(crowd));
+}
+
+Scenario parse_scenario(const std::string& yaml_text, const std::string& source, const std::filesystem::path& base_dir) {
+  const Reader r(source);
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    r.fail("yaml", "invalid YAML at line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
+  if (!root.IsMap()) r.fail("", "a scenario must be a mapping of keys to values");
+  r.only_keys(root, "", {"name", "map", "robot", "humans", "human_speed", "max_steps", "end_on_crash", "planning_inflation"});
+  Scenario s;
+  s.source = source;
+  s.name = root["name"] ? r.text(root["name"], "name") : std::filesystem::path(source).stem().string();
+  s.env.goal_tolerance = 0.5;
+  if (root["planning_inflation"]) {
+    s.env.cost_map.inflation_radius = r.number(root["planning_inflation"], "planning_inflation");
+    if (s.env.cost_map.inflation_radius < 0.0) r.fail("planning_inflation", "must be >= 0");
+  }
+  if (!root["map"]) r.fail("map", "missing");
+  parse_map(root["map"], r, base_dir, s);
+  if (root["robot"]) parse_robot(root["robot"], r, s);
+  if (root["humans"]) parse_humans(root["humans"], r, s);
+  if (root["human_speed"]) {
+    const auto [lo, hi] = r.range(root["human_speed"], "human_speed");
+    if (lo < 0.0 || hi > 5.0) r.fail("human_speed", "must lie in [0, 5] m/s");
+    s.humans.min_speed = lo;
+    s.humans.max_speed = hi;
+  }
+  if (root["max_steps"]) {
+    s.env.max_steps = r.integer(root["max_steps"], "max_steps");
+    if (s.env.max_steps < 1) r.fail("max_steps", "must be >= 1");
+  }
+  if (root["end_on_crash"]) s.env.end_on_crash = r.boolean(root["end_on_crash"], "end_on_crash");
+  validate_fixed_world(r, s);
+  return s;
+}
+
+Scenario load_scenario(const std::filesystem::path& file) {
+  return parse_scenario(read_file(file), file.string(), file.parent_path());
+}
+
+Scenario training_scenario() {
+  Scenario s;
+  s.name = "training";
+  s.source = "built-in";
+  s.has_humans = true;
+  return s;
+}
+
+std::filesystem::path worlds_dir() {
+  if (const char* env = std::getenv("HRLNAV_WORLDS"); env != nullptr && *env != '\0') return env;
+  return HRLNAV_WORLDS_DIR;
+}
+
+Scenario resolve_scenario(const std::string& name_or_file) {
+  if (name_or_file == "training") return training_scenario();
+  const std::filesystem::path builtin = worlds_dir() / name_or_file / "scenario.yaml";
+  if (name_or_file.find('/') == std::string::npos && name_or_file.find(".yaml") == std::string::npos) {
+    if (!std::filesystem::exists(builtin)) {
+      throw InputError(name_or_file, "scenario",
+                       "no built-in world of that name in " + worlds_dir().string() + " (corridor, building, mall, training)");
+    }
+    return load_scenario(builtin);
+  }
+  return load_scenario(name_or_file);
+}
+
+}  // namespace hrlnav

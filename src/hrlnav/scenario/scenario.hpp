@@ -1,0 +1,42 @@
+#pragma once
+// Scenario files: how users describe a test world in YAML (map or generated world,
+// robot start/goal or random, pedestrians scripted or random, limits) and turn it
+// into a NavEnv. The training distribution itself is a scenario too.
+#include <filesystem>
+#include <string>
+
+#include "hrlnav/crowd/pedestrians.hpp"
+#include "hrlnav/sim/nav_env.hpp"
+
+namespace hrlnav {
+
+struct Scenario {
+  std::string name;
+  std::string source;  ///< file it came from, for messages
+  NavEnvConfig env;
+  PedestrianConfig humans;
+  bool has_humans = false;
+
+  /// A fresh environment for this scenario (pedestrians included).
+  NavEnv make_env() const;
+};
+
+/// Parses scenario YAML; relative map paths resolve against `base_dir`. Every
+/// problem is an InputError naming `source` and the key (e.g. "robot.start").
+Scenario parse_scenario(const std::string& yaml_text, const std::string& source, const std::filesystem::path& base_dir);
+
+/// Loads a scenario file.
+Scenario load_scenario(const std::filesystem::path& file);
+
+/// The training distribution of the paper: random mixed worlds, random start and
+/// goal, 5-15 random pedestrians.
+Scenario training_scenario();
+
+/// Folder holding the built-in worlds: $HRLNAV_WORLDS if set, else the source tree's worlds/.
+std::filesystem::path worlds_dir();
+
+/// Resolves NAME (a built-in world: corridor, building, mall; or "training") or a
+/// path to a scenario YAML file.
+Scenario resolve_scenario(const std::string& name_or_file);
+
+}  // namespace hrlnav
