@@ -15,7 +15,7 @@ hrlnav_test(map SOURCES map/gray_image_test.cpp map/ros_map_test.cpp map/distanc
   map/cost_map_test.cpp map/grid_planner_test.cpp map/procedural_worlds_test.cpp DEPS hrlnav::map)
 hrlnav_test(sensor SOURCES sensor/grid_ray_caster_test.cpp sensor/lidar_test.cpp DEPS hrlnav::sensor)
 hrlnav_test(sim SOURCES sim/robot_test.cpp sim/nav_env_test.cpp sim/vec_env_test.cpp DEPS hrlnav::sim)
-hrlnav_test(render SOURCES render/png_renderer_test.cpp DEPS hrlnav::render PNG::PNG)
+hrlnav_test(render SOURCES render/scene_renderer_test.cpp render/gif_writer_test.cpp DEPS hrlnav::render PNG::PNG)
 
 # The CLI, end to end.
 add_test(NAME cli.map_info_json COMMAND hrlnav map info ${CMAKE_CURRENT_SOURCE_DIR}/data/small_map.yaml --json)
@@ -25,3 +25,14 @@ set_tests_properties(cli.map_info_bad_resolution PROPERTIES WILL_FAIL OFF
   PASS_REGULAR_EXPRESSION "bad_resolution.yaml: resolution: must be positive")
 add_test(NAME cli.render_outdoor COMMAND hrlnav render --world outdoor --seed 3 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_outdoor.png)
 set_tests_properties(cli.render_outdoor PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*cli_outdoor.png")
+
+hrlnav_test(crowd SOURCES crowd/orca_test.cpp crowd/pedestrians_test.cpp DEPS hrlnav::crowd)
+hrlnav_test(scenario SOURCES scenario/scenario_test.cpp DEPS hrlnav::scenario)
+hrlnav_test(agents SOURCES agents/agent_test.cpp DEPS hrlnav::agents)
+hrlnav_test(eval SOURCES eval/episode_test.cpp DEPS hrlnav::eval hrlnav::crowd)
+
+add_test(NAME cli.sim_corridor_random COMMAND hrlnav sim --scenario corridor --agent random --episodes 2 --seed 1
+  --gif ${CMAKE_CURRENT_BINARY_DIR}/cli_corridor.gif --png ${CMAKE_CURRENT_BINARY_DIR}/cli_corridor.png)
+set_tests_properties(cli.sim_corridor_random PROPERTIES PASS_REGULAR_EXPRESSION "corridor: 2 episodes of 'random'")
+add_test(NAME cli.sim_unknown_scenario COMMAND hrlnav sim --scenario atlantis)
+set_tests_properties(cli.sim_unknown_scenario PROPERTIES PASS_REGULAR_EXPRESSION "atlantis: scenario: no built-in world")

@@ -7,5 +7,6 @@ namespace hrlnav::cli {
 void add_map_command(CLI::App& app);
 void add_render_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
+void add_sim_command(CLI::App& app);
 
 }  // namespace hrlnav::cli

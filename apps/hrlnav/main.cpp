@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "hrlnav 0.1.0");
   hrlnav::cli::add_map_command(app);
   hrlnav::cli::add_render_command(app);
+  hrlnav::cli::add_sim_command(app);
   hrlnav::cli::add_bench_command(app);
   try {
     app.parse(argc, argv);

@@ -4,7 +4,7 @@
 #include <algorithm>
 
 #include "commands.hpp"
-#include "hrlnav/render/png_renderer.hpp"
+#include "hrlnav/render/scene_renderer.hpp"
 #include "world_spec.hpp"
 
 namespace hrlnav::cli {

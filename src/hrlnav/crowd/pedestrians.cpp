@@ -168,6 +168,10 @@ void Pedestrians::step(const World& world, const Pose2& robot, double dt, Rng& r
       const double n = d.norm();
       if (n > 1e-9) preferred = d * (std::min(p.speed, n / dt) / n);
     }
+    if (config_.preferred_jitter > 0.0 && p.speed > 0.0) {
+      const double a = rng.uniform(-std::numbers::pi, std::numbers::pi);
+      preferred = preferred + Vec2{std::cos(a), std::sin(a)} * rng.uniform(0.0, config_.preferred_jitter);
+    }
     agents[i] = {p.position, p.velocity, preferred, r, p.speed};
   }
   CrowdContext context;
@@ -175,7 +179,7 @@ void Pedestrians::step(const World& world, const Pose2& robot, double dt, Rng& r
   context.dt = dt;
   const Circle disc = bounding_circle(OrientedBox{robot, config_.robot_body});  // what pedestrians avoid
   const Vec2 robot_velocity = last_robot_ ? (robot.position() - last_robot_->position()) * (1.0 / dt) : Vec2{};
-  context.others.push_back({disc.center, robot_velocity, disc.radius, 1.0});
+  context.others.push_back({disc.center, robot_velocity, disc.radius + config_.robot_clearance, 1.0});
   last_robot_ = robot;
 
   const std::vector<Vec2> v = model_->velocities(agents, context);

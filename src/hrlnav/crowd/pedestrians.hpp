@@ -36,8 +36,12 @@ struct PedestrianConfig {
   double waypoint_spacing = 2.0;
   double waypoint_reached = 0.5;  ///< m: move on to the next waypoint within this
   double stuck_time = 8.0;        ///< s without 0.5 m of progress: pick a new route
+  /// m/s of random noise on the preferred velocity: breaks the symmetric jams that
+  /// reciprocal avoidance can settle into (as the RVO2 examples do).
+  double preferred_jitter = 0.05;
   int max_spawn_attempts = 200;
   Rect robot_body = RobotConfig{}.body;  ///< pedestrians keep clear of a disc around it
+  double robot_clearance = 0.2;           ///< m people keep from that disc (ORCA alone grazes it)
 };
 
 class Pedestrians : public Population {

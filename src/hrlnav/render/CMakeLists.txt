@@ -1,3 +1,4 @@
-hrlnav_library(render SOURCES scene.cpp png_renderer.cpp
+pkg_check_modules(CGIF REQUIRED IMPORTED_TARGET cgif)
+hrlnav_library(render SOURCES scene.cpp scene_renderer.cpp image.cpp gif_writer.cpp
   DEPS hrlnav::sim hrlnav::map hrlnav::geometry hrlnav::core
-  PRIVATE_DEPS PkgConfig::CAIRO)
+  PRIVATE_DEPS PkgConfig::CAIRO PkgConfig::CGIF)

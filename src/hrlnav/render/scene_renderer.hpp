@@ -1,8 +1,9 @@
 #pragma once
-// Drawing scenes with Cairo and writing them as PNG.
+// Drawing scenes with Cairo.
 #include <filesystem>
 #include <optional>
 
+#include "hrlnav/render/image.hpp"
 #include "hrlnav/render/scene.hpp"
 
 namespace hrlnav {
@@ -16,7 +17,11 @@ struct RenderOptions {
   bool draw_planned_path = true;
 };
 
-/// Renders `scene` and writes it to `path` (atomically). Throws on I/O errors.
+/// Renders `scene` into an image. Throws std::invalid_argument for an empty scene or
+/// an absurd image size.
+Image render_scene(const Scene& scene, const RenderOptions& options);
+
+/// Renders `scene` and writes it to `path` as PNG (atomically).
 void render_png(const Scene& scene, const RenderOptions& options, const std::filesystem::path& path);
 
 }  // namespace hrlnav

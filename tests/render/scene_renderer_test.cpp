@@ -1,4 +1,4 @@
-#include "hrlnav/render/png_renderer.hpp"
+#include "hrlnav/render/scene_renderer.hpp"
 
 #include <gtest/gtest.h>
 

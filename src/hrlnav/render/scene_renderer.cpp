@@ -1,13 +1,13 @@
-#include "hrlnav/render/png_renderer.hpp"
+#include "hrlnav/render/scene_renderer.hpp"
 
 #include <cairo.h>
 
 #include <cmath>
+#include <cstring>
 #include <memory>
 #include <stdexcept>
 #include <string>
 
-#include "hrlnav/core/atomic_file.hpp"
 
 namespace hrlnav {
 
@@ -61,7 +61,7 @@ void polyline(cairo_t* cr, const std::vector<Vec2>& pts) {
 
 }  // namespace
 
-void render_png(const Scene& scene, const RenderOptions& options, const std::filesystem::path& path) {
+Image render_scene(const Scene& scene, const RenderOptions& options) {
   if (scene.map == nullptr) throw std::invalid_argument("render_png: scene has no map");
   if (!(options.pixels_per_metre > 0.0)) throw std::invalid_argument("render_png: pixels_per_metre must be positive");
   const OccupancyGrid& map = *scene.map;
@@ -122,8 +122,8 @@ void render_png(const Scene& scene, const RenderOptions& options, const std::fil
     cairo_set_line_width(cr, 2 * px);
     cairo_stroke(cr);
   }
-  for (const Circle& c : scene.circles) {
-    cairo_arc(cr, c.center.x, c.center.y, c.radius, 0, 2 * std::numbers::pi);
+  for (const Circle& c : scene.circles) {  // legs: at least a few pixels wide
+    cairo_arc(cr, c.center.x, c.center.y, std::max(c.radius, 2.5 * px), 0, 2 * std::numbers::pi);
     cairo_set_source_rgb(cr, 0.6, 0.2, 0.7);
     cairo_fill(cr);
   }
@@ -163,12 +163,21 @@ void render_png(const Scene& scene, const RenderOptions& options, const std::fil
     }
   }
   cairo_surface_flush(surface.get());
-  write_atomically(path, [&](const std::filesystem::path& tmp) {
-    const cairo_status_t st = cairo_surface_write_to_png(surface.get(), tmp.c_str());
-    if (st != CAIRO_STATUS_SUCCESS) {
-      throw std::runtime_error(path.string() + ": cannot write PNG: " + cairo_status_to_string(st));
-    }
-  });
+  Image image;
+  image.width = cairo_image_surface_get_width(surface.get());
+  image.height = cairo_image_surface_get_height(surface.get());
+  image.argb.resize(static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height));
+  const unsigned char* data = cairo_image_surface_get_data(surface.get());
+  const int stride = cairo_image_surface_get_stride(surface.get());
+  for (int y = 0; y < image.height; ++y) {
+    std::memcpy(&image.argb[static_cast<std::size_t>(y) * static_cast<std::size_t>(image.width)],
+                data + static_cast<std::ptrdiff_t>(y) * stride, static_cast<std::size_t>(image.width) * 4);
+  }
+  return image;
+}
+
+void render_png(const Scene& scene, const RenderOptions& options, const std::filesystem::path& path) {
+  write_png(render_scene(scene, options), path);
 }
 
 }  // namespace hrlnav

@@ -1,0 +1,99 @@
+// hrlnav sim --scenario NAME|FILE --agent SPEC --episodes N --seed S [--gif F] [--png F]
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <memory>
+#include <optional>
+
+#include "commands.hpp"
+#include "hrlnav/eval/episode.hpp"
+#include "hrlnav/render/gif_writer.hpp"
+#include "hrlnav/render/scene_renderer.hpp"
+#include "hrlnav/scenario/scenario.hpp"
+
+namespace hrlnav::cli {
+
+namespace {
+
+double fit_scale(const NavEnv& env, double target_px) {
+  const GridGeometry& g = env.world().map->geometry();
+  return std::clamp(target_px / std::max(g.width_m(), g.height_m()), 2.0, 50.0);
+}
+
+}  // namespace
+
+void add_sim_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand("sim", "Run episodes of an agent in a scenario");
+  struct Args {
+    std::string scenario = "training";
+    std::string agent = "straight";
+    int episodes = 1;
+    std::uint64_t seed = 0;
+    std::string gif;
+    std::string png;
+    int gif_every = 2;
+    double scale = 0.0;
+  };
+  auto args = std::make_shared<Args>();
+  cmd->add_option("--scenario", args->scenario, "corridor, building, mall, training, or a scenario YAML")->capture_default_str();
+  cmd->add_option("--agent", args->agent, "agent spec: idle, random, straight")->capture_default_str();
+  cmd->add_option("--episodes", args->episodes, "number of episodes")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--seed", args->seed, "run seed; episode k uses derive_seed(seed, 0, k)")->capture_default_str();
+  cmd->add_option("--gif", args->gif, "animated GIF of the first episode");
+  cmd->add_option("--png", args->png, "final frame of the first episode");
+  cmd->add_option("--gif-every", args->gif_every, "record every K-th step")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--scale", args->scale, "pixels per metre (default: fit about 800 px)");
+  cmd->callback([args] {
+    const Scenario scenario = resolve_scenario(args->scenario);
+    NavEnv env = scenario.make_env();
+    const std::unique_ptr<Agent> agent = make_agent(args->agent, scenario.env.robot);
+    int counts[3] = {0, 0, 0};
+    double time_sum = 0.0;
+    double path_sum = 0.0;
+    for (int k = 0; k < args->episodes; ++k) {
+      const std::uint64_t seed = derive_seed(args->seed, 0, static_cast<std::uint64_t>(k));
+      std::unique_ptr<GifWriter> gif;
+      RenderOptions options;
+      StepObserver observer;
+      if (k == 0 && !args->gif.empty()) {
+        observer = [&](const NavEnv& e, const StepResult* last) {
+          const bool final_step = last != nullptr && (last->terminated || last->truncated);
+          if (e.steps() % args->gif_every != 0 && !final_step) return;
+          if (!gif) {
+            options.pixels_per_metre = args->scale > 0.0 ? args->scale : fit_scale(e, 800.0);
+            const Image first = render_scene(scene_of(e), options);
+            gif = std::make_unique<GifWriter>(args->gif, first.width, first.height, 10 * args->gif_every);
+            gif->add_frame(first);
+            return;
+          }
+          gif->add_frame(render_scene(scene_of(e), options));
+        };
+      }
+      const EpisodeResult r = run_episode(env, *agent, seed, observer);
+      if (gif) {
+        gif->finish();
+        fmt::print("wrote {} ({} frames)\n", args->gif, gif->frames());
+      }
+      if (k == 0 && !args->png.empty()) {
+        RenderOptions png_options;
+        png_options.pixels_per_metre = args->scale > 0.0 ? args->scale : fit_scale(env, 1000.0);
+        render_png(scene_of(env), png_options, args->png);
+        fmt::print("wrote {}\n", args->png);
+      }
+      ++counts[static_cast<int>(r.outcome)];
+      if (r.outcome == Outcome::kSuccess) {
+        time_sum += r.time_s;
+        path_sum += r.path_length_m;
+      }
+      fmt::print("episode {:>4}  {:<9}  steps {:>5}  time {:>7.1f} s  path {:>7.2f} m\n", k, to_string(r.outcome),
+                 r.steps, r.time_s, r.path_length_m);
+    }
+    const double n = args->episodes;
+    fmt::print("{}: {} episodes of '{}': success {:.1f} %, collision {:.1f} %, timeout {:.1f} %", scenario.name,
+               args->episodes, agent->spec(), 100.0 * counts[0] / n, 100.0 * counts[1] / n, 100.0 * counts[2] / n);
+    if (counts[0] > 0) fmt::print(", mean time {:.1f} s, mean path {:.2f} m (successes)", time_sum / counts[0], path_sum / counts[0]);
+    fmt::print("\n");
+  });
+}
+
+}  // namespace hrlnav::cli

@@ -1,0 +1,1 @@
+hrlnav_library(agents SOURCES agent.cpp DEPS hrlnav::sim)

@@ -1,0 +1,73 @@
+#pragma once
+// The interface every navigation policy implements (DWA, learned skills, the
+// hierarchical agent, simple references): from what a real robot has — the scan,
+// its velocity, the goal in its own frame — to a velocity command.
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "hrlnav/sim/nav_env.hpp"
+
+namespace hrlnav {
+
+/// Why the agent acted as it did, step by step (e.g. the skill vector), with names.
+struct Explanation {
+  std::vector<std::string> names;
+  std::vector<double> values;
+};
+
+class Agent {
+ public:
+  virtual ~Agent() = default;
+  /// The spec string that recreates this agent.
+  virtual std::string spec() const = 0;
+  /// Called at the start of every episode; agents with randomness seed it from here.
+  virtual void reset(std::uint64_t seed) { (void)seed; }
+  virtual Twist act(const Observation& observation) = 0;
+  /// The explanation of the last act(), if the agent has one.
+  virtual std::optional<Explanation> explanation() const { return std::nullopt; }
+  /// An independent copy (parallel evaluation runs one per worker).
+  virtual std::unique_ptr<Agent> clone() const = 0;
+};
+
+/// Creates an agent from its spec: "idle", "random", "straight". Throws
+/// std::invalid_argument naming the spec if it is unknown.
+std::unique_ptr<Agent> make_agent(const std::string& spec, const RobotConfig& robot = {});
+
+/// Agents that ignore obstacles: references for tests and sanity checks.
+class IdleAgent : public Agent {
+ public:
+  std::string spec() const override { return "idle"; }
+  Twist act(const Observation&) override { return {}; }
+  std::unique_ptr<Agent> clone() const override { return std::make_unique<IdleAgent>(*this); }
+};
+
+/// Uniform random commands within the robot's limits.
+class RandomAgent : public Agent {
+ public:
+  explicit RandomAgent(const RobotConfig& robot) : robot_(robot) {}
+  std::string spec() const override { return "random"; }
+  void reset(std::uint64_t seed) override { rng_.reseed(seed); }
+  Twist act(const Observation&) override;
+  std::unique_ptr<Agent> clone() const override { return std::make_unique<RandomAgent>(*this); }
+
+ private:
+  RobotConfig robot_;
+  Rng rng_;
+};
+
+/// Turns towards the goal and drives straight at it at full speed.
+class StraightAgent : public Agent {
+ public:
+  explicit StraightAgent(const RobotConfig& robot) : robot_(robot) {}
+  std::string spec() const override { return "straight"; }
+  Twist act(const Observation& obs) override;
+  std::unique_ptr<Agent> clone() const override { return std::make_unique<StraightAgent>(*this); }
+
+ private:
+  RobotConfig robot_;
+};
+
+}  // namespace hrlnav

@@ -1,0 +1,38 @@
+#include "hrlnav/eval/episode.hpp"
+
+#include "hrlnav/map/grid_planner.hpp"
+
+namespace hrlnav {
+
+const char* to_string(Outcome o) noexcept {
+  switch (o) {
+    case Outcome::kSuccess: return "success";
+    case Outcome::kCollision: return "collision";
+    case Outcome::kTimeout: return "timeout";
+  }
+  return "?";
+}
+
+EpisodeResult run_episode(NavEnv& env, Agent& agent, std::uint64_t seed, const StepObserver& observer) {
+  EpisodeResult result;
+  result.seed = seed;
+  Observation obs = env.reset(seed);
+  agent.reset(seed);
+  if (observer) observer(env, nullptr);
+  for (;;) {
+    const StepResult r = env.step(agent.act(obs));
+    result.collisions += r.info.crash ? 1 : 0;
+    if (observer) observer(env, &r);
+    obs = r.observation;
+    if (r.terminated || r.truncated) {
+      result.outcome = r.info.success ? Outcome::kSuccess : (r.info.crash ? Outcome::kCollision : Outcome::kTimeout);
+      break;
+    }
+  }
+  result.steps = env.steps();
+  result.time_s = env.steps() * env.config().robot.dt;
+  result.path_length_m = polyline_length(env.trail());
+  return result;
+}
+
+}  // namespace hrlnav

@@ -1,0 +1,30 @@
+#include "hrlnav/render/image.hpp"
+
+#include <cairo.h>
+
+#include <stdexcept>
+#include <string>
+
+#include "hrlnav/core/atomic_file.hpp"
+
+namespace hrlnav {
+
+void write_png(const Image& image, const std::filesystem::path& path) {
+  cairo_surface_t* surface = cairo_image_surface_create_for_data(
+      reinterpret_cast<unsigned char*>(const_cast<std::uint32_t*>(image.argb.data())), CAIRO_FORMAT_ARGB32,
+      image.width, image.height, image.width * 4);
+  try {
+    write_atomically(path, [&](const std::filesystem::path& tmp) {
+      const cairo_status_t st = cairo_surface_write_to_png(surface, tmp.c_str());
+      if (st != CAIRO_STATUS_SUCCESS) {
+        throw std::runtime_error(path.string() + ": cannot write PNG: " + cairo_status_to_string(st));
+      }
+    });
+  } catch (...) {
+    cairo_surface_destroy(surface);
+    throw;
+  }
+  cairo_surface_destroy(surface);
+}
+
+}  // namespace hrlnav

@@ -1,0 +1,22 @@
+#pragma once
+// A rendered picture and the files it can become.
+#include <cstdint>
+#include <filesystem>
+#include <vector>
+
+namespace hrlnav {
+
+/// Pixels as 0xAARRGGBB, row 0 at the top (Cairo's ARGB32, premultiplied alpha).
+struct Image {
+  int width = 0;
+  int height = 0;
+  std::vector<std::uint32_t> argb;
+  std::uint32_t at(int x, int y) const {
+    return argb[static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)];
+  }
+};
+
+/// Writes a PNG atomically (temporary file + rename).
+void write_png(const Image& image, const std::filesystem::path& path);
+
+}  // namespace hrlnav

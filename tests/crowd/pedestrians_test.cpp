@@ -1,0 +1,140 @@
+#include "hrlnav/crowd/pedestrians.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "hrlnav/map/procedural_worlds.hpp"
+
+namespace hrlnav {
+namespace {
+
+bool disc_hits_wall(const OccupancyGrid& map, Vec2 p, double r) {
+  const GridGeometry& g = map.geometry();
+  const CellIndex lo = g.world_to_cell(p - Vec2{r, r});
+  const CellIndex hi = g.world_to_cell(p + Vec2{r, r});
+  for (int y = lo.y; y <= hi.y; ++y) {
+    for (int x = lo.x; x <= hi.x; ++x) {
+      if (!g.contains(CellIndex{x, y}) || !map.is_obstacle(CellIndex{x, y})) continue;
+      const Vec2 c = g.cell_center({x, y});
+      const double dx = std::max(std::abs(p.x - c.x) - 0.5 * g.resolution, 0.0);
+      const double dy = std::max(std::abs(p.y - c.y) - 0.5 * g.resolution, 0.0);
+      if (dx * dx + dy * dy < r * r - 1e-9) return true;
+    }
+  }
+  return false;
+}
+
+std::shared_ptr<const World> indoor_world(std::uint64_t seed) {
+  Rng rng(seed);
+  auto grid = std::make_shared<const OccupancyGrid>(generate_indoor_world({}, rng));
+  return std::make_shared<const World>(grid, CostMapConfig{});
+}
+
+TEST(Pedestrians, SpawnAwayFromTheRobotAndWalls) {
+  const auto world = indoor_world(1);
+  PedestrianConfig pc;
+  Pedestrians peds(pc);
+  Rng rng(2);
+  const Vec2 robot = world->cost_map.geometry().cell_center(world->cost_map.geometry().cell_of(world->cost_map.free_cells()[0]));
+  peds.reset(*world, {robot.x, robot.y, 0}, rng);
+  ASSERT_GE(peds.people().size(), 5U);
+  ASSERT_LE(peds.people().size(), 15U);
+  int legs = 0;
+  for (const auto& p : peds.people()) {
+    EXPECT_GE(distance(p.position, robot), pc.spawn_min_robot_distance);
+    EXPECT_FALSE(disc_hits_wall(*world->map, p.position, peds.radius()));
+    EXPECT_GE(distance(p.route_goal, p.position), pc.min_goal_distance);
+    legs += p.legs ? 1 : 0;
+  }
+  const DynamicObstacles seen = peds.obstacles();
+  EXPECT_EQ(seen.circles.size(), 2U * static_cast<std::size_t>(legs));
+  EXPECT_EQ(seen.boxes.size(), peds.people().size() - static_cast<std::size_t>(legs));
+}
+
+TEST(Pedestrians, DenseCrowdNeverEntersWallsOrEachOtherAndKeepsWalking) {
+  const auto world = indoor_world(3);
+  PedestrianConfig pc;
+  pc.min_count = pc.max_count = 15;
+  pc.min_speed = 0.3;
+  Pedestrians peds(pc);
+  Rng rng(4);
+  // Robot parked far away in a corner of rock: it should not matter here.
+  const Pose2 robot{1.0, 1.0, 0.0};
+  peds.reset(*world, robot, rng);
+  ASSERT_EQ(peds.people().size(), 15U);
+  std::vector<double> walked(15, 0.0);
+  std::vector<Vec2> last;
+  for (const auto& p : peds.people()) last.push_back(p.position);
+  const int steps = 1000;  // 200 s
+  for (int s = 0; s < steps; ++s) {
+    peds.step(*world, robot, 0.2, rng);
+    const auto& people = peds.people();
+    for (std::size_t i = 0; i < people.size(); ++i) {
+      ASSERT_FALSE(disc_hits_wall(*world->map, people[i].position, peds.radius())) << "step " << s << " person " << i;
+      for (std::size_t j = i + 1; j < people.size(); ++j) {
+        ASSERT_GE(distance(people[i].position, people[j].position), 2 * peds.radius() - 1e-9) << "step " << s;
+      }
+      walked[i] += distance(people[i].position, last[i]);
+      last[i] = people[i].position;
+    }
+  }
+  // Not frozen: everyone covers a good part of what their speed allows.
+  for (std::size_t i = 0; i < walked.size(); ++i) {
+    const double possible = peds.people()[i].speed * 0.2 * steps;
+    EXPECT_GT(walked[i], 0.4 * possible) << "person " << i << " speed " << peds.people()[i].speed;
+  }
+}
+
+TEST(Pedestrians, ScriptedRouteGoesThereAndBack) {
+  OccupancyGrid g(GridGeometry{400, 100, 0.05, {0, 0}});  // a 20 m x 5 m hall
+  g.fill_rect({0, 0}, {399, 1}, OccupancyGrid::kOccupied);
+  g.fill_rect({0, 98}, {399, 99}, OccupancyGrid::kOccupied);
+  auto world = std::make_shared<const World>(std::make_shared<const OccupancyGrid>(g), CostMapConfig{0.25, 0.5});
+  PedestrianConfig pc;
+  pc.scripted = {{{2.0, 2.5}, {18.0, 2.5}, 0.5}};
+  Pedestrians peds(pc);
+  Rng rng(1);
+  peds.reset(*world, {10.0, 10.0, 0.0}, rng);
+  double max_x = 0;
+  for (int s = 0; s < 200; ++s) {  // 40 s: 16 m out at 0.5 m/s, then back
+    peds.step(*world, {-50.0, -50.0, 0.0}, 0.2, rng);
+    max_x = std::max(max_x, peds.people()[0].position.x);
+  }
+  EXPECT_GT(max_x, 17.0);
+  EXPECT_LT(peds.people()[0].position.x, 17.0);  // turned back towards the start
+  EXPECT_LT(peds.people()[0].velocity.x, 0.0);
+}
+
+TEST(Pedestrians, GiveWayToTheRobot) {
+  OccupancyGrid g(GridGeometry{400, 200, 0.05, {0, 0}});
+  auto world = std::make_shared<const World>(std::make_shared<const OccupancyGrid>(g), CostMapConfig{0.25, 0.5});
+  PedestrianConfig pc;
+  pc.scripted = {{{15.0, 5.0}, {1.0, 5.0}, 0.6}};
+  Pedestrians peds(pc);
+  Rng rng(1);
+  Pose2 robot{3.0, 5.0, 0.0};
+  peds.reset(*world, robot, rng);
+  double min_gap = 1e9;
+  for (int s = 0; s < 100; ++s) {
+    robot.x += 0.5 * 0.2;  // the robot drives straight at the pedestrian
+    peds.step(*world, robot, 0.2, rng);
+    const Circle robot_disc = bounding_circle(OrientedBox{robot, RobotConfig{}.body});
+    min_gap = std::min(min_gap, distance(peds.people()[0].position, robot_disc.center) - robot_disc.radius - peds.radius());
+  }
+  EXPECT_GT(min_gap, -0.05);
+}
+
+TEST(Pedestrians, BadConfigIsRejected) {
+  PedestrianConfig bad;
+  bad.min_count = 5;
+  bad.max_count = 2;
+  EXPECT_THROW(Pedestrians{bad}, std::invalid_argument);
+  PedestrianConfig bad_speed;
+  bad_speed.min_speed = -1;
+  EXPECT_THROW(Pedestrians{bad_speed}, std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace hrlnav

@@ -1,0 +1,3 @@
+image: split_map.pgm
+resolution: 1.0
+origin: [0.0, 0.0, 0.0]

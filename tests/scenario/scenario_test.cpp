@@ -1,0 +1,156 @@
+#include "hrlnav/scenario/scenario.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "hrlnav/core/error.hpp"
+#include "hrlnav/map/grid_planner.hpp"
+#include "hrlnav/sim/vec_env.hpp"
+
+namespace hrlnav {
+namespace {
+
+namespace fs = std::filesystem;
+const fs::path kData = HRLNAV_TEST_DATA_DIR;
+const fs::path kShared = HRLNAV_SHARED_DIR;
+
+/// A scenario on the generated outdoor world with seed 1 (20 m, open).
+std::string outdoor(const std::string& rest) { return "map: {generate: {type: outdoor, seed: 1}}\n" + rest; }
+
+void expect_error(const std::string& yaml, const std::string& key) {
+  try {
+    parse_scenario(yaml, "test.yaml", kData);
+    FAIL() << "accepted:\n" << yaml;
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.source(), "test.yaml");
+    EXPECT_EQ(e.field(), key) << e.what();
+  }
+}
+
+TEST(Scenario, BuiltInWorldsLoadWithTheirCrowds) {
+  struct Expect {
+    const char* name;
+    std::size_t humans;
+  };
+  for (const Expect& w : {Expect{"corridor", 4}, Expect{"building", 9}, Expect{"mall", 8}}) {
+    const Scenario s = resolve_scenario(w.name);
+    EXPECT_EQ(s.name, w.name);
+    EXPECT_EQ(s.env.world, WorldKind::kFixedMap);
+    ASSERT_TRUE(s.env.start && s.env.goal);
+    EXPECT_EQ(s.humans.scripted.size(), w.humans);
+    EXPECT_DOUBLE_EQ(s.env.goal_tolerance, 1.0);
+    NavEnv env = s.make_env();
+    env.reset(1);
+    // Tens of metres to drive.
+    EXPECT_GT(polyline_length(env.reference_path()), 40.0) << w.name;
+    ASSERT_NE(env.population(), nullptr);
+    const DynamicObstacles seen = env.population()->obstacles();
+    EXPECT_GT(seen.circles.size() + seen.boxes.size(), w.humans - 1);
+  }
+  // The corridor's wall forces a detour: the route is far longer than the gap.
+  const Scenario corridor = resolve_scenario("corridor");
+  EXPECT_LT(distance(corridor.env.start->position(), *corridor.env.goal), 10.0);
+}
+
+TEST(Scenario, TrainingDistributionAndRandomWorlds) {
+  const Scenario t = resolve_scenario("training");
+  EXPECT_EQ(t.env.world, WorldKind::kMixed);
+  EXPECT_FALSE(t.env.start);
+  EXPECT_EQ(t.humans.min_count, 5);
+  EXPECT_EQ(t.humans.max_count, 15);
+  const Scenario r = parse_scenario(
+      "map: {generate: {type: indoor}}\nrobot: random\nhumans: {count: [2, 4]}\nmax_steps: 300\n", "r.yaml", kData);
+  EXPECT_EQ(r.env.world, WorldKind::kIndoor);
+  EXPECT_EQ(r.env.max_steps, 300);
+  NavEnv env = r.make_env();
+  env.reset(5);
+  EXPECT_GT(distance(env.goal(), env.pose().position()), 10.0);
+  const Scenario fixed = parse_scenario(outdoor("robot: {random: true, goal_tolerance: 0.7}\n"), "f.yaml", kData);
+  EXPECT_EQ(fixed.env.world, WorldKind::kFixedMap);
+  EXPECT_DOUBLE_EQ(fixed.env.goal_tolerance, 0.7);
+}
+
+TEST(Scenario, MapFileRelativeToTheScenario) {
+  const Scenario s = parse_scenario(
+      "map: {file: small_map.yaml, resolution_scale: 2.0, origin: [0, 0], unknown_is_occupied: false}\n", "m.yaml", kData);
+  ASSERT_TRUE(s.env.fixed_map);
+  EXPECT_DOUBLE_EQ(s.env.fixed_map->resolution(), 1.0);
+  EXPECT_EQ(s.env.fixed_map->counts().unknown, 1U);
+}
+
+TEST(Scenario, ValidationErrorsNameTheKey) {
+  expect_error("name: x\n", "map");
+  expect_error("- a list\n", "");
+  expect_error("map: {generate: {type: indoor}}\ncolour: red\n", "colour");
+  expect_error("map: {generate: {type: moon}}\n", "map.generate.type");
+  expect_error("map: {generate: {type: indoor, size: 3}}\n", "map.generate.size");
+  expect_error("map: {file: missing.yaml}\n", "map.file");
+  expect_error("map: {file: small_map.yaml, generate: {type: indoor}}\n", "map");
+  expect_error("map: {file: small_map.yaml, resolution_scale: -1}\n", "map.resolution_scale");
+  expect_error(outdoor("robot: {start: [10, 10, 0]}\n"), "robot.goal");
+  expect_error(outdoor("robot: {start: [10, 10], goal: [15, 10], speed: 3}\n"), "robot.speed");
+  expect_error(outdoor("robot: {start: [0.1, 0.1, 0], goal: [15, 10]}\n"), "robot.start");    // in the border wall
+  expect_error(outdoor("robot: {start: [10, 10, 0], goal: [90, 10]}\n"), "robot.goal");       // outside the map
+  expect_error(outdoor("robot: {start: [10, 10, 0], goal: [0.1, 10]}\n"), "robot.goal");      // inside the wall
+  expect_error(outdoor("robot: {start: [a, 10, 0], goal: [15, 10]}\n"), "robot.start");
+  expect_error(outdoor("robot: fly\n"), "robot");
+  expect_error(outdoor("humans: {count: [9, 3]}\n"), "humans.count");
+  expect_error(outdoor("humans: {count: 2.5}\n"), "humans.count");
+  expect_error(outdoor("humans: [{start: [10, 10]}]\n"), "humans[0]");
+  expect_error(outdoor("humans: [{start: [0.1, 0.1], goal: [10, 10]}]\n"), "humans[0].start");
+  expect_error(outdoor("humans: [{start: [10, 10], goal: [10, 12], speed: -1}]\n"), "humans[0].speed");
+  expect_error(outdoor("human_speed: [0.5, 0.1]\n"), "human_speed");
+  expect_error(outdoor("max_steps: 0\n"), "max_steps");
+  expect_error(outdoor("end_on_crash: maybe\n"), "end_on_crash");
+  expect_error("map: {generate: {type: indoor}}\nrobot: [\n", "yaml");
+}
+
+TEST(Scenario, UnreachableGoalIsRefused) {
+  // A wall right across the outdoor world.
+  const std::string yaml =
+      "map: {file: " + (kData / "split_map.yaml").string() + "}\nrobot: {start: [2, 5, 0], goal: [8, 5]}\n";
+  expect_error(yaml, "robot.goal");
+}
+
+TEST(Scenario, UnknownBuiltInNameIsAnError) { EXPECT_THROW(resolve_scenario("atlantis"), InputError); }
+
+TEST(Scenario, SameSeedSameEpisodeOnOneOrTwoThreads) {
+  const Scenario s = resolve_scenario("building");
+  const NavEnv prototype = s.make_env();
+  std::vector<std::vector<double>> traces;
+  for (const int threads : {1, 2}) {
+    VecEnv vec(prototype, 3, {.threads = threads});
+    vec.reset(77);
+    std::vector<double> trace;
+    const std::vector<Twist> actions(3, Twist{0.3, 0.2});
+    for (int i = 0; i < 60; ++i) {
+      for (const StepResult& r : vec.step(actions)) {
+        trace.push_back(r.observation.scan[10]);
+        trace.push_back(r.observation.scan[300]);
+        trace.push_back(r.info.distance_to_goal);
+      }
+    }
+    traces.push_back(trace);
+  }
+  EXPECT_EQ(traces[0], traces[1]);
+}
+
+TEST(Scenario, RealMallMapWithScriptedPedestrians) {
+  const fs::path atc = kShared / "maps" / "atc.yaml";
+  if (!fs::exists(atc)) GTEST_SKIP() << "../shared/maps is not present";
+  const std::string yaml = "name: atc\nmap: {file: " + atc.string() +
+                           ", resolution_scale: 1.2, origin: [0, 0]}\n"
+                           "robot: random\n"
+                           "humans:\n  - {start: [60.0, 30.0], goal: [45.0, 20.0]}\n  - {start: [30.0, 10.0], goal: [70.0, 12.0]}\n";
+  const Scenario s = parse_scenario(yaml, "atc_test.yaml", kData);
+  EXPECT_NEAR(s.env.fixed_map->resolution(), 0.06, 1e-12);
+  NavEnv env = s.make_env();
+  env.reset(3);
+  for (int i = 0; i < 50 && !env.episode_over(); ++i) env.step({0.0, 0.2});
+  ASSERT_NE(env.population(), nullptr);
+  EXPECT_EQ(env.population()->obstacles().circles.size() / 2 + env.population()->obstacles().boxes.size(), 2U);
+}
+
+}  // namespace
+}  // namespace hrlnav
