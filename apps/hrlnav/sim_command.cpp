@@ -33,6 +33,7 @@ void add_sim_command(CLI::App& app) {
     std::string png;
     int gif_every = 2;
     double scale = 0.0;
+    int max_steps = 0;
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("--scenario", args->scenario, "corridor, building, mall, training, or a scenario YAML")->capture_default_str();
@@ -43,8 +44,10 @@ void add_sim_command(CLI::App& app) {
   cmd->add_option("--png", args->png, "final frame of the first episode");
   cmd->add_option("--gif-every", args->gif_every, "record every K-th step")->check(CLI::PositiveNumber)->capture_default_str();
   cmd->add_option("--scale", args->scale, "pixels per metre (default: fit about 800 px)");
+  cmd->add_option("--max-steps", args->max_steps, "override the scenario's step limit")->check(CLI::PositiveNumber);
   cmd->callback([args] {
-    const Scenario scenario = resolve_scenario(args->scenario);
+    Scenario scenario = resolve_scenario(args->scenario);
+    if (args->max_steps > 0) scenario.env.max_steps = args->max_steps;
     NavEnv env = scenario.make_env();
     const std::unique_ptr<Agent> agent = make_agent(args->agent, scenario.env.robot);
     int counts[3] = {0, 0, 0};
