@@ -37,7 +37,7 @@ void add_sim_command(CLI::App& app) {
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("--scenario", args->scenario, "corridor, building, mall, training, or a scenario YAML")->capture_default_str();
-  cmd->add_option("--agent", args->agent, "agent spec: idle, random, straight")->capture_default_str();
+  cmd->add_option("--agent", args->agent, "agent spec: idle, random, straight, dwa[:key=value,...]")->capture_default_str();
   cmd->add_option("--episodes", args->episodes, "number of episodes")->check(CLI::PositiveNumber)->capture_default_str();
   cmd->add_option("--seed", args->seed, "run seed; episode k uses derive_seed(seed, 0, k)")->capture_default_str();
   cmd->add_option("--gif", args->gif, "animated GIF of the first episode");
@@ -49,7 +49,7 @@ void add_sim_command(CLI::App& app) {
     Scenario scenario = resolve_scenario(args->scenario);
     if (args->max_steps > 0) scenario.env.max_steps = args->max_steps;
     NavEnv env = scenario.make_env();
-    const std::unique_ptr<Agent> agent = make_agent(args->agent, scenario.env.robot);
+    const std::unique_ptr<Agent> agent = make_agent(args->agent, {scenario.env.robot, scenario.env.lidar});
     int counts[3] = {0, 0, 0};
     double time_sum = 0.0;
     double path_sum = 0.0;

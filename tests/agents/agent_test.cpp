@@ -14,7 +14,7 @@ TEST(Agents, SpecsCreateAgentsAndUnknownSpecsAreErrors) {
 
 TEST(Agents, RandomIsReproducibleAndWithinLimits) {
   const RobotConfig rc;
-  auto a = make_agent("random", rc);
+  auto a = make_agent("random", {rc, {}});
   auto b = a->clone();
   a->reset(5);
   b->reset(5);

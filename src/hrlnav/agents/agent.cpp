@@ -1,5 +1,7 @@
 #include "hrlnav/agents/agent.hpp"
 
+#include "hrlnav/agents/dwa.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -17,11 +19,14 @@ Twist StraightAgent::act(const Observation& obs) {
   return {v, w};
 }
 
-std::unique_ptr<Agent> make_agent(const std::string& spec, const RobotConfig& robot) {
+std::unique_ptr<Agent> make_agent(const std::string& spec, const AgentContext& context) {
   if (spec == "idle") return std::make_unique<IdleAgent>();
-  if (spec == "random") return std::make_unique<RandomAgent>(robot);
-  if (spec == "straight") return std::make_unique<StraightAgent>(robot);
-  throw std::invalid_argument("unknown agent '" + spec + "' (available: idle, random, straight)");
+  if (spec == "random") return std::make_unique<RandomAgent>(context.robot);
+  if (spec == "straight") return std::make_unique<StraightAgent>(context.robot);
+  if (spec == "dwa" || spec.rfind("dwa:", 0) == 0) {
+    return std::make_unique<DwaAgent>(parse_dwa_config(spec.size() > 4 ? spec.substr(4) : ""), context, spec);
+  }
+  throw std::invalid_argument("unknown agent '" + spec + "' (available: idle, random, straight, dwa[:key=value,...])");
 }
 
 }  // namespace hrlnav

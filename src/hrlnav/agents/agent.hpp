@@ -32,9 +32,17 @@ class Agent {
   virtual std::unique_ptr<Agent> clone() const = 0;
 };
 
-/// Creates an agent from its spec: "idle", "random", "straight". Throws
-/// std::invalid_argument naming the spec if it is unknown.
-std::unique_ptr<Agent> make_agent(const std::string& spec, const RobotConfig& robot = {});
+/// What an agent may know about the robot it drives: its limits and footprints, and
+/// where its LiDAR's rays point. (Nothing about the world beyond the sensor.)
+struct AgentContext {
+  RobotConfig robot;
+  LidarConfig lidar;
+};
+
+/// Creates an agent from its spec: "idle", "random", "straight", "dwa" or
+/// "dwa:KEY=VALUE,..." (see DwaConfig). Throws std::invalid_argument naming the
+/// spec if it is unknown or malformed.
+std::unique_ptr<Agent> make_agent(const std::string& spec, const AgentContext& context = {});
 
 /// Agents that ignore obstacles: references for tests and sanity checks.
 class IdleAgent : public Agent {
