@@ -13,6 +13,8 @@ int main(int argc, char** argv) {
   hrlnav::cli::add_map_command(app);
   hrlnav::cli::add_render_command(app);
   hrlnav::cli::add_sim_command(app);
+  hrlnav::cli::add_eval_command(app);
+  hrlnav::cli::add_report_command(app);
   hrlnav::cli::add_bench_command(app);
   try {
     app.parse(argc, argv);

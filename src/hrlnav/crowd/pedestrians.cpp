@@ -214,6 +214,13 @@ void Pedestrians::step(const World& world, const Pose2& robot, double dt, Rng& r
   update_shapes();
 }
 
+std::vector<Circle> Pedestrians::bodies() const {
+  std::vector<Circle> out;
+  out.reserve(people_.size());
+  for (const Person& p : people_) out.push_back({p.position, radius()});
+  return out;
+}
+
 void Pedestrians::update_shapes() {
   circles_.clear();
   boxes_.clear();

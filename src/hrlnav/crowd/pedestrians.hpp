@@ -52,6 +52,7 @@ class Pedestrians : public Population {
   void reset(const World& world, const Pose2& robot_start, Rng& rng) override;
   void step(const World& world, const Pose2& robot, double dt, Rng& rng) override;
   DynamicObstacles obstacles() const override { return {circles_, boxes_}; }
+  std::vector<Circle> bodies() const override;
   std::unique_ptr<Population> clone() const override { return std::make_unique<Pedestrians>(*this); }
 
   struct Person {

@@ -1,1 +1,3 @@
-hrlnav_library(eval SOURCES episode.cpp DEPS hrlnav::agents hrlnav::sim hrlnav::map)
+hrlnav_library(eval SOURCES episode.cpp evaluation.cpp
+  DEPS hrlnav::agents hrlnav::scenario hrlnav::sim hrlnav::map
+  PRIVATE_DEPS nlohmann_json::nlohmann_json)

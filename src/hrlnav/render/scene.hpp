@@ -16,6 +16,13 @@ struct RobotView {
   Rect discomfort;
 };
 
+/// A coloured line drawn over the map (e.g. one episode's trajectory in a report).
+struct Overlay {
+  std::vector<Vec2> points;
+  double r = 0.0, g = 0.0, b = 0.0, a = 1.0;
+  double width_px = 2.0;
+};
+
 struct Scene {
   const OccupancyGrid* map = nullptr;
   std::optional<RobotView> robot;
@@ -26,6 +33,7 @@ struct Scene {
   std::vector<Vec2> planned_path;  ///< e.g. the A* reference route
   std::vector<Circle> circles;     ///< dynamic obstacles
   std::vector<OrientedBox> boxes;
+  std::vector<Overlay> overlays;   ///< drawn above the map, below everything else
 };
 
 /// The current state of an environment (after reset()).

@@ -98,6 +98,13 @@ Image render_scene(const Scene& scene, const RenderOptions& options) {
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
 
+  for (const Overlay& o : scene.overlays) {
+    if (o.points.size() < 2) continue;
+    polyline(cr, o.points);
+    cairo_set_source_rgba(cr, o.r, o.g, o.b, o.a);
+    cairo_set_line_width(cr, o.width_px * px);
+    cairo_stroke(cr);
+  }
   if (options.draw_planned_path && scene.planned_path.size() > 1) {
     polyline(cr, scene.planned_path);
     cairo_set_source_rgba(cr, 0.2, 0.5, 0.95, 0.6);

@@ -2,6 +2,7 @@
 // Moving agents in the world (pedestrians, other robots). NavEnv steps them after
 // the robot and shows them to the LiDAR; the robot hitting one is a crash.
 #include <memory>
+#include <vector>
 
 #include "hrlnav/core/random.hpp"
 #include "hrlnav/sensor/lidar.hpp"
@@ -18,6 +19,8 @@ class Population {
   virtual void step(const World& world, const Pose2& robot, double dt, Rng& rng) = 0;
   /// What the LiDAR sees of them now.
   virtual DynamicObstacles obstacles() const = 0;
+  /// Their bodies as discs (ground truth for social metrics; never shown to agents).
+  virtual std::vector<Circle> bodies() const = 0;
   /// An independent copy (each environment of a VecEnv owns its own).
   virtual std::unique_ptr<Population> clone() const = 0;
 };

@@ -1,0 +1,66 @@
+// hrlnav eval --agent SPEC --scenario NAME|FILE --episodes N --seed S --jobs J --out DIR [--json]
+#include <fmt/core.h>
+
+#include <memory>
+#include <thread>
+
+#include "commands.hpp"
+#include "hrlnav/eval/evaluation.hpp"
+
+namespace hrlnav::cli {
+
+void add_eval_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand("eval", "Evaluate an agent: many episodes in parallel, metrics to CSV/JSON");
+  struct Args {
+    std::string agent = "dwa";
+    std::string scenario = "mall";
+    int episodes = 100;
+    std::uint64_t seed = 0;
+    int jobs = 0;
+    std::string out;
+    bool json = false;
+    bool quiet = false;
+  };
+  auto args = std::make_shared<Args>();
+  cmd->add_option("--agent", args->agent, "agent spec: idle, random, straight, dwa[:key=value,...]")->capture_default_str();
+  cmd->add_option("--scenario", args->scenario, "corridor, building, mall, training, or a scenario YAML")->capture_default_str();
+  cmd->add_option("--episodes", args->episodes, "number of episodes")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--seed", args->seed, "run seed; episode k uses derive_seed(seed, 0, k)")->capture_default_str();
+  cmd->add_option("--jobs", args->jobs, "parallel episodes (default: all cores)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--out", args->out, "output folder: episodes.csv, trajectories.csv, summary.json");
+  cmd->add_flag("--json", args->json, "print the summary as JSON");
+  cmd->add_flag("--quiet", args->quiet, "no progress line");
+  cmd->callback([args] {
+    const Scenario scenario = resolve_scenario(args->scenario);
+    const std::unique_ptr<Agent> agent = make_agent(args->agent, {scenario.env.robot, scenario.env.lidar});
+    EvalOptions options;
+    options.episodes = args->episodes;
+    options.seed = args->seed;
+    options.jobs = args->jobs > 0 ? args->jobs : static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
+    options.progress = !args->quiet;
+    const EvalRun run = evaluate(scenario, *agent, options);
+    const EvalSummary s = summarize(run);
+    if (!args->out.empty()) write_eval(run, s, args->out);
+    if (args->json) {
+      fmt::print("{}", summary_json(run, s));
+      return;
+    }
+    fmt::print("{} / {}: {} episodes in {:.1f} s ({} jobs)\n", run.scenario, run.agent, s.episodes,
+               run.wall_time_s, options.jobs);
+    fmt::print("  success    {:5.1f} %  [{:.1f}, {:.1f}]\n", 100 * s.success.value, 100 * s.success.lo, 100 * s.success.hi);
+    fmt::print("  collision  {:5.1f} %  [{:.1f}, {:.1f}]\n", 100 * s.collision.value, 100 * s.collision.lo, 100 * s.collision.hi);
+    fmt::print("  timeout    {:5.1f} %  [{:.1f}, {:.1f}]\n", 100 * s.timeout.value, 100 * s.timeout.lo, 100 * s.timeout.hi);
+    if (s.time_s.n > 0) {
+      fmt::print("  time       {:.1f} ± {:.1f} s (CI ±{:.1f})\n", s.time_s.mean, s.time_s.std, s.time_s.ci95);
+      fmt::print("  path       {:.2f} ± {:.2f} m (CI ±{:.2f})\n", s.path_length_m.mean, s.path_length_m.std,
+                 s.path_length_m.ci95);
+    }
+    if (s.min_pedestrian_distance_m.n > 0) {
+      fmt::print("  min gap to pedestrians {:.2f} m, personal-space intrusions {:.2f} per episode\n",
+                 s.min_pedestrian_distance_m.mean, s.personal_space_intrusions.mean);
+    }
+    if (!args->out.empty()) fmt::print("wrote {}/summary.json and episodes.csv\n", args->out);
+  });
+}
+
+}  // namespace hrlnav::cli

@@ -1,0 +1,47 @@
+#include "hrlnav/core/progress.hpp"
+
+#include <unistd.h>
+
+namespace hrlnav {
+
+ProgressLine::ProgressLine(std::string label, long total, std::string unit, std::FILE* out)
+    : label_(std::move(label)),
+      total_(total),
+      unit_(std::move(unit)),
+      out_(out),
+      tty_(out != nullptr && ::isatty(::fileno(out)) != 0),
+      start_(std::chrono::steady_clock::now()),
+      last_print_(start_) {}
+
+ProgressLine::~ProgressLine() { finish(); }
+
+void ProgressLine::advance(long n) {
+  const std::lock_guard lock(mutex_);
+  done_ += n;
+  const auto now = std::chrono::steady_clock::now();
+  const double since = std::chrono::duration<double>(now - last_print_).count();
+  if (since >= (tty_ ? 0.5 : 10.0)) {
+    last_print_ = now;
+    print(false);
+  }
+}
+
+void ProgressLine::finish() {
+  const std::lock_guard lock(mutex_);
+  if (finished_ || out_ == nullptr) return;
+  finished_ = true;
+  print(true);
+}
+
+void ProgressLine::print(bool final_line) {
+  if (out_ == nullptr) return;
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  const double rate = elapsed > 0 ? static_cast<double>(done_) / elapsed : 0.0;
+  const double eta = rate > 0 ? static_cast<double>(total_ - done_) / rate : 0.0;
+  std::fprintf(out_, "%s[%s] %ld/%ld %s  %.2f %s/s  elapsed %.0f s  ETA %.0f s%s", tty_ ? "\r" : "", label_.c_str(),
+               done_, total_, unit_.c_str(), rate, unit_.c_str(), elapsed, final_line ? 0.0 : eta,
+               tty_ && !final_line ? "   " : "\n");
+  std::fflush(out_);
+}
+
+}  // namespace hrlnav

@@ -1,0 +1,38 @@
+#pragma once
+// A progress line for long jobs: done/total, rate and ETA, redrawn in place on a
+// terminal (at most twice a second) and printed as plain lines otherwise.
+#include <chrono>
+#include <cstdio>
+#include <mutex>
+#include <string>
+
+namespace hrlnav {
+
+class ProgressLine {
+ public:
+  ProgressLine(std::string label, long total, std::string unit, std::FILE* out = stderr);
+  ~ProgressLine();
+  ProgressLine(const ProgressLine&) = delete;
+  ProgressLine& operator=(const ProgressLine&) = delete;
+
+  /// Adds `n` finished items (thread-safe).
+  void advance(long n = 1);
+  /// Prints the final line.
+  void finish();
+
+ private:
+  void print(bool final_line);
+
+  std::string label_;
+  long total_;
+  std::string unit_;
+  std::FILE* out_;
+  bool tty_;
+  long done_ = 0;
+  bool finished_ = false;
+  std::chrono::steady_clock::time_point start_;
+  std::chrono::steady_clock::time_point last_print_;
+  std::mutex mutex_;
+};
+
+}  // namespace hrlnav

@@ -1,0 +1,235 @@
+#include "hrlnav/eval/evaluation.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "hrlnav/core/atomic_file.hpp"
+#include "hrlnav/core/progress.hpp"
+#include "hrlnav/core/thread_pool.hpp"
+
+namespace hrlnav {
+
+namespace {
+
+/// Gap between the robot's body rectangle and a disc.
+double body_gap(const Pose2& robot, const Rect& body, const Circle& c) {
+  const Vec2 p = robot.inverse_transform(c.center);
+  const double dx = std::max({body.x_min - p.x, 0.0, p.x - body.x_max});
+  const double dy = std::max({body.y_min - p.y, 0.0, p.y - body.y_max});
+  return std::hypot(dx, dy) - c.radius;
+}
+
+EpisodeRecord run_recorded(const NavEnv& prototype, const Agent& agent_prototype, int k, const EvalOptions& options) {
+  EpisodeRecord rec;
+  rec.episode = k;
+  NavEnv env(prototype);
+  const std::unique_ptr<Agent> agent = agent_prototype.clone();
+  bool inside_personal_space = false;
+  double min_gap = std::numeric_limits<double>::infinity();
+  const Rect& body = env.config().robot.body;
+  const double dt = env.config().robot.dt;
+  const StepObserver observer = [&](const NavEnv& e, const StepResult* last) {
+    rec.trajectory.push_back(e.pose());
+    if (last != nullptr) {
+      if (last->info.discomfort) rec.discomfort_time_s += dt;
+      if (auto ex = agent->explanation()) rec.explanations.push_back(ex->values);
+    }
+    if (const Population* pop = e.population()) {
+      double gap = std::numeric_limits<double>::infinity();
+      for (const Circle& b : pop->bodies()) gap = std::min(gap, body_gap(e.pose(), body, b));
+      min_gap = std::min(min_gap, gap);
+      const bool inside = gap < options.personal_space_m;
+      if (inside && !inside_personal_space) ++rec.personal_space_intrusions;
+      inside_personal_space = inside;
+    }
+  };
+  rec.result = run_episode(env, *agent, derive_seed(options.seed, 0, static_cast<std::uint64_t>(k)), observer);
+  rec.min_pedestrian_distance_m = std::isfinite(min_gap) ? min_gap : -1.0;
+  return rec;
+}
+
+double t95(int dof) {
+  static constexpr double kTable[] = {12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228,
+                                      2.201,  2.179, 2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086,
+                                      2.080,  2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048, 2.045, 2.042};
+  if (dof < 1) return 0.0;
+  if (dof <= 30) return kTable[dof - 1];
+  return dof <= 60 ? 2.000 : (dof <= 120 ? 1.980 : 1.960);
+}
+
+std::string csv_escape(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (const char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+nlohmann::json to_json(const Rate& r) { return {{"value", r.value}, {"ci95", {r.lo, r.hi}}}; }
+nlohmann::json to_json(const Stat& s) { return {{"n", s.n}, {"mean", s.mean}, {"std", s.std}, {"ci95", s.ci95}}; }
+
+}  // namespace
+
+EvalRun evaluate(const Scenario& scenario, const Agent& agent, const EvalOptions& options) {
+  if (options.episodes < 1) throw std::invalid_argument("evaluate: episodes must be >= 1");
+  EvalRun run;
+  run.agent = agent.spec();
+  run.scenario = scenario.name;
+  run.scenario_source = scenario.source;
+  run.options = options;
+  run.episodes.resize(static_cast<std::size_t>(options.episodes));
+  const NavEnv prototype = scenario.make_env();
+  const auto start = std::chrono::steady_clock::now();
+  ProgressLine progress("eval " + scenario.name + " " + agent.spec(), options.episodes, "episodes",
+                        options.progress ? stderr : nullptr);
+  ThreadPool pool(std::max(1, options.jobs));
+  pool.parallel_for(options.episodes, [&](int k) {
+    run.episodes[static_cast<std::size_t>(k)] = run_recorded(prototype, agent, k, options);
+    progress.advance();
+  });
+  progress.finish();
+  run.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  // Names come from a fresh copy: explanation() describes the last act().
+  std::unique_ptr<Agent> probe = agent.clone();
+  NavEnv env(prototype);
+  probe->reset(0);
+  probe->act(env.reset(derive_seed(options.seed, 0, 0)));
+  if (auto ex = probe->explanation()) run.explanation_names = ex->names;
+  return run;
+}
+
+Rate wilson_interval(int k, int n) {
+  if (n <= 0) return {};
+  const double z = 1.959963984540054;
+  const double p = static_cast<double>(k) / n;
+  const double denom = 1.0 + z * z / n;
+  const double centre = (p + z * z / (2.0 * n)) / denom;
+  const double half = z * std::sqrt(p * (1.0 - p) / n + z * z / (4.0 * n * n)) / denom;
+  return {p, std::max(0.0, centre - half), std::min(1.0, centre + half)};
+}
+
+Stat describe(const std::vector<double>& xs) {
+  Stat s;
+  s.n = static_cast<int>(xs.size());
+  if (xs.empty()) return s;
+  double sum = 0.0;
+  for (const double x : xs) sum += x;
+  s.mean = sum / s.n;
+  if (s.n > 1) {
+    double ss = 0.0;
+    for (const double x : xs) ss += (x - s.mean) * (x - s.mean);
+    s.std = std::sqrt(ss / (s.n - 1));
+    s.ci95 = t95(s.n - 1) * s.std / std::sqrt(static_cast<double>(s.n));
+  }
+  return s;
+}
+
+EvalSummary summarize(const EvalRun& run) {
+  EvalSummary s;
+  s.episodes = static_cast<int>(run.episodes.size());
+  int counts[3] = {0, 0, 0};
+  std::vector<double> times;
+  std::vector<double> paths;
+  std::vector<double> gaps;
+  std::vector<double> intrusions;
+  std::vector<double> discomfort;
+  std::vector<std::vector<double>> expl(run.explanation_names.size());
+  for (const EpisodeRecord& e : run.episodes) {
+    ++counts[static_cast<int>(e.result.outcome)];
+    if (e.result.outcome == Outcome::kSuccess) {
+      times.push_back(e.result.time_s);
+      paths.push_back(e.result.path_length_m);
+    }
+    if (e.min_pedestrian_distance_m >= -0.5) gaps.push_back(e.min_pedestrian_distance_m);
+    intrusions.push_back(e.personal_space_intrusions);
+    discomfort.push_back(e.discomfort_time_s);
+    for (const auto& step : e.explanations) {
+      for (std::size_t i = 0; i < expl.size() && i < step.size(); ++i) expl[i].push_back(step[i]);
+    }
+  }
+  s.success = wilson_interval(counts[0], s.episodes);
+  s.collision = wilson_interval(counts[1], s.episodes);
+  s.timeout = wilson_interval(counts[2], s.episodes);
+  s.time_s = describe(times);
+  s.path_length_m = describe(paths);
+  s.min_pedestrian_distance_m = describe(gaps);
+  s.personal_space_intrusions = describe(intrusions);
+  s.discomfort_time_s = describe(discomfort);
+  for (const auto& v : expl) s.explanation.push_back(describe(v));
+  return s;
+}
+
+std::string summary_json(const EvalRun& run, const EvalSummary& s) {
+  nlohmann::json j;
+  j["agent"] = run.agent;
+  j["scenario"] = run.scenario;
+  j["scenario_source"] = run.scenario_source;
+  j["episodes"] = s.episodes;
+  j["seed"] = run.options.seed;
+  j["jobs"] = run.options.jobs;
+  j["wall_time_s"] = run.wall_time_s;
+  j["success_rate"] = to_json(s.success);
+  j["collision_rate"] = to_json(s.collision);
+  j["timeout_rate"] = to_json(s.timeout);
+  j["time_to_goal_s"] = to_json(s.time_s);
+  j["path_length_m"] = to_json(s.path_length_m);
+  j["min_pedestrian_distance_m"] = to_json(s.min_pedestrian_distance_m);
+  j["personal_space_intrusions"] = to_json(s.personal_space_intrusions);
+  j["personal_space_m"] = run.options.personal_space_m;
+  j["discomfort_time_s"] = to_json(s.discomfort_time_s);
+  if (!run.explanation_names.empty()) {
+    nlohmann::json e = nlohmann::json::object();
+    for (std::size_t i = 0; i < run.explanation_names.size() && i < s.explanation.size(); ++i) {
+      e[run.explanation_names[i]] = to_json(s.explanation[i]);
+    }
+    j["explanation"] = e;
+  }
+  return j.dump(2) + "\n";
+}
+
+void write_eval(const EvalRun& run, const EvalSummary& summary, const std::filesystem::path& dir) {
+  std::filesystem::create_directories(dir);
+  std::ostringstream ep;
+  ep.precision(10);
+  ep << "episode,seed,outcome,steps,time_s,path_length_m,collisions,min_pedestrian_distance_m,"
+        "personal_space_intrusions,discomfort_time_s\n";
+  for (const EpisodeRecord& e : run.episodes) {
+    ep << e.episode << ',' << e.result.seed << ',' << to_string(e.result.outcome) << ',' << e.result.steps << ','
+       << e.result.time_s << ',' << e.result.path_length_m << ',' << e.result.collisions << ','
+       << e.min_pedestrian_distance_m << ',' << e.personal_space_intrusions << ',' << e.discomfort_time_s << '\n';
+  }
+  write_file_atomically(dir / "episodes.csv", ep.str());
+
+  std::ostringstream tr;
+  tr.precision(8);
+  tr << "episode,step,x,y,theta\n";
+  for (const EpisodeRecord& e : run.episodes) {
+    for (std::size_t i = 0; i < e.trajectory.size(); ++i) {
+      tr << e.episode << ',' << i << ',' << e.trajectory[i].x << ',' << e.trajectory[i].y << ',' << e.trajectory[i].theta << '\n';
+    }
+  }
+  write_file_atomically(dir / "trajectories.csv", tr.str());
+
+  if (!run.explanation_names.empty()) {
+    std::ostringstream ex;
+    ex.precision(8);
+    ex << "episode,step";
+    for (const std::string& n : run.explanation_names) ex << ',' << csv_escape(n);
+    ex << '\n';
+    for (const EpisodeRecord& e : run.episodes) {
+      for (std::size_t i = 0; i < e.explanations.size(); ++i) {
+        ex << e.episode << ',' << i + 1;
+        for (const double v : e.explanations[i]) ex << ',' << v;
+        ex << '\n';
+      }
+    }
+    write_file_atomically(dir / "explanations.csv", ex.str());
+  }
+  write_file_atomically(dir / "summary.json", summary_json(run, summary));
+}
+
+}  // namespace hrlnav

@@ -1,0 +1,84 @@
+#pragma once
+// Evaluating an agent in a scenario: many episodes in parallel, with deterministic
+// per-episode seeds (identical results for any number of jobs), the paper's metrics
+// and social ones, and the trajectories and explanations for the report.
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "hrlnav/eval/episode.hpp"
+#include "hrlnav/scenario/scenario.hpp"
+
+namespace hrlnav {
+
+struct EpisodeRecord {
+  int episode = 0;
+  EpisodeResult result;
+  double min_pedestrian_distance_m = -1.0;  ///< gap between the robot body and the nearest body; -1 without pedestrians
+  int personal_space_intrusions = 0;        ///< times the gap fell below the personal-space radius
+  double discomfort_time_s = 0.0;           ///< time with the scan inside the discomfort footprint
+  std::vector<Pose2> trajectory;            ///< pose after reset and after every step
+  std::vector<std::vector<double>> explanations;  ///< per step, if the agent explains
+};
+
+struct EvalOptions {
+  int episodes = 100;
+  std::uint64_t seed = 0;
+  int jobs = 1;
+  double personal_space_m = 0.5;
+  bool progress = true;  ///< progress line on stderr
+};
+
+struct EvalRun {
+  std::string agent;
+  std::string scenario;
+  std::string scenario_source;
+  EvalOptions options;
+  std::vector<std::string> explanation_names;  ///< empty if the agent does not explain
+  std::vector<EpisodeRecord> episodes;
+  double wall_time_s = 0.0;
+};
+
+/// Runs the episodes; episode k uses derive_seed(options.seed, 0, k) (as `hrlnav sim`).
+EvalRun evaluate(const Scenario& scenario, const Agent& agent, const EvalOptions& options);
+
+/// A rate with its 95 % Wilson score interval.
+struct Rate {
+  double value = 0.0;
+  double lo = 0.0;
+  double hi = 0.0;
+};
+Rate wilson_interval(int successes, int n);
+
+/// Mean, sample standard deviation and 95 % confidence interval of the mean.
+struct Stat {
+  int n = 0;
+  double mean = 0.0;
+  double std = 0.0;
+  double ci95 = 0.0;  ///< half-width (Student t)
+};
+Stat describe(const std::vector<double>& xs);
+
+struct EvalSummary {
+  int episodes = 0;
+  Rate success;
+  Rate collision;
+  Rate timeout;
+  Stat time_s;         ///< over successes
+  Stat path_length_m;  ///< over successes
+  Stat min_pedestrian_distance_m;  ///< over episodes with pedestrians
+  Stat personal_space_intrusions;
+  Stat discomfort_time_s;
+  std::vector<Stat> explanation;  ///< per explanation value, over all steps
+};
+EvalSummary summarize(const EvalRun& run);
+
+/// Writes DIR/episodes.csv, DIR/trajectories.csv, DIR/explanations.csv (if any) and
+/// DIR/summary.json, each atomically.
+void write_eval(const EvalRun& run, const EvalSummary& summary, const std::filesystem::path& dir);
+
+/// The summary as JSON text.
+std::string summary_json(const EvalRun& run, const EvalSummary& summary);
+
+}  // namespace hrlnav

@@ -1,0 +1,409 @@
+#include "hrlnav/report/report.hpp"
+
+#include <cairo.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <optional>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "hrlnav/core/atomic_file.hpp"
+#include "hrlnav/core/error.hpp"
+#include "hrlnav/render/scene_renderer.hpp"
+#include "hrlnav/report/charts.hpp"
+#include "hrlnav/scenario/scenario.hpp"
+
+namespace hrlnav {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::vector<std::string> split_csv_line(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cur;
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        cur += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+      } else {
+        cur += c;
+      }
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      out.push_back(cur);
+      cur.clear();
+    } else if (c != '\r') {
+      cur += c;
+    }
+  }
+  out.push_back(cur);
+  return out;
+}
+
+/// A CSV file as header + rows, every row checked for the header's width.
+struct Csv {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+  std::string source;
+
+  std::size_t column(const std::string& name) const {
+    const auto it = std::find(header.begin(), header.end(), name);
+    if (it == header.end()) throw InputError(source, name, "missing column");
+    return static_cast<std::size_t>(it - header.begin());
+  }
+  double number(std::size_t row, std::size_t col) const {
+    try {
+      std::size_t used = 0;
+      const double v = std::stod(rows[row][col], &used);
+      if (used != rows[row][col].size()) throw std::invalid_argument("trailing");
+      return v;
+    } catch (const std::exception&) {
+      throw InputError(source, header[col] + " (line " + std::to_string(row + 2) + ")",
+                       "not a number: '" + rows[row][col] + "'");
+    }
+  }
+};
+
+Csv read_csv(const std::filesystem::path& path) {
+  Csv csv;
+  csv.source = path.string();
+  std::istringstream in(read_file(path));
+  std::string line;
+  if (!std::getline(in, line)) throw InputError(csv.source, "header", "empty file");
+  csv.header = split_csv_line(line);
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    auto row = split_csv_line(line);
+    if (row.size() != csv.header.size()) {
+      throw InputError(csv.source, "line " + std::to_string(csv.rows.size() + 2),
+                       "has " + std::to_string(row.size()) + " fields, the header " + std::to_string(csv.header.size()));
+    }
+    csv.rows.push_back(std::move(row));
+  }
+  return csv;
+}
+
+EvalData::Metric rate(const nlohmann::json& j, const std::string& key, const std::string& source) {
+  try {
+    const auto& r = j.at(key);
+    const double lo = r.at("ci95").at(0).get<double>();
+    const double hi = r.at("ci95").at(1).get<double>();
+    return {r.at("value").get<double>(), lo, hi, 0.0, 0};
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(source, key, std::string("missing or malformed: ") + e.what());
+  }
+}
+
+EvalData::Metric stat(const nlohmann::json& j, const std::string& key, const std::string& source) {
+  try {
+    const auto& s = j.at(key);
+    const double mean = s.at("mean").get<double>();
+    const double ci = s.at("ci95").get<double>();
+    return {mean, mean - ci, mean + ci, s.at("std").get<double>(), s.at("n").get<int>()};
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(source, key, std::string("missing or malformed: ") + e.what());
+  }
+}
+
+std::string slug(const std::string& s) {
+  std::string out;
+  for (const char c : s) out += std::isalnum(static_cast<unsigned char>(c)) != 0 ? c : '_';
+  return out;
+}
+
+/// Draws `draw(cr, w, h)` on a white canvas and writes a PNG.
+template <typename Draw>
+void figure_png(const std::filesystem::path& path, int w, int h, const Draw& draw) {
+  cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h);
+  cairo_t* cr = cairo_create(surface);
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_paint(cr);
+  draw(cr);
+  cairo_destroy(cr);
+  cairo_surface_flush(surface);
+  Image img;
+  img.width = w;
+  img.height = h;
+  img.argb.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
+  const unsigned char* data = cairo_image_surface_get_data(surface);
+  const int stride = cairo_image_surface_get_stride(surface);
+  for (int y = 0; y < h; ++y) {
+    std::memcpy(&img.argb[static_cast<std::size_t>(y) * static_cast<std::size_t>(w)], data + static_cast<std::ptrdiff_t>(y) * stride,
+                static_cast<std::size_t>(w) * 4);
+  }
+  cairo_surface_destroy(surface);
+  write_png(img, path);
+}
+
+std::vector<std::string> unique_in_order(const std::vector<EvalData>& runs, bool scenarios) {
+  std::vector<std::string> out;
+  for (const EvalData& r : runs) {
+    const std::string& v = scenarios ? r.scenario : r.agent;
+    if (std::find(out.begin(), out.end(), v) == out.end()) out.push_back(v);
+  }
+  return out;
+}
+
+const EvalData* find_run(const std::vector<EvalData>& runs, const std::string& scenario, const std::string& agent) {
+  for (const EvalData& r : runs) {
+    if (r.scenario == scenario && r.agent == agent) return &r;
+  }
+  return nullptr;
+}
+
+/// The scenario's map, found again from where the run says it came from.
+std::optional<Scenario> scenario_of(const EvalData& run) {
+  try {
+    if (run.scenario_source == "built-in") return resolve_scenario(run.scenario);
+    return load_scenario(run.scenario_source);
+  } catch (const std::exception&) {
+    return std::nullopt;  // moved or deleted: no overlay for this run
+  }
+}
+
+}  // namespace
+
+EvalData load_eval_dir(const std::filesystem::path& dir) {
+  EvalData d;
+  d.dir = dir;
+  const std::filesystem::path summary_path = dir / "summary.json";
+  const std::string source = summary_path.string();
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(read_file(summary_path));
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError(source, "json", e.what());
+  }
+  try {
+    d.agent = j.at("agent").get<std::string>();
+    d.scenario = j.at("scenario").get<std::string>();
+    d.scenario_source = j.value("scenario_source", std::string());
+    d.episodes = j.at("episodes").get<int>();
+    d.wall_time_s = j.value("wall_time_s", 0.0);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(source, "agent/scenario/episodes", std::string("missing or malformed: ") + e.what());
+  }
+  d.success = rate(j, "success_rate", source);
+  d.collision = rate(j, "collision_rate", source);
+  d.timeout = rate(j, "timeout_rate", source);
+  d.time_s = stat(j, "time_to_goal_s", source);
+  d.path_length_m = stat(j, "path_length_m", source);
+  d.min_gap_m = stat(j, "min_pedestrian_distance_m", source);
+  d.intrusions = stat(j, "personal_space_intrusions", source);
+
+  const Csv episodes = read_csv(dir / "episodes.csv");
+  const std::size_t outcome_col = episodes.column("outcome");
+  for (const auto& row : episodes.rows) d.outcomes.push_back(row[outcome_col]);
+  d.trajectories.resize(d.outcomes.size());
+  if (std::filesystem::exists(dir / "trajectories.csv")) {
+    const Csv tr = read_csv(dir / "trajectories.csv");
+    const std::size_t ec = tr.column("episode");
+    const std::size_t xc = tr.column("x");
+    const std::size_t yc = tr.column("y");
+    for (std::size_t i = 0; i < tr.rows.size(); ++i) {
+      const auto e = static_cast<std::size_t>(tr.number(i, ec));
+      if (e >= d.trajectories.size()) throw InputError(tr.source, "episode (line " + std::to_string(i + 2) + ")", "no such episode");
+      d.trajectories[e].push_back({tr.number(i, xc), tr.number(i, yc)});
+    }
+  }
+  if (std::filesystem::exists(dir / "explanations.csv")) {
+    const Csv ex = read_csv(dir / "explanations.csv");
+    const std::size_t ec = ex.column("episode");
+    d.explanation_names.assign(ex.header.begin() + 2, ex.header.end());
+    d.explanations.resize(d.outcomes.size());
+    for (std::size_t i = 0; i < ex.rows.size(); ++i) {
+      const auto e = static_cast<std::size_t>(ex.number(i, ec));
+      if (e >= d.explanations.size()) throw InputError(ex.source, "episode (line " + std::to_string(i + 2) + ")", "no such episode");
+      std::vector<double> v;
+      for (std::size_t c = 2; c < ex.header.size(); ++c) v.push_back(ex.number(i, c));
+      d.explanations[e].push_back(std::move(v));
+    }
+  }
+  return d;
+}
+
+ReportFiles make_report(const std::vector<EvalData>& runs, const std::filesystem::path& out) {
+  if (runs.empty()) throw std::invalid_argument("make_report: no evaluation folders");
+  std::filesystem::create_directories(out);
+  ReportFiles files;
+  const std::vector<std::string> scenarios = unique_in_order(runs, true);
+  const std::vector<std::string> agents = unique_in_order(runs, false);
+
+  // Fig. 7: four panels, scenarios along x, methods side by side.
+  {
+    const auto series_for = [&](auto metric, double scale) {
+      std::vector<BarSeries> series;
+      for (const std::string& a : agents) {
+        BarSeries s{a, {}, {}, {}};
+        for (const std::string& sc : scenarios) {
+          const EvalData* r = find_run(runs, sc, a);
+          const EvalData::Metric* m = r != nullptr ? &(r->*metric) : nullptr;
+          // Time and path exist only over successes; rates always.
+          const bool over_successes = metric == &EvalData::time_s || metric == &EvalData::path_length_m;
+          const bool has = m != nullptr && (!over_successes || m->n > 0);
+          s.values.push_back(has ? m->value * scale : kNaN);
+          s.lower.push_back(has ? m->lo * scale : kNaN);
+          s.upper.push_back(has ? m->hi * scale : kNaN);
+        }
+        series.push_back(std::move(s));
+      }
+      return series;
+    };
+    const std::filesystem::path path = out / "fig7_metrics.png";
+    figure_png(path, 1200, 900, [&](cairo_t* cr) {
+      draw_bar_chart(cr, {0, 40, 600, 420}, "Success rate", "%", scenarios, series_for(&EvalData::success, 100.0), 100.0);
+      draw_bar_chart(cr, {600, 40, 600, 420}, "Collision rate", "%", scenarios, series_for(&EvalData::collision, 100.0), 100.0);
+      draw_bar_chart(cr, {0, 470, 600, 420}, "Time to goal (successes)", "s", scenarios, series_for(&EvalData::time_s, 1.0));
+      draw_bar_chart(cr, {600, 470, 600, 420}, "Path length (successes)", "m", scenarios,
+                     series_for(&EvalData::path_length_m, 1.0));
+      draw_legend(cr, 20, 24, agents);
+    });
+    files.written.push_back(path);
+  }
+
+  // The same numbers as a Markdown table.
+  {
+    std::ostringstream md;
+    md << "| scenario | agent | episodes | success % | collision % | timeout % | time to goal (s) | path length (m) | "
+          "min gap to pedestrians (m) | personal-space intrusions | wall time (s) |\n";
+    md << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+    char buf[512];
+    for (const std::string& sc : scenarios) {
+      for (const std::string& a : agents) {
+        const EvalData* r = find_run(runs, sc, a);
+        if (r == nullptr) continue;
+        const auto mean_sd = [](const EvalData::Metric& m) {
+          char b[64];
+          if (m.n == 0) return std::string("–");
+          std::snprintf(b, sizeof b, "%.1f ± %.1f", m.value, m.std);
+          return std::string(b);
+        };
+        std::snprintf(buf, sizeof buf, "| %s | %s | %d | %.0f [%.0f, %.0f] | %.0f [%.0f, %.0f] | %.0f | %s | %s | %s | %.2f | %.1f |\n",
+                      sc.c_str(), a.c_str(), r->episodes, 100 * r->success.value, 100 * r->success.lo, 100 * r->success.hi,
+                      100 * r->collision.value, 100 * r->collision.lo, 100 * r->collision.hi, 100 * r->timeout.value,
+                      mean_sd(r->time_s).c_str(),
+                      mean_sd(r->path_length_m).c_str(), mean_sd(r->min_gap_m).c_str(), r->intrusions.value, r->wall_time_s);
+        md << buf;
+      }
+    }
+    md << "\nRates: value [95 % Wilson interval]. Time and path: mean ± standard deviation over successful "
+          "episodes. Minimum gap: between the robot's body and the nearest pedestrian's, mean over episodes.\n";
+    write_file_atomically(out / "results.md", md.str());
+    files.written.push_back(out / "results.md");
+  }
+
+  // Trajectory overlays: every episode of one agent in one scenario on its map.
+  for (const EvalData& r : runs) {
+    const auto scenario = scenario_of(r);
+    if (!scenario || scenario->env.world != WorldKind::kFixedMap) continue;  // per-episode worlds: no single map
+    Scene scene;
+    scene.map = scenario->env.fixed_map.get();
+    if (scenario->env.goal) {
+      scene.goal = scenario->env.goal;
+      scene.goal_tolerance = scenario->env.goal_tolerance;
+    }
+    for (std::size_t e = 0; e < r.trajectories.size(); ++e) {
+      Overlay o;
+      o.points = r.trajectories[e];
+      const std::string& outcome = e < r.outcomes.size() ? r.outcomes[e] : "";
+      if (outcome == "success") o = {o.points, 0.1, 0.65, 0.2, 0.5, 2.0};
+      else if (outcome == "collision") o = {o.points, 0.85, 0.1, 0.1, 0.7, 2.0};
+      else o = {o.points, 0.45, 0.45, 0.45, 0.5, 2.0};
+      scene.overlays.push_back(std::move(o));
+    }
+    const GridGeometry& g = scene.map->geometry();
+    RenderOptions opt;
+    opt.pixels_per_metre = std::clamp(1000.0 / std::max(g.width_m(), g.height_m()), 2.0, 50.0);
+    const std::filesystem::path path = out / ("trajectories_" + slug(r.scenario) + "_" + slug(r.agent) + ".png");
+    render_png(scene, opt, path);
+    files.written.push_back(path);
+  }
+
+  // Explanations: Fig. 8 (mean ± std per scenario) and Fig. 9 (one episode).
+  for (const std::string& a : agents) {
+    std::vector<const EvalData*> explained;
+    for (const std::string& sc : scenarios) {
+      const EvalData* r = find_run(runs, sc, a);
+      if (r != nullptr && !r->explanation_names.empty()) explained.push_back(r);
+    }
+    if (explained.empty()) continue;
+    const std::vector<std::string>& names = explained.front()->explanation_names;
+    std::vector<BarSeries> series;
+    for (const EvalData* r : explained) {
+      BarSeries s{r->scenario, {}, {}, {}};
+      for (std::size_t k = 0; k < names.size(); ++k) {
+        double sum = 0.0;
+        double sq = 0.0;
+        double n = 0.0;
+        for (const auto& ep : r->explanations) {
+          for (const auto& step : ep) {
+            if (k < step.size()) {
+              sum += step[k];
+              sq += step[k] * step[k];
+              n += 1.0;
+            }
+          }
+        }
+        const double mean = n > 0 ? sum / n : kNaN;
+        const double sd = n > 1 ? std::sqrt(std::max(0.0, sq / n - mean * mean)) : kNaN;
+        s.values.push_back(mean);
+        s.lower.push_back(mean - sd);
+        s.upper.push_back(mean + sd);
+      }
+      series.push_back(std::move(s));
+    }
+    const std::filesystem::path fig8 = out / ("fig8_explanations_" + slug(a) + ".png");
+    figure_png(fig8, 1000, 480, [&](cairo_t* cr) {
+      std::vector<std::string> legend;
+      for (const auto& s : series) legend.push_back(s.name);
+      draw_bar_chart(cr, {0, 40, 1000, 430}, "Explanation per scenario: mean ± std (" + a + ")", "value", names, series);
+      draw_legend(cr, 20, 24, legend);
+    });
+    files.written.push_back(fig8);
+
+    for (const EvalData* r : explained) {
+      // The first successful episode, else the first one.
+      std::size_t pick = 0;
+      for (std::size_t e = 0; e < r->outcomes.size(); ++e) {
+        if (r->outcomes[e] == "success") {
+          pick = e;
+          break;
+        }
+      }
+      if (pick >= r->explanations.size() || r->explanations[pick].empty()) continue;
+      std::vector<LineSeries> lines;
+      for (std::size_t k = 0; k < names.size(); ++k) {
+        LineSeries ls{names[k], {}, {}};
+        for (std::size_t t = 0; t < r->explanations[pick].size(); ++t) {
+          ls.x.push_back(0.2 * static_cast<double>(t + 1));
+          ls.y.push_back(k < r->explanations[pick][t].size() ? r->explanations[pick][t][k] : kNaN);
+        }
+        lines.push_back(std::move(ls));
+      }
+      const std::filesystem::path fig9 = out / ("fig9_" + slug(r->scenario) + "_" + slug(a) + ".png");
+      figure_png(fig9, 1000, 420, [&](cairo_t* cr) {
+        draw_line_chart(cr, {0, 40, 1000, 370},
+                        "Explanation along episode " + std::to_string(pick) + " (" + r->scenario + ", " + a + ")", "time (s)",
+                        lines);
+        draw_legend(cr, 20, 24, names);
+      });
+      files.written.push_back(fig9);
+    }
+  }
+  return files;
+}
+
+}  // namespace hrlnav

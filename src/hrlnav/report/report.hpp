@@ -1,0 +1,47 @@
+#pragma once
+// Reports from evaluation folders (written by `hrlnav eval`): the paper's Fig. 7
+// (success, collision, time, path length per scenario and method), a Markdown table,
+// trajectory overlays on the map, and — for agents that explain themselves — the
+// mean/std of each explanation value per scenario (Fig. 8) and the values along one
+// episode (Fig. 9).
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "hrlnav/geometry/pose.hpp"
+
+namespace hrlnav {
+
+/// What the report needs from one evaluation folder.
+struct EvalData {
+  std::filesystem::path dir;
+  std::string agent;
+  std::string scenario;
+  std::string scenario_source;
+  int episodes = 0;
+  double wall_time_s = 0.0;
+  struct Metric {
+    double value = 0.0;
+    double lo = 0.0;  ///< 95 % interval (rates: Wilson; means: Student t)
+    double hi = 0.0;
+    double std = 0.0;
+    int n = 0;
+  };
+  Metric success, collision, timeout, time_s, path_length_m, min_gap_m, intrusions;
+  std::vector<std::string> outcomes;                 ///< per episode
+  std::vector<std::vector<Vec2>> trajectories;       ///< per episode
+  std::vector<std::string> explanation_names;
+  std::vector<std::vector<std::vector<double>>> explanations;  ///< per episode, per step
+};
+
+/// Reads an evaluation folder; InputError naming the file and field on bad content.
+EvalData load_eval_dir(const std::filesystem::path& dir);
+
+struct ReportFiles {
+  std::vector<std::filesystem::path> written;
+};
+
+/// Writes the report's files into `out`; returns what was written.
+ReportFiles make_report(const std::vector<EvalData>& runs, const std::filesystem::path& out);
+
+}  // namespace hrlnav

@@ -1,0 +1,124 @@
+#include "hrlnav/eval/evaluation.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "explaining_agent.hpp"
+#include "hrlnav/core/atomic_file.hpp"
+
+namespace hrlnav {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(Stats, WilsonIntervalKnownValues) {
+  const Rate half = wilson_interval(5, 10);
+  EXPECT_DOUBLE_EQ(half.value, 0.5);
+  EXPECT_NEAR(half.lo, 0.2366, 1e-4);
+  EXPECT_NEAR(half.hi, 0.7634, 1e-4);
+  const Rate none = wilson_interval(0, 10);
+  EXPECT_EQ(none.lo, 0.0);
+  EXPECT_NEAR(none.hi, 0.2775, 1e-4);
+  const Rate all = wilson_interval(100, 100);
+  EXPECT_NEAR(all.lo, 0.9630, 1e-4);
+  EXPECT_EQ(all.hi, 1.0);
+}
+
+TEST(Stats, DescribeMeanStdAndStudentInterval) {
+  const Stat s = describe({1, 2, 3, 4});
+  EXPECT_DOUBLE_EQ(s.mean, 2.5);
+  EXPECT_NEAR(s.std, 1.2909944, 1e-6);
+  EXPECT_NEAR(s.ci95, 3.182 * 1.2909944 / 2.0, 1e-6);
+  EXPECT_EQ(describe({}).n, 0);
+  EXPECT_EQ(describe({7}).ci95, 0.0);
+}
+
+TEST(Summarize, HandMadeEpisodes) {
+  EvalRun run;
+  run.explanation_names = {"a"};
+  const auto ep = [](Outcome o, double t, double len, double gap, int intrusions) {
+    EpisodeRecord r;
+    r.result.outcome = o;
+    r.result.time_s = t;
+    r.result.path_length_m = len;
+    r.min_pedestrian_distance_m = gap;
+    r.personal_space_intrusions = intrusions;
+    r.explanations = {{0.1}, {0.3}};
+    return r;
+  };
+  run.episodes = {ep(Outcome::kSuccess, 10, 5, 0.8, 0), ep(Outcome::kSuccess, 20, 7, 0.4, 2),
+                  ep(Outcome::kSuccess, 30, 9, -1.0, 0), ep(Outcome::kCollision, 4, 1, 0.0, 1)};
+  const EvalSummary s = summarize(run);
+  EXPECT_EQ(s.episodes, 4);
+  EXPECT_DOUBLE_EQ(s.success.value, 0.75);
+  EXPECT_DOUBLE_EQ(s.collision.value, 0.25);
+  EXPECT_DOUBLE_EQ(s.timeout.value, 0.0);
+  EXPECT_EQ(s.time_s.n, 3);  // successes only
+  EXPECT_DOUBLE_EQ(s.time_s.mean, 20.0);
+  EXPECT_DOUBLE_EQ(s.path_length_m.mean, 7.0);
+  EXPECT_EQ(s.min_pedestrian_distance_m.n, 3);  // the episode without pedestrians (-1) is left out
+  EXPECT_NEAR(s.min_pedestrian_distance_m.mean, 0.4, 1e-12);
+  EXPECT_DOUBLE_EQ(s.personal_space_intrusions.mean, 0.75);
+  ASSERT_EQ(s.explanation.size(), 1U);
+  EXPECT_NEAR(s.explanation[0].mean, 0.2, 1e-12);
+}
+
+std::string slurp(const fs::path& p) { return read_file(p); }
+
+TEST(Evaluate, SameFilesForOneOrTwoJobs) {
+  const Scenario mall = resolve_scenario("mall");
+  const testing::ExplainingAgent agent;
+  std::vector<fs::path> dirs;
+  for (const int jobs : {1, 2}) {
+    EvalOptions o;
+    o.episodes = 6;
+    o.seed = 11;
+    o.jobs = jobs;
+    o.progress = false;
+    const EvalRun run = evaluate(mall, agent, o);
+    ASSERT_EQ(run.explanation_names.size(), 5U);
+    const fs::path dir = fs::temp_directory_path() / ("hrlnav_eval_jobs" + std::to_string(jobs));
+    fs::remove_all(dir);
+    write_eval(run, summarize(run), dir);
+    dirs.push_back(dir);
+  }
+  for (const char* f : {"episodes.csv", "trajectories.csv", "explanations.csv"}) {
+    EXPECT_EQ(slurp(dirs[0] / f), slurp(dirs[1] / f)) << f;
+  }
+  const std::string csv = slurp(dirs[0] / "episodes.csv");
+  EXPECT_NE(csv.find("collision"), std::string::npos);  // straight into the kiosk
+  for (const auto& d : dirs) fs::remove_all(d);
+}
+
+TEST(Evaluate, SocialMetricsOfDrivingAtAStandingPedestrian) {
+  Scenario s;
+  s.name = "standing";
+  OccupancyGrid g(GridGeometry{400, 200, 0.05, {0, 0}});
+  s.env.world = WorldKind::kFixedMap;
+  s.env.fixed_map = std::make_shared<const OccupancyGrid>(g);
+  s.env.start = Pose2{2, 5, 0};
+  s.env.goal = Vec2{18, 5};
+  s.env.noise_std_max = 0.0;
+  s.has_humans = true;
+  s.humans.scripted = {{{8.0, 5.0}, {8.0, 5.0}, 0.0}};
+  const testing::ExplainingAgent agent;
+  EvalOptions o;
+  o.episodes = 1;
+  o.progress = false;
+  const EvalRun run = evaluate(s, agent, o);
+  const EpisodeRecord& e = run.episodes[0];
+  EXPECT_EQ(e.result.outcome, Outcome::kCollision);
+  // The crash happens when the scan enters the collision footprint, 0.3 m beyond
+  // the body, and puts the robot back by one step (0.1 m): the closest body gap is
+  // within that, and the person's space was entered once.
+  EXPECT_LT(e.min_pedestrian_distance_m, 0.3 + 0.1 + 0.05);
+  EXPECT_GE(e.min_pedestrian_distance_m, 0.0);
+  EXPECT_EQ(e.personal_space_intrusions, 1);
+  EXPECT_GT(e.discomfort_time_s, 0.0);
+  EXPECT_EQ(e.trajectory.size(), static_cast<std::size_t>(e.result.steps + 1));
+  EXPECT_EQ(e.explanations.size(), static_cast<std::size_t>(e.result.steps));
+}
+
+}  // namespace
+}  // namespace hrlnav

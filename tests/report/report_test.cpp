@@ -1,0 +1,82 @@
+#include "hrlnav/report/report.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "../eval/explaining_agent.hpp"
+#include "hrlnav/core/atomic_file.hpp"
+#include "hrlnav/core/error.hpp"
+#include "hrlnav/eval/evaluation.hpp"
+
+namespace hrlnav {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path eval_to(const std::string& scenario, const Agent& agent, const std::string& name) {
+  EvalOptions o;
+  o.episodes = 3;
+  o.progress = false;
+  const EvalRun run = evaluate(resolve_scenario(scenario), agent, o);
+  const fs::path dir = fs::temp_directory_path() / "hrlnav_report_test" / name;
+  fs::remove_all(dir);
+  write_eval(run, summarize(run), dir);
+  return dir;
+}
+
+TEST(Report, FiguresTableOverlaysAndExplanations) {
+  const testing::ExplainingAgent explaining;
+  const IdleAgent idle;
+  std::vector<EvalData> runs;
+  runs.push_back(load_eval_dir(eval_to("mall", explaining, "mall_explaining")));
+  runs.push_back(load_eval_dir(eval_to("building", explaining, "building_explaining")));
+  runs.push_back(load_eval_dir(eval_to("mall", StraightAgent{RobotConfig{}}, "mall_straight")));
+  EXPECT_EQ(runs[0].explanation_names.size(), 5U);
+  EXPECT_EQ(runs[0].trajectories.size(), 3U);
+  EXPECT_EQ(runs[2].explanation_names.size(), 0U);
+  const fs::path out = fs::temp_directory_path() / "hrlnav_report_test" / "report";
+  fs::remove_all(out);
+  const ReportFiles files = make_report(runs, out);
+  for (const char* f : {"fig7_metrics.png", "results.md", "trajectories_mall_explaining.png",
+                        "trajectories_building_explaining.png", "trajectories_mall_straight.png",
+                        "fig8_explanations_explaining.png", "fig9_mall_explaining.png", "fig9_building_explaining.png"}) {
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+    EXPECT_GT(fs::file_size(out / f), 100U) << f;
+  }
+  EXPECT_FALSE(fs::exists(out / "fig8_explanations_straight.png"));  // straight does not explain
+  const std::string md = read_file(out / "results.md");
+  EXPECT_NE(md.find("| mall | explaining | 3 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| building | explaining | 3 |"), std::string::npos);
+  EXPECT_NE(md.find("| mall | straight | 3 | 0 [0, 56] | 100 [44, 100]"), std::string::npos) << md;
+  EXPECT_EQ(files.written.size(), 8U);
+}
+
+TEST(Report, BadEvaluationFoldersNameTheFile) {
+  const fs::path dir = fs::temp_directory_path() / "hrlnav_report_test" / "bad";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  EXPECT_THROW(load_eval_dir(dir), InputError);  // no summary.json
+  write_file_atomically(dir / "summary.json", "{ not json");
+  try {
+    load_eval_dir(dir);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("summary.json"), std::string::npos);
+  }
+  const fs::path good = eval_to("mall", IdleAgent{}, "good");
+  // Truncate a row of episodes.csv: the error names the file and the line.
+  std::string csv = read_file(good / "episodes.csv");
+  csv = csv.substr(0, csv.rfind(',')) + "\n";
+  write_file_atomically(good / "episodes.csv", csv);
+  try {
+    load_eval_dir(good);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(e.source().find("episodes.csv"), std::string::npos);
+    EXPECT_NE(e.field().find("line"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace hrlnav
