@@ -5,34 +5,29 @@
 #include <thread>
 
 #include "commands.hpp"
+#include "episode_options.hpp"
 #include "hrlnav/eval/evaluation.hpp"
 
 namespace hrlnav::cli {
 
 void add_eval_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("eval", "Evaluate an agent: many episodes in parallel, metrics to CSV/JSON");
-  struct Args {
-    std::string agent = "dwa";
-    std::string scenario = "mall";
-    int episodes = 100;
-    std::uint64_t seed = 0;
+  struct Args : EpisodeOptions {
+    Args() : EpisodeOptions{"mall", "dwa", 100, 0} {}
     int jobs = 0;
     std::string out;
     bool json = false;
     bool quiet = false;
   };
   auto args = std::make_shared<Args>();
-  cmd->add_option("--agent", args->agent, "agent spec: idle, random, straight, dwa[:key=value,...]")->capture_default_str();
-  cmd->add_option("--scenario", args->scenario, "corridor, building, mall, training, or a scenario YAML")->capture_default_str();
-  cmd->add_option("--episodes", args->episodes, "number of episodes")->check(CLI::PositiveNumber)->capture_default_str();
-  cmd->add_option("--seed", args->seed, "run seed; episode k uses derive_seed(seed, 0, k)")->capture_default_str();
+  add_episode_options(cmd, *args);
   cmd->add_option("--jobs", args->jobs, "parallel episodes (default: all cores)")->check(CLI::NonNegativeNumber);
   cmd->add_option("--out", args->out, "output folder: episodes.csv, trajectories.csv, summary.json");
   cmd->add_flag("--json", args->json, "print the summary as JSON");
   cmd->add_flag("--quiet", args->quiet, "no progress line");
   cmd->callback([args] {
     const Scenario scenario = resolve_scenario(args->scenario);
-    const std::unique_ptr<Agent> agent = make_agent(args->agent, {scenario.env.robot, scenario.env.lidar});
+    const std::unique_ptr<Agent> agent = args->make_agent_for(scenario);
     EvalOptions options;
     options.episodes = args->episodes;
     options.seed = args->seed;

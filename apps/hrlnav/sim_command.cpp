@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "commands.hpp"
+#include "episode_options.hpp"
 #include "hrlnav/eval/episode.hpp"
 #include "hrlnav/render/gif_writer.hpp"
 #include "hrlnav/render/scene_renderer.hpp"
@@ -24,11 +25,8 @@ double fit_scale(const NavEnv& env, double target_px) {
 
 void add_sim_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("sim", "Run episodes of an agent in a scenario");
-  struct Args {
-    std::string scenario = "training";
-    std::string agent = "straight";
-    int episodes = 1;
-    std::uint64_t seed = 0;
+  struct Args : EpisodeOptions {
+    Args() : EpisodeOptions{"training", "straight", 1, 0} {}
     std::string gif;
     std::string png;
     int gif_every = 2;
@@ -36,10 +34,7 @@ void add_sim_command(CLI::App& app) {
     int max_steps = 0;
   };
   auto args = std::make_shared<Args>();
-  cmd->add_option("--scenario", args->scenario, "corridor, building, mall, training, or a scenario YAML")->capture_default_str();
-  cmd->add_option("--agent", args->agent, "agent spec: idle, random, straight, dwa[:key=value,...]")->capture_default_str();
-  cmd->add_option("--episodes", args->episodes, "number of episodes")->check(CLI::PositiveNumber)->capture_default_str();
-  cmd->add_option("--seed", args->seed, "run seed; episode k uses derive_seed(seed, 0, k)")->capture_default_str();
+  add_episode_options(cmd, *args);
   cmd->add_option("--gif", args->gif, "animated GIF of the first episode");
   cmd->add_option("--png", args->png, "final frame of the first episode");
   cmd->add_option("--gif-every", args->gif_every, "record every K-th step")->check(CLI::PositiveNumber)->capture_default_str();
@@ -49,7 +44,7 @@ void add_sim_command(CLI::App& app) {
     Scenario scenario = resolve_scenario(args->scenario);
     if (args->max_steps > 0) scenario.env.max_steps = args->max_steps;
     NavEnv env = scenario.make_env();
-    const std::unique_ptr<Agent> agent = make_agent(args->agent, {scenario.env.robot, scenario.env.lidar});
+    const std::unique_ptr<Agent> agent = args->make_agent_for(scenario);
     int counts[3] = {0, 0, 0};
     double time_sum = 0.0;
     double path_sum = 0.0;

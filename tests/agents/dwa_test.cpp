@@ -5,25 +5,17 @@
 #include <memory>
 
 #include "hrlnav/eval/episode.hpp"
+#include "support/test_worlds.hpp"
 
 namespace hrlnav {
 namespace {
 
 /// A 20 m square room, optionally with a wall segment.
 NavEnvConfig room(Pose2 start, Vec2 goal, bool wall) {
-  OccupancyGrid g(GridGeometry{400, 400, 0.05, {0, 0}});
-  g.fill_rect({0, 0}, {399, 3}, OccupancyGrid::kOccupied);
-  g.fill_rect({0, 396}, {399, 399}, OccupancyGrid::kOccupied);
-  g.fill_rect({0, 0}, {3, 399}, OccupancyGrid::kOccupied);
-  g.fill_rect({396, 0}, {399, 399}, OccupancyGrid::kOccupied);
+  OccupancyGrid g = testing::walled_room(400, 400);
   if (wall) g.fill_rect({200, 120}, {210, 280}, OccupancyGrid::kOccupied);  // x 10-10.5 m, y 6-14 m
-  NavEnvConfig c;
-  c.world = WorldKind::kFixedMap;
-  c.fixed_map = std::make_shared<const OccupancyGrid>(std::move(g));
-  c.start = start;
-  c.goal = goal;
+  NavEnvConfig c = testing::fixed_episode(std::move(g), start, goal, 600);
   c.goal_tolerance = 0.5;
-  c.max_steps = 600;
   return c;
 }
 

@@ -5,24 +5,12 @@
 #include <memory>
 
 #include "hrlnav/crowd/pedestrians.hpp"
+#include "support/test_worlds.hpp"
 
 namespace hrlnav {
 namespace {
 
-NavEnvConfig open_room(Pose2 start, Vec2 goal) {
-  OccupancyGrid g(GridGeometry{400, 400, 0.05, {0, 0}});
-  g.fill_rect({0, 0}, {399, 3}, OccupancyGrid::kOccupied);
-  g.fill_rect({0, 396}, {399, 399}, OccupancyGrid::kOccupied);
-  g.fill_rect({0, 0}, {3, 399}, OccupancyGrid::kOccupied);
-  g.fill_rect({396, 0}, {399, 399}, OccupancyGrid::kOccupied);
-  NavEnvConfig c;
-  c.world = WorldKind::kFixedMap;
-  c.fixed_map = std::make_shared<const OccupancyGrid>(std::move(g));
-  c.start = start;
-  c.goal = goal;
-  c.max_steps = 300;
-  return c;
-}
+NavEnvConfig open_room(Pose2 start, Vec2 goal) { return testing::fixed_episode(testing::walled_room(400, 400), start, goal); }
 
 TEST(RunEpisode, StraightReachesAGoalInAnEmptyRoom) {
   NavEnv env(open_room({3, 3, 0}, {15, 12}));

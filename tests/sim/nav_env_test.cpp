@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "hrlnav/map/grid_planner.hpp"
+#include "support/test_worlds.hpp"
 
 namespace hrlnav {
 namespace {
@@ -79,17 +80,9 @@ TEST(NavEnv, GoalAngleIsInTheRobotFrame) {
 
 /// An empty 20 m room with a wall 2 m ahead of a fixed start.
 NavEnvConfig wall_ahead(bool end_on_crash) {
-  OccupancyGrid g(GridGeometry{400, 400, 0.05, {0, 0}});
-  g.fill_rect({0, 0}, {399, 4}, OccupancyGrid::kOccupied);
-  g.fill_rect({0, 395}, {399, 399}, OccupancyGrid::kOccupied);
-  g.fill_rect({0, 0}, {4, 399}, OccupancyGrid::kOccupied);
-  g.fill_rect({395, 0}, {399, 399}, OccupancyGrid::kOccupied);
+  OccupancyGrid g = testing::walled_room(400, 400, 5);
   g.fill_rect({200, 100}, {205, 300}, OccupancyGrid::kOccupied);  // wall at x = 10 m
-  NavEnvConfig c;
-  c.world = WorldKind::kFixedMap;
-  c.fixed_map = std::make_shared<const OccupancyGrid>(std::move(g));
-  c.start = Pose2{8.0, 10.0, 0.0};
-  c.goal = Vec2{16.0, 10.0};
+  NavEnvConfig c = testing::fixed_episode(std::move(g), {8.0, 10.0, 0.0}, {16.0, 10.0}, 1000);
   c.noise_std_max = 0.0;
   c.end_on_crash = end_on_crash;
   return c;

@@ -9,18 +9,6 @@
 
 namespace hrlnav {
 
-namespace {
-
-/// Distance from p to rectangle r (0 inside); `inside` tells which.
-double distance_to_rect(Vec2 p, const Rect& r, bool& inside) {
-  const double dx = std::max({r.x_min - p.x, 0.0, p.x - r.x_max});
-  const double dy = std::max({r.y_min - p.y, 0.0, p.y - r.y_max});
-  inside = dx == 0.0 && dy == 0.0;
-  return std::hypot(dx, dy);
-}
-
-}  // namespace
-
 DwaConfig parse_dwa_config(const std::string& overrides) {
   DwaConfig c;
   std::stringstream ss(overrides);
@@ -125,13 +113,12 @@ double DwaAgent::rollout_clearance(double v, double w, Pose2& end) const {
   for (int k = 0; k < steps; ++k) {
     pose = integrate(pose, {v, w}, kin);
     for (const Vec2& p : points_) {
-      bool inside = false;
-      const double d = distance_to_rect(pose.inverse_transform(p), fp, inside);
-      if (inside) {
+      const Vec2 local = pose.inverse_transform(p);
+      if (fp.contains(local)) {
         end = pose;
         return -1.0;
       }
-      clearance = std::min(clearance, d);
+      clearance = std::min(clearance, distance_to_rect(local, fp));
     }
   }
   end = pose;

@@ -18,10 +18,7 @@ namespace {
 
 /// Gap between the robot's body rectangle and a disc.
 double body_gap(const Pose2& robot, const Rect& body, const Circle& c) {
-  const Vec2 p = robot.inverse_transform(c.center);
-  const double dx = std::max({body.x_min - p.x, 0.0, p.x - body.x_max});
-  const double dy = std::max({body.y_min - p.y, 0.0, p.y - body.y_max});
-  return std::hypot(dx, dy) - c.radius;
+  return distance_to_rect(robot.inverse_transform(c.center), body) - c.radius;
 }
 
 EpisodeRecord run_recorded(const NavEnv& prototype, const Agent& agent_prototype, int k, const EvalOptions& options) {

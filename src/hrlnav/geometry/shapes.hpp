@@ -48,6 +48,9 @@ double ray_intersect(Vec2 origin, Vec2 dir, const OrientedBox& b) noexcept;
 /// `r` (its boundary). Used to turn footprints into per-ray threshold scans.
 double ray_exit_distance(Vec2 origin, Vec2 dir, const Rect& r) noexcept;
 
+/// Distance from p to the rectangle (0 inside or on it).
+double distance_to_rect(Vec2 p, const Rect& r) noexcept;
+
 /// A circle around the box's four corners: cheap culling of rays.
 Circle bounding_circle(const OrientedBox& b) noexcept;
 
