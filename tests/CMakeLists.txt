@@ -38,3 +38,4 @@ add_test(NAME cli.sim_corridor_random COMMAND hrlnav sim --scenario corridor --a
 set_tests_properties(cli.sim_corridor_random PROPERTIES PASS_REGULAR_EXPRESSION "corridor: 2 episodes of 'random'")
 add_test(NAME cli.sim_unknown_scenario COMMAND hrlnav sim --scenario atlantis)
 set_tests_properties(cli.sim_unknown_scenario PROPERTIES PASS_REGULAR_EXPRESSION "atlantis: scenario: no built-in world")
+hrlnav_test(ros_bridge SOURCES ros_bridge/controller_core_test.cpp DEPS hrlnav::ros_bridge)

@@ -1,0 +1,78 @@
+#pragma once
+// The robot-side controller without ROS: turns laser scans, odometry and a goal
+// into safe velocity commands with an agent, and decides when to stop. The ROS
+// node (ros/controller_node.cpp) only converts messages.
+//
+// This header is C++17 on purpose: ROS 1 message headers do not compile as C++20,
+// so ROS code includes only these bridge headers.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace hrlnav::ros_bridge {
+
+/// A sensor_msgs/LaserScan, in the robot's base frame.
+struct LaserScanData {
+  double stamp = 0.0;  ///< s
+  float angle_min = 0.0F;
+  float angle_increment = 0.0F;
+  float range_min = 0.0F;
+  float range_max = 0.0F;
+  std::vector<float> ranges;
+};
+
+/// A nav_msgs/Odometry reduced to the plane.
+struct OdomData {
+  double stamp = 0.0;
+  double x = 0.0;
+  double y = 0.0;
+  double yaw = 0.0;
+  double v = 0.0;
+  double w = 0.0;
+};
+
+struct ControllerSettings {
+  std::string agent = "dwa";
+  double timeout_s = 0.5;       ///< scan or odometry older than this: stop
+  double goal_tolerance = 0.5;  ///< m: stop when this close to the goal
+};
+
+struct ControlOutput {
+  double v = 0.0;
+  double w = 0.0;
+  bool driving = false;  ///< false: a stop (see `reason`)
+  std::string reason;    ///< "driving", "no goal", "no scan", "stale scan", "stale odometry", "goal reached", "agent error: ..."
+  std::vector<std::string> explanation_names;
+  std::vector<double> explanation;
+};
+
+/// Resamples any scan to `rays` rays over 360 degrees, ray 0 at -pi (the policy's
+/// sensor): each target ray takes the nearest source ray within half a source
+/// increment; NaN, inf, out-of-range returns and directions the scan does not cover
+/// become "no return" (max_range).
+std::vector<float> resample_scan(const LaserScanData& scan, int rays, double max_range);
+
+class ControllerCore {
+ public:
+  /// Throws std::invalid_argument for an unknown agent spec or bad settings.
+  explicit ControllerCore(const ControllerSettings& settings);
+  ~ControllerCore();
+  ControllerCore(const ControllerCore&) = delete;
+  ControllerCore& operator=(const ControllerCore&) = delete;
+
+  void on_scan(const LaserScanData& scan);
+  void on_odom(const OdomData& odom);
+  /// Goal in the odometry frame.
+  void set_goal(double x, double y);
+  /// The command for time `now` (same clock as the stamps). Never NaN; always
+  /// within the robot's limits; zero whenever it is not safe to drive.
+  ControlOutput update(double now);
+  const ControllerSettings& settings() const noexcept;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace hrlnav::ros_bridge

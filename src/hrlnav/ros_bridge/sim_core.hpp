@@ -1,0 +1,70 @@
+#pragma once
+// The simulator as a ROS node needs it, without ROS: a scenario's episode stepped
+// by velocity commands, and what a robot would publish (scan, odometry, map,
+// pedestrians, footprint). C++17 header: see controller_core.hpp.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace hrlnav::ros_bridge {
+
+struct SimSettings {
+  std::string scenario = "mall";  ///< built-in name or scenario YAML
+  std::uint64_t seed = 0;
+  bool end_on_crash = false;  ///< on a robot, a bump does not end the world
+};
+
+struct Disc {
+  double x = 0.0;
+  double y = 0.0;
+  double radius = 0.0;
+};
+
+struct MapData {
+  int width = 0;
+  int height = 0;
+  double resolution = 0.0;
+  double origin_x = 0.0;
+  double origin_y = 0.0;
+  std::vector<std::int8_t> cells;  ///< row-major, row 0 at the bottom (nav_msgs/OccupancyGrid)
+};
+
+class SimCore {
+ public:
+  /// Throws hrlnav::InputError for a bad scenario.
+  explicit SimCore(const SimSettings& settings);
+  ~SimCore();
+  SimCore(const SimCore&) = delete;
+  SimCore& operator=(const SimCore&) = delete;
+
+  /// Advances one control period with the command (clipped; NaN/inf count as zero).
+  void step(double v, double w);
+  void reset();
+
+  double dt() const;
+  double time() const;  ///< s since the episode began
+  /// Robot pose and velocity (x, y, yaw; v, w).
+  void pose(double& x, double& y, double& yaw) const;
+  void velocity(double& v, double& w) const;
+  void goal(double& x, double& y) const;
+  /// "running", "success", "collision" (with end_on_crash) or "timeout".
+  std::string status() const;
+  int crashes() const;
+
+  const std::vector<float>& scan() const;
+  float scan_angle_min() const;
+  float scan_angle_increment() const;
+  float scan_range_max() const;
+
+  MapData map() const;
+  std::vector<Disc> pedestrians() const;
+  /// Body footprint corners in the base frame (counter-clockwise).
+  std::vector<std::pair<double, double>> footprint() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace hrlnav::ros_bridge
