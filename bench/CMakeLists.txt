@@ -1,4 +1,4 @@
-add_library(hrlnav_bench_sim sim_benchmarks.cpp)
+add_library(hrlnav_bench_sim STATIC sim_benchmarks.cpp)
 target_include_directories(hrlnav_bench_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hrlnav_bench_sim PUBLIC benchmark::benchmark PRIVATE hrlnav::crowd hrlnav::sim)
 hrlnav_warnings(hrlnav_bench_sim)

@@ -10,5 +10,6 @@ void add_bench_command(CLI::App& app);
 void add_sim_command(CLI::App& app);
 void add_eval_command(CLI::App& app);
 void add_report_command(CLI::App& app);
+void add_explain_command(CLI::App& app);
 
 }  // namespace hrlnav::cli

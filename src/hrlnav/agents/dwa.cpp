@@ -168,8 +168,10 @@ Twist DwaAgent::act(const Observation& obs) {
       const Vec2 to_goal = goal - end.position();
       double cost = config_.obstacle_bias / std::max(clearance, 1e-3) - config_.speed_bias * v +
                     config_.turn_room_bias * turn_room_deficit(end);
-      if (escaping_) {  // hold the escape direction, ignore the goal
-        cost += config_.heading_bias * 4.0 * std::abs(wrap_angle(escape_bearing - end.theta));
+      if (escaping_) {  // progress along the escape direction instead of towards the goal
+        const Vec2 escape_dir{std::cos(escape_bearing), std::sin(escape_bearing)};
+        cost += -config_.goal_bias * end.position().dot(escape_dir) +
+                config_.heading_bias * std::abs(wrap_angle(escape_bearing - end.theta));
       } else {
         cost += config_.goal_bias * to_goal.norm() +
                 config_.heading_bias * std::abs(wrap_angle(std::atan2(to_goal.y, to_goal.x) - end.theta));

@@ -235,6 +235,18 @@ EvalData load_eval_dir(const std::filesystem::path& dir) {
   return d;
 }
 
+void plot_series(const std::filesystem::path& path, const std::string& title, const std::string& x_label,
+                 const std::vector<double>& x, const std::vector<std::string>& names,
+                 const std::vector<std::vector<double>>& series) {
+  std::vector<LineSeries> lines;
+  for (std::size_t k = 0; k < names.size() && k < series.size(); ++k) lines.push_back({names[k], x, series[k]});
+  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
+  figure_png(path, 1000, 420, [&](cairo_t* cr) {
+    draw_line_chart(cr, {0, 40, 1000, 370}, title, x_label, lines);
+    draw_legend(cr, 20, 24, names);
+  });
+}
+
 ReportFiles make_report(const std::vector<EvalData>& runs, const std::filesystem::path& out) {
   if (runs.empty()) throw std::invalid_argument("make_report: no evaluation folders");
   std::filesystem::create_directories(out);
@@ -384,22 +396,17 @@ ReportFiles make_report(const std::vector<EvalData>& runs, const std::filesystem
         }
       }
       if (pick >= r->explanations.size() || r->explanations[pick].empty()) continue;
-      std::vector<LineSeries> lines;
-      for (std::size_t k = 0; k < names.size(); ++k) {
-        LineSeries ls{names[k], {}, {}};
-        for (std::size_t t = 0; t < r->explanations[pick].size(); ++t) {
-          ls.x.push_back(0.2 * static_cast<double>(t + 1));
-          ls.y.push_back(k < r->explanations[pick][t].size() ? r->explanations[pick][t][k] : kNaN);
+      std::vector<double> t;
+      std::vector<std::vector<double>> values(names.size());
+      for (std::size_t step = 0; step < r->explanations[pick].size(); ++step) {
+        t.push_back(0.2 * static_cast<double>(step + 1));
+        for (std::size_t k = 0; k < names.size(); ++k) {
+          values[k].push_back(k < r->explanations[pick][step].size() ? r->explanations[pick][step][k] : kNaN);
         }
-        lines.push_back(std::move(ls));
       }
       const std::filesystem::path fig9 = out / ("fig9_" + slug(r->scenario) + "_" + slug(a) + ".png");
-      figure_png(fig9, 1000, 420, [&](cairo_t* cr) {
-        draw_line_chart(cr, {0, 40, 1000, 370},
-                        "Explanation along episode " + std::to_string(pick) + " (" + r->scenario + ", " + a + ")", "time (s)",
-                        lines);
-        draw_legend(cr, 20, 24, names);
-      });
+      plot_series(fig9, "Explanation along episode " + std::to_string(pick) + " (" + r->scenario + ", " + a + ")",
+                  "time (s)", t, names, values);
       files.written.push_back(fig9);
     }
   }

@@ -41,6 +41,11 @@ struct ReportFiles {
   std::vector<std::filesystem::path> written;
 };
 
+/// A line chart of named series over time, as a PNG (e.g. an explanation trace).
+void plot_series(const std::filesystem::path& path, const std::string& title, const std::string& x_label,
+                 const std::vector<double>& x, const std::vector<std::string>& names,
+                 const std::vector<std::vector<double>>& series);
+
 /// Writes the report's files into `out`; returns what was written.
 ReportFiles make_report(const std::vector<EvalData>& runs, const std::filesystem::path& out);
 
