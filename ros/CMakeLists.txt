@@ -58,3 +58,8 @@ hrlnav_ros_target(hrlnav_ros_check)
 
 # A package.xml beside the binaries lets roslaunch find them (ROS_PACKAGE_PATH=build/ros).
 configure_file(package.xml ${CMAKE_CURRENT_BINARY_DIR}/package.xml COPYONLY)
+
+if(HRLNAV_BUILD_TESTS)
+  add_test(NAME ros.integration COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/integration_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(ros.integration PROPERTIES TIMEOUT 240 RUN_SERIAL TRUE LABELS ros)
+endif()

@@ -1,8 +1,10 @@
 // Checks for the ROS integration test (ros/test/integration_test.sh):
 //   ros_check reach GX GY TOLERANCE TIMEOUT   odometry comes within TOLERANCE of the goal
 //   ros_check stop LATENCY TIMEOUT            after the last scan, cmd_vel is zero within LATENCY s
+//   ros_check goal X Y                        publishes a goal (odom frame) and waits for it to arrive
 //   ros_check robust SECONDS                  odd scans (NaN/inf, 1081 rays over 270 deg) give finite,
 //                                             bounded, non-zero commands
+#include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/Twist.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
@@ -66,6 +68,23 @@ int stop(double latency, double timeout) {
   return dt <= latency && driving_seen ? 0 : 1;
 }
 
+int goal(double x, double y) {
+  ros::NodeHandle nh;
+  ros::Publisher pub = nh.advertise<geometry_msgs::PoseStamped>("move_base_simple/goal", 1, true);
+  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(5.0);
+  while (ros::ok() && pub.getNumSubscribers() == 0 && ros::WallTime::now() < end) ros::WallDuration(0.02).sleep();
+  geometry_msgs::PoseStamped g;
+  g.header.frame_id = "odom";
+  g.header.stamp = ros::Time::now();
+  g.pose.position.x = x;
+  g.pose.position.y = y;
+  g.pose.orientation.w = 1.0;
+  pub.publish(g);
+  ros::WallDuration(0.5).sleep();  // latched: let subscribers receive it
+  std::printf("goal: (%.2f, %.2f) sent to %u subscriber(s)\n", x, y, pub.getNumSubscribers());
+  return pub.getNumSubscribers() > 0 ? 0 : 1;
+}
+
 int robust(double seconds) {
   ros::NodeHandle nh;
   ros::Publisher scan_pub = nh.advertise<sensor_msgs::LaserScan>("scan", 1);
@@ -119,6 +138,7 @@ int main(int argc, char** argv) {
   const std::string mode = argv[1];
   if (mode == "reach" && argc == 6) return reach(std::atof(argv[2]), std::atof(argv[3]), std::atof(argv[4]), std::atof(argv[5]));
   if (mode == "stop" && argc == 4) return stop(std::atof(argv[2]), std::atof(argv[3]));
+  if (mode == "goal" && argc == 4) return goal(std::atof(argv[2]), std::atof(argv[3]));
   if (mode == "robust" && argc == 3) return robust(std::atof(argv[2]));
   std::fprintf(stderr, "usage: see the comment at the top of ros_check.cpp\n");
   return 2;

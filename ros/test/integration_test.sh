@@ -1,0 +1,62 @@
+#!/usr/bin/env bash
+# ROS integration test: a ROS master on loopback, the simulator and the controller
+# (DWA) on a small scenario. Checks that the robot reaches the goal, that cmd_vel
+# goes to zero within 0.5 s after the scan stops, that odd scans (NaN/inf, another
+# ray count) are handled, and that `hrlnav explain` works on a bag recorded here.
+# Usage: integration_test.sh BUILD_DIR SOURCE_DIR. Cleans up every process it starts.
+set -uo pipefail
+build=$(realpath "$1")
+src=$(realpath "$2")
+work=$(mktemp -d /tmp/hrlnav_ros_test.XXXXXX)
+port=$((11400 + RANDOM % 400))
+export ROS_MASTER_URI="http://127.0.0.1:${port}" ROS_IP=127.0.0.1 ROS_HOME="$work/ros_home" ROS_LOG_DIR="$work/log"
+pids=()
+cleanup() {
+  for p in "${pids[@]}"; do kill -INT "$p" 2>/dev/null; done
+  sleep 0.5
+  for p in "${pids[@]}"; do kill -KILL "$p" 2>/dev/null; wait "$p" 2>/dev/null; done
+  rm -rf "$work"
+}
+trap cleanup EXIT
+fail() { echo "FAIL: $*"; for f in "$work"/*.log; do echo "--- $f"; tail -n 20 "$f"; done; exit 1; }
+
+roscore -p "$port" >"$work/roscore.log" 2>&1 &
+pids+=($!)
+for _ in $(seq 100); do rostopic list >/dev/null 2>&1 && break; sleep 0.1; done
+rostopic list >/dev/null 2>&1 || fail "ROS master did not start"
+
+scenario="$src/tests/data/ros_room_scenario.yaml"
+"$build/ros/hrlnav_sim" _scenario:="$scenario" _seed:=3 >"$work/sim.log" 2>&1 &
+sim=$!
+pids+=($sim)
+"$build/ros/hrlnav_controller" _agent:=dwa _timeout:=0.3 _goal_tolerance:=0.5 >"$work/controller.log" 2>&1 &
+pids+=($!)
+rosbag record -O "$work/run.bag" /scan /odom /move_base_simple/goal >"$work/bag.log" 2>&1 &
+bag=$!
+pids+=($bag)
+
+echo "== 1. the robot reaches the goal (8, 6)"
+"$build/ros/hrlnav_ros_check" reach 8.0 6.0 0.6 90 || fail "goal not reached"
+
+kill -INT "$bag"; wait "$bag" 2>/dev/null
+echo "== 2. the scan stops: cmd_vel must be zero within 0.5 s"
+# Drive somewhere else first, so that the controller is moving when the scan stops.
+"$build/ros/hrlnav_ros_check" goal 2.0 8.5 || fail "could not send a goal"
+"$build/ros/hrlnav_ros_check" stop 0.5 10 >"$work/stop.out" 2>&1 &
+checker=$!
+sleep 3
+kill -INT "$sim"; wait "$sim" 2>/dev/null
+wait "$checker"; rc=$?
+cat "$work/stop.out"
+[ $rc -eq 0 ] || fail "cmd_vel did not stop in time"
+
+echo "== 3. NaN/inf and a 1081-ray 270-degree scan are handled"
+"$build/ros/hrlnav_ros_check" robust 3 || fail "odd scans were not handled"
+
+echo "== 4. hrlnav explain on the recorded bag"
+"$build/apps/hrlnav/hrlnav" explain --agent dwa --bag "$work/run.bag" --out "$work/explain" || fail "explain failed"
+rows=$(($(wc -l <"$work/explain/explanation.csv") - 1))
+[ "$rows" -gt 20 ] || fail "explanation trace has only $rows rows"
+[ -s "$work/explain/explanation.png" ] || fail "no explanation plot"
+echo "explain: $rows steps"
+echo "1 passed, 0 failed"
