@@ -63,3 +63,13 @@ if(HRLNAV_BUILD_TESTS)
   add_test(NAME ros.integration COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/integration_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
   set_tests_properties(ros.integration PROPERTIES TIMEOUT 240 RUN_SERIAL TRUE LABELS ros)
 endif()
+
+# roslaunch finds the package (and its launch files and RViz config) in build/ros.
+foreach(f launch/sim.launch launch/controller.launch rviz/hrlnav.rviz)
+  configure_file(${f} ${CMAKE_CURRENT_BINARY_DIR}/${f} COPYONLY)
+endforeach()
+if(HRLNAV_BUILD_TESTS)
+  add_test(NAME ros.launch_files COMMAND ${CMAKE_COMMAND} -E env ROS_PACKAGE_PATH=${CMAKE_CURRENT_BINARY_DIR}
+    roslaunch --nodes hrlnav sim.launch rviz:=false)
+  set_tests_properties(ros.launch_files PROPERTIES PASS_REGULAR_EXPRESSION "/hrlnav_sim.*/hrlnav_controller|/hrlnav_controller.*/hrlnav_sim" LABELS ros)
+endif()

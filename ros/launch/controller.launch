@@ -1,0 +1,20 @@
+<!-- The deployment node on a robot: remap the topics to the robot's.
+     ROS_PACKAGE_PATH=$PWD/build/ros roslaunch hrlnav controller.launch agent:=dwa scan:=/front/scan -->
+<launch>
+  <arg name="agent" default="dwa"/>
+  <arg name="scan" default="scan"/>
+  <arg name="odom" default="odom"/>
+  <arg name="goal" default="move_base_simple/goal"/>
+  <arg name="cmd_vel" default="cmd_vel"/>
+  <node pkg="hrlnav" type="hrlnav_controller" name="hrlnav_controller" output="screen">
+    <param name="agent" value="$(arg agent)"/>
+    <param name="rate" value="5.0"/>
+    <param name="timeout" value="0.5"/>
+    <param name="goal_tolerance" value="0.5"/>
+    <param name="odom_frame" value="odom"/>
+    <remap from="scan" to="$(arg scan)"/>
+    <remap from="odom" to="$(arg odom)"/>
+    <remap from="move_base_simple/goal" to="$(arg goal)"/>
+    <remap from="cmd_vel" to="$(arg cmd_vel)"/>
+  </node>
+</launch>
