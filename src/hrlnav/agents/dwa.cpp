@@ -112,8 +112,13 @@ double DwaAgent::rollout_clearance(double v, double w, Pose2& end) const {
   const int steps = std::max(1, static_cast<int>(std::lround(config_.sim_time / config_.sim_step)));
   for (int k = 0; k < steps; ++k) {
     pose = integrate(pose, {v, w}, kin);
+    // The hot loop of DWA: one rotation per pose, not per point.
+    const double c = std::cos(pose.theta);
+    const double s = std::sin(pose.theta);
     for (const Vec2& p : points_) {
-      const Vec2 local = pose.inverse_transform(p);
+      const double dx = p.x - pose.x;
+      const double dy = p.y - pose.y;
+      const Vec2 local{c * dx + s * dy, -s * dx + c * dy};
       if (fp.contains(local)) {
         end = pose;
         return -1.0;
