@@ -108,7 +108,7 @@ double DwaAgent::rollout_clearance(double v, double w, Pose2& end) const {
   RobotConfig kin = context_.robot;
   kin.dt = config_.sim_step;
   Pose2 pose;  // robot frame: start at the origin
-  double clearance = std::numeric_limits<double>::infinity();
+  double clearance_sq = std::numeric_limits<double>::infinity();
   const int steps = std::max(1, static_cast<int>(std::lround(config_.sim_time / config_.sim_step)));
   for (int k = 0; k < steps; ++k) {
     pose = integrate(pose, {v, w}, kin);
@@ -119,15 +119,16 @@ double DwaAgent::rollout_clearance(double v, double w, Pose2& end) const {
       const double dx = p.x - pose.x;
       const double dy = p.y - pose.y;
       const Vec2 local{c * dx + s * dy, -s * dx + c * dy};
-      if (fp.contains(local)) {
+      const double d2 = squared_distance_to_rect(local, fp);
+      if (d2 == 0.0 && fp.contains(local)) {
         end = pose;
         return -1.0;
       }
-      clearance = std::min(clearance, distance_to_rect(local, fp));
+      clearance_sq = std::min(clearance_sq, d2);
     }
   }
   end = pose;
-  return clearance;
+  return std::sqrt(clearance_sq);
 }
 
 double DwaAgent::turn_room_deficit(const Pose2& pose) const {

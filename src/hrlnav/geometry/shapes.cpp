@@ -54,12 +54,6 @@ double ray_exit_distance(Vec2 origin, Vec2 dir, const Rect& r) noexcept {
   return std::max(t, 0.0);
 }
 
-double distance_to_rect(Vec2 p, const Rect& r) noexcept {
-  const double dx = std::max({r.x_min - p.x, 0.0, p.x - r.x_max});
-  const double dy = std::max({r.y_min - p.y, 0.0, p.y - r.y_max});
-  return std::hypot(dx, dy);
-}
-
 Circle bounding_circle(const OrientedBox& b) noexcept {
   const Vec2 centre_local{(b.local.x_min + b.local.x_max) * 0.5, (b.local.y_min + b.local.y_max) * 0.5};
   const double r = 0.5 * std::hypot(b.local.x_max - b.local.x_min, b.local.y_max - b.local.y_min);

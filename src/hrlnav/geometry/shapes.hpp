@@ -2,6 +2,7 @@
 // Shapes the LiDAR can see besides the static map (pedestrian bodies, legs, other
 // robots), and analytic ray intersection with them.
 #include <array>
+#include <cmath>
 #include <limits>
 
 #include "hrlnav/geometry/pose.hpp"
@@ -48,8 +49,16 @@ double ray_intersect(Vec2 origin, Vec2 dir, const OrientedBox& b) noexcept;
 /// `r` (its boundary). Used to turn footprints into per-ray threshold scans.
 double ray_exit_distance(Vec2 origin, Vec2 dir, const Rect& r) noexcept;
 
+/// Squared distance from p to the rectangle (0 inside or on it); cheap enough for
+/// hot loops that only compare distances.
+inline double squared_distance_to_rect(Vec2 p, const Rect& r) noexcept {
+  const double dx = p.x < r.x_min ? r.x_min - p.x : (p.x > r.x_max ? p.x - r.x_max : 0.0);
+  const double dy = p.y < r.y_min ? r.y_min - p.y : (p.y > r.y_max ? p.y - r.y_max : 0.0);
+  return dx * dx + dy * dy;
+}
+
 /// Distance from p to the rectangle (0 inside or on it).
-double distance_to_rect(Vec2 p, const Rect& r) noexcept;
+inline double distance_to_rect(Vec2 p, const Rect& r) noexcept { return std::sqrt(squared_distance_to_rect(p, r)); }
 
 /// A circle around the box's four corners: cheap culling of rays.
 Circle bounding_circle(const OrientedBox& b) noexcept;
