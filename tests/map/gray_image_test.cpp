@@ -9,18 +9,13 @@
 
 #include "hrlnav/core/error.hpp"
 
+#include "support/expect_input_error.hpp"
+
 namespace hrlnav {
 namespace {
 
-/// Expects decoding to fail with an InputError mentioning `field`.
 void expect_error(const std::string& bytes, const std::string& field) {
-  try {
-    decode_gray_image(bytes, "test.pgm");
-    FAIL() << "expected an error mentioning " << field;
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.source(), "test.pgm");
-    EXPECT_EQ(e.field(), field) << e.what();
-  }
+  testing::expect_input_error([&] { decode_gray_image(bytes, "test.pgm"); }, "test.pgm", field, bytes);
 }
 
 TEST(DecodePgm, BinaryEightBit) {

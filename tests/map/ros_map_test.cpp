@@ -8,6 +8,8 @@
 #include "hrlnav/core/atomic_file.hpp"
 #include "hrlnav/core/error.hpp"
 
+#include "support/expect_input_error.hpp"
+
 namespace hrlnav {
 namespace {
 
@@ -75,15 +77,8 @@ TEST(OccupancyFromImage, ScaleNegateAndRawModes) {
   EXPECT_EQ(g.at({2, 0}), OccupancyGrid::kUnknown);
 }
 
-/// A YAML that must be refused with an error naming `field`.
 void expect_yaml_error(const std::string& yaml, const std::string& field) {
-  try {
-    parse_ros_map_yaml(yaml, "bad.yaml");
-    FAIL() << "accepted: " << yaml;
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.source(), "bad.yaml");
-    EXPECT_EQ(e.field(), field) << e.what();
-  }
+  testing::expect_input_error([&] { parse_ros_map_yaml(yaml, "bad.yaml"); }, "bad.yaml", field, yaml);
 }
 
 TEST(ParseRosMapYaml, BadInputNamesTheField) {

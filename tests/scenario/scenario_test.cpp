@@ -8,6 +8,8 @@
 #include "hrlnav/map/grid_planner.hpp"
 #include "hrlnav/sim/vec_env.hpp"
 
+#include "support/expect_input_error.hpp"
+
 namespace hrlnav {
 namespace {
 
@@ -19,13 +21,7 @@ const fs::path kShared = HRLNAV_SHARED_DIR;
 std::string outdoor(const std::string& rest) { return "map: {generate: {type: outdoor, seed: 1}}\n" + rest; }
 
 void expect_error(const std::string& yaml, const std::string& key) {
-  try {
-    parse_scenario(yaml, "test.yaml", kData);
-    FAIL() << "accepted:\n" << yaml;
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.source(), "test.yaml");
-    EXPECT_EQ(e.field(), key) << e.what();
-  }
+  testing::expect_input_error([&] { parse_scenario(yaml, "test.yaml", kData); }, "test.yaml", key, yaml);
 }
 
 TEST(Scenario, BuiltInWorldsLoadWithTheirCrowds) {
