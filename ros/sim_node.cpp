@@ -1,6 +1,8 @@
 // hrlnav_sim: runs a scenario and publishes what a robot would — scan, odom, tf
 // (odom -> base_link, map -> odom), the map, pedestrians and the footprint — and
-// drives the robot with cmd_vel. Real time (or ~speed times faster, with /clock).
+// drives the robot with cmd_vel. Steps in real time (or ~speed times faster), or
+// with ~lockstep one step per cmd_vel message, as fast as commands arrive; both
+// faster modes publish /clock (run the other nodes with /use_sim_time true).
 #include <geometry_msgs/PolygonStamped.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/TransformStamped.h>
@@ -46,6 +48,7 @@ int main(int argc, char** argv) {
   double cmd_timeout = 0.5;
   bool publish_goal = true;
   bool publish_clock = false;
+  bool lockstep = false;
   std::string map_frame = "map";
   std::string odom_frame = "odom";
   std::string base_frame = "base_link";
@@ -56,6 +59,8 @@ int main(int argc, char** argv) {
   pnh.param("cmd_timeout", cmd_timeout, 0.5);
   pnh.param("publish_goal", publish_goal, true);
   pnh.param("publish_clock", publish_clock, false);
+  pnh.param("lockstep", lockstep, false);
+  publish_clock = publish_clock || lockstep || speed != 1.0;
   settings.seed = static_cast<std::uint64_t>(seed);
   if (!(speed > 0.0)) {
     ROS_FATAL("~speed must be positive");
@@ -107,13 +112,6 @@ int main(int argc, char** argv) {
     goal.pose.orientation.w = 1.0;
     goal_pub.publish(goal);
   }
-
-  geometry_msgs::Twist command;
-  ros::Time command_time;
-  ros::Subscriber cmd_sub = nh.subscribe<geometry_msgs::Twist>("cmd_vel", 1, [&](const geometry_msgs::TwistConstPtr& c) {
-    command = *c;
-    command_time = ros::Time::now();
-  });
 
   std::string last_status;
   const auto publish_state = [&](const ros::Time& now) {
@@ -195,19 +193,40 @@ int main(int argc, char** argv) {
   };
 
   double sim_time = 0.0;
-  publish_state(ros::Time::now());
-  ros::WallTimer timer = nh.createWallTimer(ros::WallDuration(sim->dt() / speed), [&](const ros::WallTimerEvent&) {
-    // A base that hears nothing for cmd_timeout stops, as real robot bases do.
-    const bool fresh = !command_time.isZero() && (ros::Time::now() - command_time).toSec() <= cmd_timeout;
-    sim->step(fresh ? command.linear.x : 0.0, fresh ? command.angular.z : 0.0);
+  const auto advance = [&](double v, double w) {
+    sim->step(v, w);
     sim_time += sim->dt();
     if (publish_clock) {
       rosgraph_msgs::Clock clock;
       clock.clock = ros::Time(sim_time);
       clock_pub.publish(clock);
     }
-    publish_state(ros::Time::now());
+    publish_state(publish_clock ? ros::Time(sim_time) : ros::Time::now());
+  };
+  if (publish_clock) {
+    rosgraph_msgs::Clock clock;
+    clock.clock = ros::Time(0.0);
+    clock_pub.publish(clock);
+  }
+  publish_state(publish_clock ? ros::Time(0.0) : ros::Time::now());
+
+  geometry_msgs::Twist command;
+  ros::WallTime command_time;
+  ros::Subscriber cmd_sub = nh.subscribe<geometry_msgs::Twist>("cmd_vel", 1, [&](const geometry_msgs::TwistConstPtr& c) {
+    command = *c;
+    command_time = ros::WallTime::now();
+    if (lockstep) advance(command.linear.x, command.angular.z);  // one step per command
   });
+  const auto fresh = [&] { return !command_time.isZero() && (ros::WallTime::now() - command_time).toSec() <= cmd_timeout; };
+  // Real time (or faster): step on a wall-clock timer with the latest command; a base
+  // that hears nothing for cmd_timeout stops, as real robot bases do. In lockstep the
+  // timer only keeps the world going (robot standing) while no commands come.
+  ros::WallTimer timer = nh.createWallTimer(ros::WallDuration(lockstep ? cmd_timeout : sim->dt() / speed),
+                                            [&](const ros::WallTimerEvent&) {
+                                              if (lockstep && fresh()) return;
+                                              const bool drive = !lockstep && fresh();
+                                              advance(drive ? command.linear.x : 0.0, drive ? command.angular.z : 0.0);
+                                            });
   ros::spin();
   return 0;
 }
