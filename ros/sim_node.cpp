@@ -80,6 +80,7 @@ int main(int argc, char** argv) {
   ros::Publisher goal_pub = nh.advertise<geometry_msgs::PoseStamped>("move_base_simple/goal", 1, true);
   ros::Publisher people_pub = pnh.advertise<visualization_msgs::MarkerArray>("pedestrians", 1);
   ros::Publisher footprint_pub = pnh.advertise<geometry_msgs::PolygonStamped>("footprint", 1);
+  ros::Publisher outlines_pub = pnh.advertise<visualization_msgs::MarkerArray>("footprint_outlines", 1);
   ros::Publisher status_pub = pnh.advertise<std_msgs::String>("status", 1, true);
   ros::Publisher clock_pub = nh.advertise<rosgraph_msgs::Clock>("clock", 1);
   tf2_ros::TransformBroadcaster tf_pub;
@@ -183,6 +184,31 @@ int main(int argc, char** argv) {
       fp.polygon.points.push_back(pt);
     }
     footprint_pub.publish(fp);
+    // The collision (red) and discomfort (yellow) outlines around the body.
+    visualization_msgs::MarkerArray outlines;
+    const char* names[] = {"collision", "discomfort"};
+    for (int k = 0; k < 2; ++k) {
+      visualization_msgs::Marker line;
+      line.header = fp.header;
+      line.ns = names[k];
+      line.id = k;
+      line.type = visualization_msgs::Marker::LINE_STRIP;
+      line.pose.orientation.w = 1.0;
+      line.scale.x = 0.03;
+      line.color.r = 1.0F;
+      line.color.g = k == 0 ? 0.1F : 0.8F;
+      line.color.a = 1.0F;
+      auto corners = sim->footprint(names[k]);
+      corners.push_back(corners.front());
+      for (const auto& [cx, cy] : corners) {
+        geometry_msgs::Point pt;
+        pt.x = cx;
+        pt.y = cy;
+        line.points.push_back(pt);
+      }
+      outlines.markers.push_back(line);
+    }
+    outlines_pub.publish(outlines);
     if (sim->status() != last_status) {
       last_status = sim->status();
       std_msgs::String st;

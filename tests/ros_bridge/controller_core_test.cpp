@@ -156,6 +156,8 @@ TEST(SimCore, DrivesTheScenarioAndExposesWhatARobotPublishes) {
   EXPECT_EQ(v, 0.0);
   EXPECT_EQ(sim.status(), "running");
   EXPECT_EQ(sim.footprint().size(), 4U);
+  EXPECT_DOUBLE_EQ(sim.footprint("collision")[2].first, 0.6);   // front of the collision box
+  EXPECT_DOUBLE_EQ(sim.footprint("discomfort")[2].second, 1.1);
 }
 
 }  // namespace

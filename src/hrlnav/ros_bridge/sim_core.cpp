@@ -77,9 +77,11 @@ std::vector<Disc> SimCore::pedestrians() const {
   return out;
 }
 
-std::vector<std::pair<double, double>> SimCore::footprint() const {
+std::vector<std::pair<double, double>> SimCore::footprint(const std::string& which) const {
+  const RobotConfig& rc = impl_->env->config().robot;
+  const Rect& r = which == "collision" ? rc.collision : (which == "discomfort" ? rc.discomfort : rc.body);
   std::vector<std::pair<double, double>> out;
-  for (const Vec2& c : impl_->env->config().robot.body.corners()) out.emplace_back(c.x, c.y);
+  for (const Vec2& c : r.corners()) out.emplace_back(c.x, c.y);
   return out;
 }
 

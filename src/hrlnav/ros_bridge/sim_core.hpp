@@ -59,8 +59,9 @@ class SimCore {
 
   MapData map() const;
   std::vector<Disc> pedestrians() const;
-  /// Body footprint corners in the base frame (counter-clockwise).
-  std::vector<std::pair<double, double>> footprint() const;
+  /// Footprint corners in the base frame (counter-clockwise): "body", "collision"
+  /// (scan inside is a crash) or "discomfort".
+  std::vector<std::pair<double, double>> footprint(const std::string& which = "body") const;
 
  private:
   struct Impl;
