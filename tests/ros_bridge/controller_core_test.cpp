@@ -6,6 +6,7 @@
 #include <limits>
 #include <numbers>
 
+#include "hrlnav/ros_bridge/explain.hpp"
 #include "hrlnav/ros_bridge/sim_core.hpp"
 
 namespace hrlnav::ros_bridge {
@@ -158,6 +159,40 @@ TEST(SimCore, DrivesTheScenarioAndExposesWhatARobotPublishes) {
   EXPECT_EQ(sim.footprint().size(), 4U);
   EXPECT_DOUBLE_EQ(sim.footprint("collision")[2].first, 0.6);   // front of the collision box
   EXPECT_DOUBLE_EQ(sim.footprint("discomfort")[2].second, 1.1);
+}
+
+}  // namespace
+}  // namespace hrlnav::ros_bridge
+
+namespace hrlnav::ros_bridge {
+namespace {
+
+TEST(ExplainRecording, ReplaysEveryScanWithTheLatestOdometry) {
+  Recording rec;
+  for (int i = 0; i < 20; ++i) {
+    rec.odometry.push_back({0.1 * i, 0.05 * i, 0.0, 0.0, 0.25, 0.0});
+    rec.scans.push_back(full_scan(360, 8.0F, 0.1 * i + 0.01));
+  }
+  rec.goal = std::make_pair(6.0, 0.0);
+  const ExplanationTrace t = explain_recording(rec, "straight", std::nullopt);
+  ASSERT_EQ(t.time_s.size(), 20U);
+  EXPECT_NEAR(t.time_s.back(), 1.9, 1e-9);
+  EXPECT_EQ(t.reason.front(), "driving");
+  EXPECT_DOUBLE_EQ(t.v.front(), 0.5);  // straight at a goal dead ahead
+  EXPECT_TRUE(t.names.empty());        // straight does not explain itself
+  // A given goal wins over the recorded one: behind the robot, so it turns first.
+  const ExplanationTrace back = explain_recording(rec, "straight", std::make_pair(-5.0, 0.0));
+  EXPECT_DOUBLE_EQ(back.v.front(), 0.0);
+}
+
+TEST(ExplainRecording, MissingPiecesAreClearErrors) {
+  Recording rec;
+  EXPECT_THROW(explain_recording(rec, "dwa", std::nullopt), std::invalid_argument);  // no goal
+  EXPECT_THROW(explain_recording(rec, "dwa", std::make_pair(1.0, 1.0)), std::invalid_argument);  // no scans
+  rec.scans.push_back(full_scan(10, 1.0F));
+  EXPECT_THROW(explain_recording(rec, "dwa", std::make_pair(1.0, 1.0)), std::invalid_argument);  // no odometry
+  rec.odometry.push_back({});
+  EXPECT_THROW(explain_recording(rec, "warp", std::make_pair(1.0, 1.0)), std::invalid_argument);  // unknown agent
 }
 
 }  // namespace
