@@ -3,5 +3,10 @@ target_include_directories(hrlnav_bench_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hrlnav_bench_sim PUBLIC benchmark::benchmark PRIVATE hrlnav::crowd hrlnav::sim)
 hrlnav_warnings(hrlnav_bench_sim)
 
+add_library(hrlnav_bench_agents STATIC agent_benchmarks.cpp)
+target_include_directories(hrlnav_bench_agents PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hrlnav_bench_agents PUBLIC benchmark::benchmark PRIVATE hrlnav::agents hrlnav::scenario)
+hrlnav_warnings(hrlnav_bench_agents)
+
 add_executable(hrlnav_benchmarks benchmarks_main.cpp)
-target_link_libraries(hrlnav_benchmarks PRIVATE hrlnav_bench_sim)
+target_link_libraries(hrlnav_benchmarks PRIVATE hrlnav_bench_sim hrlnav_bench_agents)

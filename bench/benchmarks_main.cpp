@@ -1,10 +1,12 @@
 // Stand-alone Google Benchmark binary for all hrlnav benchmarks.
 #include <benchmark/benchmark.h>
 
+#include "agent_benchmarks.hpp"
 #include "sim_benchmarks.hpp"
 
 int main(int argc, char** argv) {
   hrlnav::bench::register_sim_benchmarks();
+  hrlnav::bench::register_agent_benchmarks();
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();
