@@ -32,7 +32,7 @@ void add_render_command(CLI::App& app) {
     for (int i = 0; i < args->steps && !env.episode_over(); ++i) env.step({args->command[0], args->command[1]});
     RenderOptions options;
     const GridGeometry& g = env.world().map->geometry();
-    options.pixels_per_metre = args->scale > 0.0 ? args->scale : std::clamp(1000.0 / std::max(g.width_m(), g.height_m()), 2.0, 50.0);
+    options.pixels_per_metre = args->scale > 0.0 ? args->scale : fit_pixels_per_metre(g, 1000.0);
     render_png(scene_of(env), options, args->out);
     fmt::print("wrote {} (start ({:.2f}, {:.2f}), goal ({:.2f}, {:.2f}), {} steps)\n", args->out, env.trail().front().x,
                env.trail().front().y, env.goal().x, env.goal().y, env.steps());

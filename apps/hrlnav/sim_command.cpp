@@ -14,15 +14,6 @@
 
 namespace hrlnav::cli {
 
-namespace {
-
-double fit_scale(const NavEnv& env, double target_px) {
-  const GridGeometry& g = env.world().map->geometry();
-  return std::clamp(target_px / std::max(g.width_m(), g.height_m()), 2.0, 50.0);
-}
-
-}  // namespace
-
 void add_sim_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("sim", "Run episodes of an agent in a scenario");
   struct Args : EpisodeOptions {
@@ -58,7 +49,7 @@ void add_sim_command(CLI::App& app) {
           const bool final_step = last != nullptr && (last->terminated || last->truncated);
           if (e.steps() % args->gif_every != 0 && !final_step) return;
           if (!gif) {
-            options.pixels_per_metre = args->scale > 0.0 ? args->scale : fit_scale(e, 800.0);
+            options.pixels_per_metre = args->scale > 0.0 ? args->scale : fit_pixels_per_metre(e.world().map->geometry(), 800.0);
             const Image first = render_scene(scene_of(e), options);
             gif = std::make_unique<GifWriter>(args->gif, first.width, first.height, 10 * args->gif_every);
             gif->add_frame(first);
@@ -74,7 +65,7 @@ void add_sim_command(CLI::App& app) {
       }
       if (k == 0 && !args->png.empty()) {
         RenderOptions png_options;
-        png_options.pixels_per_metre = args->scale > 0.0 ? args->scale : fit_scale(env, 1000.0);
+        png_options.pixels_per_metre = args->scale > 0.0 ? args->scale : fit_pixels_per_metre(env.world().map->geometry(), 1000.0);
         render_png(scene_of(env), png_options, args->png);
         fmt::print("wrote {}\n", args->png);
       }

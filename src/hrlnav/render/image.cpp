@@ -2,6 +2,7 @@
 
 #include <cairo.h>
 
+#include <cstring>
 #include <stdexcept>
 #include <string>
 
@@ -25,6 +26,21 @@ void write_png(const Image& image, const std::filesystem::path& path) {
     throw;
   }
   cairo_surface_destroy(surface);
+}
+
+Image image_from_surface(cairo_surface_t* surface) {
+  cairo_surface_flush(surface);
+  Image image;
+  image.width = cairo_image_surface_get_width(surface);
+  image.height = cairo_image_surface_get_height(surface);
+  image.argb.resize(static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height));
+  const unsigned char* data = cairo_image_surface_get_data(surface);
+  const int stride = cairo_image_surface_get_stride(surface);
+  for (int y = 0; y < image.height; ++y) {
+    std::memcpy(&image.argb[static_cast<std::size_t>(y) * static_cast<std::size_t>(image.width)],
+                data + static_cast<std::ptrdiff_t>(y) * stride, static_cast<std::size_t>(image.width) * 4);
+  }
+  return image;
 }
 
 }  // namespace hrlnav

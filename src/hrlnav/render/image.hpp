@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <vector>
 
+typedef struct _cairo_surface cairo_surface_t;  // NOLINT: Cairo's own declaration
+
 namespace hrlnav {
 
 /// Pixels as 0xAARRGGBB, row 0 at the top (Cairo's ARGB32, premultiplied alpha).
@@ -18,5 +20,8 @@ struct Image {
 
 /// Writes a PNG atomically (temporary file + rename).
 void write_png(const Image& image, const std::filesystem::path& path);
+
+/// A copy of an ARGB32 Cairo image surface's pixels (flushed first).
+Image image_from_surface(cairo_surface_t* surface);
 
 }  // namespace hrlnav

@@ -2,8 +2,8 @@
 
 #include <cairo.h>
 
+#include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -169,18 +169,11 @@ Image render_scene(const Scene& scene, const RenderOptions& options) {
       cairo_fill(cr);
     }
   }
-  cairo_surface_flush(surface.get());
-  Image image;
-  image.width = cairo_image_surface_get_width(surface.get());
-  image.height = cairo_image_surface_get_height(surface.get());
-  image.argb.resize(static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height));
-  const unsigned char* data = cairo_image_surface_get_data(surface.get());
-  const int stride = cairo_image_surface_get_stride(surface.get());
-  for (int y = 0; y < image.height; ++y) {
-    std::memcpy(&image.argb[static_cast<std::size_t>(y) * static_cast<std::size_t>(image.width)],
-                data + static_cast<std::ptrdiff_t>(y) * stride, static_cast<std::size_t>(image.width) * 4);
-  }
-  return image;
+  return image_from_surface(surface.get());
+}
+
+double fit_pixels_per_metre(const GridGeometry& map, double target_px) {
+  return std::clamp(target_px / std::max(map.width_m(), map.height_m()), 2.0, 50.0);
 }
 
 void render_png(const Scene& scene, const RenderOptions& options, const std::filesystem::path& path) {

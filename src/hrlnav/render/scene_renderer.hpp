@@ -21,6 +21,10 @@ struct RenderOptions {
 /// an absurd image size.
 Image render_scene(const Scene& scene, const RenderOptions& options);
 
+/// A scale that makes the map about `target_px` pixels on its longer side
+/// (within 2..50 px/m).
+double fit_pixels_per_metre(const GridGeometry& map, double target_px);
+
 /// Renders `scene` and writes it to `path` as PNG (atomically).
 void render_png(const Scene& scene, const RenderOptions& options, const std::filesystem::path& path);
 

@@ -133,17 +133,7 @@ void figure_png(const std::filesystem::path& path, int w, int h, const Draw& dra
   cairo_paint(cr);
   draw(cr);
   cairo_destroy(cr);
-  cairo_surface_flush(surface);
-  Image img;
-  img.width = w;
-  img.height = h;
-  img.argb.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
-  const unsigned char* data = cairo_image_surface_get_data(surface);
-  const int stride = cairo_image_surface_get_stride(surface);
-  for (int y = 0; y < h; ++y) {
-    std::memcpy(&img.argb[static_cast<std::size_t>(y) * static_cast<std::size_t>(w)], data + static_cast<std::ptrdiff_t>(y) * stride,
-                static_cast<std::size_t>(w) * 4);
-  }
+  const Image img = image_from_surface(surface);
   cairo_surface_destroy(surface);
   write_png(img, path);
 }
@@ -338,7 +328,7 @@ ReportFiles make_report(const std::vector<EvalData>& runs, const std::filesystem
     }
     const GridGeometry& g = scene.map->geometry();
     RenderOptions opt;
-    opt.pixels_per_metre = std::clamp(1000.0 / std::max(g.width_m(), g.height_m()), 2.0, 50.0);
+    opt.pixels_per_metre = fit_pixels_per_metre(g, 1000.0);
     const std::filesystem::path path = out / ("trajectories_" + slug(r.scenario) + "_" + slug(r.agent) + ".png");
     render_png(scene, opt, path);
     files.written.push_back(path);
