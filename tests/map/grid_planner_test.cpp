@@ -108,3 +108,17 @@ TEST(Waypoints, EvenlySpacedEndingAtTheGoal) {
 
 }  // namespace
 }  // namespace hrlnav
+
+namespace hrlnav {
+namespace {
+
+TEST(GridPlanner, ServesOnlyTheMapItWasMadeFor) {
+  const CostMap a(OccupancyGrid(GridGeometry{10, 10, 1.0, {0, 0}}), {1.0, 0.0});
+  const CostMap b(OccupancyGrid(GridGeometry{12, 10, 1.0, {0, 0}}), {1.0, 0.0});
+  const GridPlanner planner(a);
+  EXPECT_TRUE(planner.serves(a));
+  EXPECT_FALSE(planner.serves(b));
+}
+
+}  // namespace
+}  // namespace hrlnav

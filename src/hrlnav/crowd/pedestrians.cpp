@@ -39,7 +39,7 @@ Pedestrians::Pedestrians(const Pedestrians& o)
       people_(o.people_),
       circles_(o.circles_),
       boxes_(o.boxes_),
-      last_robot_(o.last_robot_) {}
+      last_robot_(o.last_robot_) {}  // no planner: each copy makes its own for its world
 
 double Pedestrians::radius() const noexcept {
   const Rect& f = config_.footprint;
@@ -47,7 +47,9 @@ double Pedestrians::radius() const noexcept {
 }
 
 bool Pedestrians::plan_route(Person& p, const World& world, Vec2 goal) {
-  GridPlanner planner(world.cost_map, Connectivity::kEight);
+  // One planner per world: its scratch buffers are as large as the cost map.
+  if (!planner_ || !planner_->serves(world.cost_map)) planner_.emplace(world.cost_map, Connectivity::kEight);
+  GridPlanner& planner = *planner_;
   const auto path = planner.plan(p.position, goal);
   if (!path) return false;
   std::vector<Vec2> pts = planner.to_world(*path);

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "hrlnav/crowd/crowd_model.hpp"
+#include "hrlnav/map/grid_planner.hpp"
 #include "hrlnav/sim/population.hpp"
 #include "hrlnav/sim/robot.hpp"
 
@@ -86,6 +87,7 @@ class Pedestrians : public Population {
   std::vector<Circle> circles_;
   std::vector<OrientedBox> boxes_;
   std::optional<Pose2> last_robot_;
+  std::optional<GridPlanner> planner_;  ///< reused across routes while it serves the world's map
 };
 
 }  // namespace hrlnav

@@ -25,6 +25,10 @@ class GridPlanner {
   /// Same, between world points.
   std::optional<GridPath> plan(Vec2 start, Vec2 goal);
 
+  /// True if this planner searches `map` as it is now (same object and size), so it
+  /// can be reused for it instead of allocating a new one.
+  bool serves(const CostMap& map) const noexcept { return map_ == &map && g_.size() == map.geometry().size(); }
+
   /// World positions of a path's cell centres.
   std::vector<Vec2> to_world(const GridPath& path) const;
 
