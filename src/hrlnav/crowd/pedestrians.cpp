@@ -8,19 +8,6 @@
 
 namespace hrlnav {
 
-namespace {
-
-
-Vec2 random_free_point(const CostMap& cost, Rng& rng) {
-  const auto& free_cells = cost.free_cells();
-  const GridGeometry& g = cost.geometry();
-  const CellIndex c =
-      g.cell_of(free_cells[static_cast<std::size_t>(rng.uniform_int(0, static_cast<std::int64_t>(free_cells.size()) - 1))]);
-  return {g.origin.x + (c.x + rng.uniform()) * g.resolution, g.origin.y + (c.y + rng.uniform()) * g.resolution};
-}
-
-}  // namespace
-
 Pedestrians::Pedestrians(PedestrianConfig config, std::unique_ptr<CrowdModel> model)
     : config_(std::move(config)), model_(std::move(model)) {
   if (!model_) throw std::invalid_argument("Pedestrians: null crowd model");
@@ -65,7 +52,7 @@ bool Pedestrians::plan_route(Person& p, const World& world, Vec2 goal) {
 
 bool Pedestrians::random_route(Person& p, const World& world, Rng& rng) {
   for (int attempt = 0; attempt < 30; ++attempt) {
-    const Vec2 goal = random_free_point(world.cost_map, rng);
+    const Vec2 goal = world.cost_map.random_free_point(rng);
     if (distance(goal, p.position) < config_.min_goal_distance) continue;
     if (plan_route(p, world, goal)) return true;
   }
@@ -124,7 +111,7 @@ void Pedestrians::reset(const World& world, const Pose2& robot_start, Rng& rng) 
     const auto count = rng.uniform_int(config_.min_count, config_.max_count);
     for (std::int64_t i = 0; i < count; ++i) {
       for (int attempt = 0; attempt < config_.max_spawn_attempts; ++attempt) {
-        const Vec2 at = random_free_point(world.cost_map, rng);
+        const Vec2 at = world.cost_map.random_free_point(rng);
         if (distance(at, robot_start.position()) < config_.spawn_min_robot_distance) continue;
         if (!position_is_clear(world, at, people_.size())) continue;
         Person p = make_person(at, std::nullopt);

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "hrlnav/core/random.hpp"
 #include "hrlnav/map/occupancy_grid.hpp"
 
 namespace hrlnav {
@@ -28,6 +29,8 @@ class CostMap {
   float clearance(CellIndex c) const noexcept { return clearance_[geometry_.index(c)]; }
   const std::vector<std::uint8_t>& blocked() const noexcept { return blocked_; }
   const std::vector<std::uint32_t>& free_cells() const noexcept { return free_cells_; }
+  /// A uniformly random point in a uniformly random free cell. Needs free cells.
+  Vec2 random_free_point(Rng& rng) const;
 
  private:
   GridGeometry geometry_;

@@ -80,14 +80,9 @@ void NavEnv::build_world() {
 
 bool NavEnv::sample_start_goal() {
   const CostMap& cost = world_->cost_map;
-  const GridGeometry& g = cost.geometry();
-  const auto& free_cells = cost.free_cells();
-  if (free_cells.empty() && (!config_.start || !config_.goal)) return false;
+  if (cost.free_cells().empty() && (!config_.start || !config_.goal)) return false;
   GridPlanner planner(cost, Connectivity::kFour);
-  const auto random_point = [&]() {
-    const CellIndex c = g.cell_of(free_cells[static_cast<std::size_t>(rng_.uniform_int(0, static_cast<std::int64_t>(free_cells.size()) - 1))]);
-    return Vec2{g.origin.x + (c.x + rng_.uniform()) * g.resolution, g.origin.y + (c.y + rng_.uniform()) * g.resolution};
-  };
+  const auto random_point = [&] { return cost.random_free_point(rng_); };
   std::vector<float> scan(static_cast<std::size_t>(lidar_.rays()));
   for (int attempt = 0; attempt < config_.max_sampling_attempts; ++attempt) {
     Pose2 start;
