@@ -3,7 +3,8 @@ project(hrlnav VERSION 0.1.0 LANGUAGES CXX)
 
 # Architecture: one library per concept, dependencies point one way:
 #   core -> geometry -> map -> sensor -> sim -> render -> apps
-# Nothing below `learn` (later) knows about learning; `learn` knows nothing of navigation.
+# Nothing below `learn` knows about learning; `learn` knows nothing of navigation;
+# `skills` (phase 1) and `hierarchy` (phase 2) glue them.
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -30,6 +31,11 @@ find_package(CLI11 REQUIRED)
 find_package(PNG REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 find_package(benchmark REQUIRED)
+# LibTorch's CMake helpers look for a Python; Debian's is the one with its modules.
+if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Torch REQUIRED)
 
 # Reproducible floating point: the determinism test pins a trajectory hash, so the
 # compiler must not fuse multiply-adds differently between builds.
@@ -44,10 +50,12 @@ add_subdirectory(src/hrlnav/sensor)
 add_subdirectory(src/hrlnav/sim)
 add_subdirectory(src/hrlnav/crowd)
 add_subdirectory(src/hrlnav/scenario)
+add_subdirectory(src/hrlnav/learn)
 add_subdirectory(src/hrlnav/agents)
 add_subdirectory(src/hrlnav/eval)
 add_subdirectory(src/hrlnav/render)
 add_subdirectory(src/hrlnav/report)
+add_subdirectory(src/hrlnav/skills)
 add_subdirectory(src/hrlnav/ros_bridge)
 add_subdirectory(bench)
 add_subdirectory(tools)

@@ -10,3 +10,9 @@ hrlnav_warnings(hrlnav_bench_agents)
 
 add_executable(hrlnav_benchmarks benchmarks_main.cpp)
 target_link_libraries(hrlnav_benchmarks PRIVATE hrlnav_bench_sim hrlnav_bench_agents)
+
+add_library(hrlnav_bench_learn STATIC learn_benchmarks.cpp)
+target_include_directories(hrlnav_bench_learn PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hrlnav_bench_learn PUBLIC benchmark::benchmark hrlnav::learn)
+hrlnav_warnings(hrlnav_bench_learn)
+target_link_libraries(hrlnav_benchmarks PRIVATE hrlnav_bench_learn)

@@ -2,11 +2,13 @@
 #include <benchmark/benchmark.h>
 
 #include "agent_benchmarks.hpp"
+#include "learn_benchmarks.hpp"
 #include "sim_benchmarks.hpp"
 
 int main(int argc, char** argv) {
   hrlnav::bench::register_sim_benchmarks();
   hrlnav::bench::register_agent_benchmarks();
+  hrlnav::bench::register_learn_benchmarks();
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();

@@ -39,3 +39,5 @@ set_tests_properties(cli.sim_corridor_random PROPERTIES PASS_REGULAR_EXPRESSION 
 add_test(NAME cli.sim_unknown_scenario COMMAND hrlnav sim --scenario atlantis)
 set_tests_properties(cli.sim_unknown_scenario PROPERTIES PASS_REGULAR_EXPRESSION "atlantis: scenario: no built-in world")
 hrlnav_test(ros_bridge SOURCES ros_bridge/controller_core_test.cpp DEPS hrlnav::ros_bridge)
+hrlnav_test(learn SOURCES learn/tanh_gaussian_test.cpp learn/networks_test.cpp learn/replay_buffer_test.cpp
+  learn/sac_test.cpp DEPS hrlnav::learn)

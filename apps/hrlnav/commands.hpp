@@ -11,5 +11,6 @@ void add_sim_command(CLI::App& app);
 void add_eval_command(CLI::App& app);
 void add_report_command(CLI::App& app);
 void add_explain_command(CLI::App& app);
+void add_train_command(CLI::App& app);
 
 }  // namespace hrlnav::cli

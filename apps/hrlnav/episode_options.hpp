@@ -7,7 +7,7 @@
 #include <memory>
 #include <string>
 
-#include "hrlnav/agents/agent.hpp"
+#include "hrlnav/skills/skill_agent.hpp"
 #include "hrlnav/scenario/scenario.hpp"
 
 namespace hrlnav::cli {
@@ -19,12 +19,12 @@ struct EpisodeOptions {
   std::uint64_t seed = 0;
 
   /// The agent, made for the scenario's robot and sensor.
-  std::unique_ptr<Agent> make_agent_for(const Scenario& s) const { return make_agent(agent, {s.env.robot, s.env.lidar}); }
+  std::unique_ptr<Agent> make_agent_for(const Scenario& s) const { return make_navigation_agent(agent, {s.env.robot, s.env.lidar}); }
 };
 
 inline void add_episode_options(CLI::App* cmd, EpisodeOptions& o) {
   cmd->add_option("--scenario", o.scenario, "corridor, building, mall, training, or a scenario YAML")->capture_default_str();
-  cmd->add_option("--agent", o.agent, "agent spec: idle, random, straight, dwa[:key=value,...]")->capture_default_str();
+  cmd->add_option("--agent", o.agent, "agent spec: idle, random, straight, dwa[:key=value,...], skill:POLICY.pt:SKILL")->capture_default_str();
   cmd->add_option("--episodes", o.episodes, "number of episodes")->check(CLI::PositiveNumber)->capture_default_str();
   cmd->add_option("--seed", o.seed, "run seed; episode k uses derive_seed(seed, 0, k)")->capture_default_str();
 }

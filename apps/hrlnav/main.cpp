@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   hrlnav::cli::add_eval_command(app);
   hrlnav::cli::add_report_command(app);
   hrlnav::cli::add_explain_command(app);
+  hrlnav::cli::add_train_command(app);
   hrlnav::cli::add_bench_command(app);
   try {
     app.parse(argc, argv);

@@ -6,7 +6,7 @@
 #include <optional>
 #include <stdexcept>
 
-#include "hrlnav/agents/agent.hpp"
+#include "hrlnav/skills/skill_agent.hpp"
 
 namespace hrlnav::ros_bridge {
 
@@ -59,7 +59,7 @@ ControllerCore::ControllerCore(const ControllerSettings& settings) : impl_(std::
     throw std::invalid_argument("controller: timeout and goal_tolerance must be positive");
   }
   impl_->settings = settings;
-  impl_->agent = make_agent(settings.agent, impl_->context);
+  impl_->agent = make_navigation_agent(settings.agent, impl_->context);
   impl_->agent->reset(0);
 }
 

@@ -11,6 +11,7 @@
 #include "hrlnav/core/error.hpp"
 #include "hrlnav/map/grid_planner.hpp"
 #include "hrlnav/map/ros_map.hpp"
+#include "hrlnav/scenario/yaml_reader.hpp"
 
 #ifndef HRLNAV_WORLDS_DIR
 #define HRLNAV_WORLDS_DIR "worlds"
@@ -20,92 +21,8 @@ namespace hrlnav {
 
 namespace {
 
-/// Reads typed values out of YAML nodes, naming the file and key path in errors.
-class Reader {
- public:
-  explicit Reader(std::string source) : source_(std::move(source)) {}
 
-  [[noreturn]] void fail(const std::string& key, const std::string& problem) const {
-    throw InputError(source_, key, problem);
-  }
-
-  void only_keys(const YAML::Node& node, const std::string& key, const std::set<std::string>& allowed) const {
-    if (!node.IsMap()) fail(key, "expected a mapping");
-    for (const auto& kv : node) {
-      const std::string k = kv.first.as<std::string>();
-      if (allowed.count(k) == 0) {
-        std::string list;
-        for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-        fail(key.empty() ? k : key + "." + k, "unknown key (expected one of: " + list + ")");
-      }
-    }
-  }
-
-  double number(const YAML::Node& node, const std::string& key) const {
-    if (!node.IsScalar()) fail(key, "expected a number");
-    double v = 0.0;
-    try {
-      v = node.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(key, "cannot read '" + node.Scalar() + "' as a number");
-    }
-    if (!std::isfinite(v)) fail(key, "must be finite");
-    return v;
-  }
-
-  int integer(const YAML::Node& node, const std::string& key) const {
-    const double v = number(node, key);
-    if (v != std::floor(v) || std::abs(v) > 1e9) fail(key, "expected an integer");
-    return static_cast<int>(v);
-  }
-
-  bool boolean(const YAML::Node& node, const std::string& key) const {
-    if (!node.IsScalar()) fail(key, "expected true or false");
-    try {
-      return node.as<bool>();
-    } catch (const YAML::Exception&) {
-      fail(key, "expected true or false, got '" + node.Scalar() + "'");
-    }
-  }
-
-  std::string text(const YAML::Node& node, const std::string& key) const {
-    if (!node.IsScalar()) fail(key, "expected a string");
-    return node.Scalar();
-  }
-
-  std::vector<double> numbers(const YAML::Node& node, const std::string& key, std::size_t min_n, std::size_t max_n) const {
-    if (!node.IsSequence() || node.size() < min_n || node.size() > max_n) {
-      fail(key, min_n == max_n ? "expected a list of " + std::to_string(min_n) + " numbers"
-                               : "expected a list of " + std::to_string(min_n) + " to " + std::to_string(max_n) + " numbers");
-    }
-    std::vector<double> out;
-    for (std::size_t i = 0; i < node.size(); ++i) out.push_back(number(node[i], key));
-    return out;
-  }
-
-  Vec2 point(const YAML::Node& node, const std::string& key) const {
-    const auto v = numbers(node, key, 2, 2);
-    return {v[0], v[1]};
-  }
-
-  /// [lo, hi] or a single number (lo = hi).
-  std::pair<double, double> range(const YAML::Node& node, const std::string& key) const {
-    if (node.IsScalar()) {
-      const double v = number(node, key);
-      return {v, v};
-    }
-    const auto v = numbers(node, key, 2, 2);
-    if (v[0] > v[1]) fail(key, "range [lo, hi] needs lo <= hi");
-    return {v[0], v[1]};
-  }
-
-  const std::string& source() const { return source_; }
-
- private:
-  std::string source_;
-};
-
-void parse_map(const YAML::Node& node, const Reader& r, const std::filesystem::path& base_dir, Scenario& s) {
+void parse_map(const YAML::Node& node, const YamlReader& r, const std::filesystem::path& base_dir, Scenario& s) {
   r.only_keys(node, "map", {"file", "resolution_scale", "origin", "unknown_is_occupied", "generate"});
   if (node["generate"]) {
     if (node["file"]) r.fail("map", "give either 'file' or 'generate', not both");
@@ -143,7 +60,7 @@ void parse_map(const YAML::Node& node, const Reader& r, const std::filesystem::p
   s.env.world = WorldKind::kFixedMap;
 }
 
-void parse_robot(const YAML::Node& node, const Reader& r, Scenario& s) {
+void parse_robot(const YAML::Node& node, const YamlReader& r, Scenario& s) {
   if (node.IsScalar()) {
     if (r.text(node, "robot") != "random") r.fail("robot", "expected 'random' or a mapping with start and goal");
     return;  // sampled as in training
@@ -171,7 +88,7 @@ void parse_robot(const YAML::Node& node, const Reader& r, Scenario& s) {
   s.env.goal_tolerance = node["goal_tolerance"] ? s.env.goal_tolerance : 1.0;  // the paper's evaluation tolerance
 }
 
-void parse_humans(const YAML::Node& node, const Reader& r, Scenario& s) {
+void parse_humans(const YAML::Node& node, const YamlReader& r, Scenario& s) {
   s.has_humans = true;
   if (node.IsSequence()) {
     for (std::size_t i = 0; i < node.size(); ++i) {
@@ -202,7 +119,7 @@ void parse_humans(const YAML::Node& node, const Reader& r, Scenario& s) {
 }
 
 /// Fixed start/goal and scripted routes must be usable: checked once, here.
-void validate_fixed_world(const Reader& r, Scenario& s) {
+void validate_fixed_world(const YamlReader& r, Scenario& s) {
   if (s.env.world != WorldKind::kFixedMap) return;
   const OccupancyGrid& map = *s.env.fixed_map;
   const World world(s.env.fixed_map, s.env.cost_map);
@@ -261,7 +178,7 @@ NavEnv Scenario::make_env() const {
 }
 
 Scenario parse_scenario(const std::string& yaml_text, const std::string& source, const std::filesystem::path& base_dir) {
-  const Reader r(source);
+  const YamlReader r(source);
   YAML::Node root;
   try {
     root = YAML::Load(yaml_text);

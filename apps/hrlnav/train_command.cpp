@@ -1,0 +1,59 @@
+// hrlnav train low: phase-1 training of the skill family (PAPER.md §4).
+// Ctrl-C writes a checkpoint and exits; --resume continues from it.
+#include <fmt/core.h>
+
+#include <atomic>
+#include <csignal>
+#include <memory>
+#include <string>
+
+#include "commands.hpp"
+#include "hrlnav/scenario/scenario.hpp"
+#include "hrlnav/skills/skill_trainer.hpp"
+
+namespace hrlnav::cli {
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+extern "C" void request_stop(int) { g_stop.store(true); }
+
+struct TrainArgs {
+  std::string config = "cpu";
+  std::string out;
+  bool resume = false;
+  std::uint64_t seed = 0;
+  std::string device = "cpu";
+};
+
+void add_common(CLI::App* cmd, TrainArgs& a) {
+  cmd->add_option("--config", a.config, "preset (paper, cpu) or a YAML file")->capture_default_str();
+  cmd->add_option("--out", a.out, "output folder (checkpoint, policy, metrics, curves)")->required();
+  cmd->add_flag("--resume", a.resume, "continue from OUT/checkpoint.pt");
+  cmd->add_option("--seed", a.seed, "run seed")->capture_default_str();
+  cmd->add_option("--device", a.device, "cpu, cuda or cuda:N")->capture_default_str();
+}
+
+}  // namespace
+
+void add_train_command(CLI::App& app) {
+  auto* train = app.add_subcommand("train", "Train the skill family (low) or the high-level policy (high)");
+  train->require_subcommand(1);
+  auto* low = train->add_subcommand("low", "Phase 1: one network for the whole family of navigation skills (SAC)");
+  auto args = std::make_shared<TrainArgs>();
+  add_common(low, *args);
+  low->callback([args] {
+    const TrainingConfig config = load_training_config("low", args->config);
+    const Scenario scenario = resolve_scenario(config.scenario);
+    std::signal(SIGINT, request_stop);
+    std::signal(SIGTERM, request_stop);
+    TrainOptions options{args->out, args->resume, args->seed, args->device, true, &g_stop};
+    const TrainSummary s = train_skills(config, scenario, options);
+    fmt::print("{} after {} epochs: {} environment steps, {} updates, {:.0f} s ({:.1f} updates/s, {:.0f} env steps/s); "
+               "policy in {}/policy.pt\n",
+               s.interrupted ? "interrupted" : "done", s.epochs_done, s.env_steps, s.updates, s.wall_time_s,
+               s.updates_per_s, s.env_steps_per_s, args->out);
+  });
+}
+
+}  // namespace hrlnav::cli

@@ -1,0 +1,75 @@
+#include "learn_benchmarks.hpp"
+
+#include <benchmark/benchmark.h>
+
+#include <torch/torch.h>
+
+#include "hrlnav/learn/runtime.hpp"
+#include "hrlnav/learn/sac.hpp"
+
+namespace hrlnav::bench {
+
+namespace {
+
+using learn::ObservationShape;
+
+constexpr ObservationShape kShape{512, 9};
+constexpr int kActions = 2;
+
+/// A buffer of 20k random transitions in 8 streams, episodes of 200 steps.
+learn::ReplayBuffer filled_buffer() {
+  learn::ReplayBuffer buffer({kShape.signal_length, kShape.feature_dim, kActions, 0}, 20000, 8);
+  Rng rng(1);
+  std::vector<float> signal(kShape.signal_length), features(kShape.feature_dim), action(kActions);
+  const auto draw = [&] {
+    for (float& v : signal) v = static_cast<float>(rng.uniform(-0.5, 0.5));
+    for (float& v : features) v = static_cast<float>(rng.uniform(-0.5, 0.5));
+    return learn::ObservationView{signal, features, {}};
+  };
+  for (int s = 0; s < 8; ++s) {
+    for (int t = 0; t < 2400; ++t) {
+      if (t % 200 == 0) buffer.begin_episode(s, draw());
+      for (float& v : action) v = static_cast<float>(rng.uniform(-1, 1));
+      buffer.add_step(s, action, static_cast<float>(rng.uniform()), false, draw(), t % 200 == 199);
+    }
+  }
+  return buffer;
+}
+
+void sac_update(benchmark::State& state) {
+  learn::configure_runtime();
+  const learn::ReplayBuffer buffer = filled_buffer();
+  learn::Sac sac(kShape, kActions, {}, 1);
+  Rng rng(2);
+  for (int i = 0; i < 3; ++i) sac.update(buffer.sample(256, rng), rng);  // warm-up: allocator, oneDNN kernels
+  for (auto _ : state) benchmark::DoNotOptimize(sac.update(buffer.sample(256, rng), rng));
+  state.SetItemsProcessed(state.iterations());
+  state.counters["threads"] = torch::get_num_threads();
+}
+
+void actor_forward_batch1(benchmark::State& state) {
+  learn::configure_runtime();
+  learn::Sac sac(kShape, kActions, {}, 1);
+  Rng rng(3);
+  const torch::Tensor signal = torch::rand({1, kShape.signal_length}) - 0.5;
+  const torch::Tensor features = torch::rand({1, kShape.feature_dim}) - 0.5;
+  for (auto _ : state) benchmark::DoNotOptimize(sac.act(signal, features, true, rng));
+  state.SetItemsProcessed(state.iterations());
+}
+
+void replay_sample_batch256(benchmark::State& state) {
+  const learn::ReplayBuffer buffer = filled_buffer();
+  Rng rng(4);
+  for (auto _ : state) benchmark::DoNotOptimize(buffer.sample(256, rng));
+  state.SetItemsProcessed(state.iterations());
+}
+
+}  // namespace
+
+void register_learn_benchmarks() {
+  benchmark::RegisterBenchmark("learn/sac_update", sac_update)->Unit(benchmark::kMillisecond)->UseRealTime();
+  benchmark::RegisterBenchmark("learn/actor_forward_batch1", actor_forward_batch1)->Unit(benchmark::kMicrosecond)->UseRealTime();
+  benchmark::RegisterBenchmark("learn/replay_sample_batch256", replay_sample_batch256)->Unit(benchmark::kMicrosecond)->UseRealTime();
+}
+
+}  // namespace hrlnav::bench

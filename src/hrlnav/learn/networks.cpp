@@ -1,0 +1,137 @@
+#include "hrlnav/learn/networks.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+
+#include <torch/torch.h>
+
+namespace hrlnav::learn {
+
+namespace {
+
+int conv_length(int length, int kernel, int stride, int padding) {
+  return (length + 2 * padding - kernel) / stride + 1;
+}
+
+void fill_uniform(torch::Tensor& t, double bound, Rng& rng) {
+  std::vector<float> values(static_cast<std::size_t>(t.numel()));
+  for (float& v : values) v = static_cast<float>(rng.uniform(-bound, bound));
+  torch::NoGradGuard no_grad;
+  t.copy_(torch::from_blob(values.data(), t.sizes(), torch::kFloat).to(t.device()));
+}
+
+}  // namespace
+
+int encoder_output_size(int signal_length, int channels) {
+  const int l1 = conv_length(signal_length, 5, 2, 1);
+  const int l2 = conv_length(l1, 3, 2, 1);
+  if (l1 < 1 || l2 < 1) {
+    throw std::invalid_argument("signal length " + std::to_string(signal_length) + " is too short for the encoder");
+  }
+  return channels * l2;
+}
+
+EnsembleNetImpl::EnsembleNetImpl(int members, ObservationShape obs, int extra_dim, int out_dim, NetworkShape shape)
+    : members_(members), obs_(obs), shape_(shape) {
+  if (members < 1 || extra_dim < 0 || out_dim < 1 || shape.channels < 1 || shape.encoder_hidden < 1 || shape.hidden < 1) {
+    throw std::invalid_argument("invalid network dimensions");
+  }
+  const int c = shape.channels, h = shape.encoder_hidden;
+  const int flat = encoder_output_size(obs.signal_length, c);
+  conv1_w_ = register_parameter("conv1_w", torch::zeros({members * c, 1, 5}));
+  conv1_b_ = register_parameter("conv1_b", torch::zeros({members * c}));
+  for (int k = 0; k < members; ++k) {
+    const std::string m = "m" + std::to_string(k) + "_";
+    Member p;
+    p.conv2_w = register_parameter(m + "conv2_w", torch::zeros({c, c, 3}));
+    p.conv2_b = register_parameter(m + "conv2_b", torch::zeros({c}));
+    p.enc_w = register_parameter(m + "enc_w", torch::zeros({flat, h}));
+    p.enc_b = register_parameter(m + "enc_b", torch::zeros({h}));
+    p.hid_w = register_parameter(m + "hid_w", torch::zeros({h + extra_dim, shape.hidden}));
+    p.hid_b = register_parameter(m + "hid_b", torch::zeros({shape.hidden}));
+    p.out_w = register_parameter(m + "out_w", torch::zeros({shape.hidden, out_dim}));
+    p.out_b = register_parameter(m + "out_b", torch::zeros({out_dim}));
+    members_params_.push_back(p);
+  }
+  Rng rng(0);
+  initialise(rng);
+}
+
+void EnsembleNetImpl::initialise(Rng& rng) {
+  const auto bound = [](std::int64_t fan_in) { return 1.0 / std::sqrt(static_cast<double>(fan_in)); };
+  fill_uniform(conv1_w_, bound(5), rng);
+  fill_uniform(conv1_b_, bound(5), rng);
+  for (Member& p : members_params_) {
+    fill_uniform(p.conv2_w, bound(3L * shape_.channels), rng);
+    fill_uniform(p.conv2_b, bound(3L * shape_.channels), rng);
+    fill_uniform(p.enc_w, bound(p.enc_w.size(0)), rng);
+    fill_uniform(p.enc_b, bound(p.enc_w.size(0)), rng);
+    fill_uniform(p.hid_w, bound(p.hid_w.size(0)), rng);
+    fill_uniform(p.hid_b, bound(p.hid_w.size(0)), rng);
+    fill_uniform(p.out_w, 3e-3, rng);
+    fill_uniform(p.out_b, 3e-3, rng);
+  }
+}
+
+torch::Tensor EnsembleNetImpl::encode(const torch::Tensor& signal) const {
+  namespace F = torch::nn::functional;
+  const std::int64_t batch = signal.size(0);
+  const int c = shape_.channels;
+  // All members' first convolution in one call (K*C output channels).
+  const torch::Tensor x1 =
+      torch::relu(F::conv1d(signal.unsqueeze(1), conv1_w_, F::Conv1dFuncOptions().bias(conv1_b_).stride(2).padding(1)));
+  std::vector<torch::Tensor> encoded;
+  for (int k = 0; k < members_; ++k) {
+    const Member& p = members_params_[static_cast<std::size_t>(k)];
+    const torch::Tensor xk = members_ == 1 ? x1 : x1.narrow(1, k * c, c);
+    const torch::Tensor x2 = torch::relu(F::conv1d(xk, p.conv2_w, F::Conv1dFuncOptions().bias(p.conv2_b).stride(2).padding(1)));
+    encoded.push_back(torch::relu(torch::addmm(p.enc_b, x2.reshape({batch, -1}), p.enc_w)));
+  }
+  return torch::stack(encoded);
+}
+
+torch::Tensor EnsembleNetImpl::head(const torch::Tensor& encoded, const torch::Tensor& extra, bool frozen) const {
+  const auto p = [frozen](const torch::Tensor& t) { return frozen ? t.detach() : t; };
+  std::vector<torch::Tensor> out;
+  for (int k = 0; k < members_; ++k) {
+    const Member& m = members_params_[static_cast<std::size_t>(k)];
+    const torch::Tensor joined = extra.numel() == 0 ? encoded[k] : torch::cat({encoded[k], extra}, 1);
+    const torch::Tensor hidden = torch::relu(torch::addmm(p(m.hid_b), joined, p(m.hid_w)));
+    out.push_back(torch::addmm(p(m.out_b), hidden, p(m.out_w)));
+  }
+  return torch::stack(out);
+}
+
+void copy_parameters(torch::nn::Module& target, const torch::nn::Module& source) {
+  torch::NoGradGuard no_grad;
+  const auto src = source.parameters();
+  auto dst = target.parameters();
+  if (src.size() != dst.size()) throw std::invalid_argument("copy_parameters: different architectures");
+  for (std::size_t i = 0; i < src.size(); ++i) dst[i].copy_(src[i]);
+}
+
+std::string fingerprint(const torch::nn::Module& module) {
+  std::uint64_t hash = 0xcbf29ce484222325ULL;
+  for (const torch::Tensor& p : module.parameters()) {
+    const torch::Tensor cpu = p.detach().to(torch::kCPU).contiguous();
+    const auto* bytes = static_cast<const unsigned char*>(cpu.data_ptr());
+    for (std::int64_t i = 0; i < cpu.numel() * static_cast<std::int64_t>(cpu.element_size()); ++i) {
+      hash = (hash ^ bytes[i]) * 0x100000001b3ULL;
+    }
+  }
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(hash));
+  return text;
+}
+
+void polyak_update(torch::nn::Module& target, const torch::nn::Module& source, double tau) {
+  torch::NoGradGuard no_grad;
+  const auto src = source.parameters();
+  auto dst = target.parameters();
+  if (src.size() != dst.size()) throw std::invalid_argument("polyak_update: different architectures");
+  for (std::size_t i = 0; i < src.size(); ++i) dst[i].mul_(1.0 - tau).add_(src[i], tau);
+}
+
+}  // namespace hrlnav::learn

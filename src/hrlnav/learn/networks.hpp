@@ -1,0 +1,79 @@
+#pragma once
+// The Long et al. (2018) network of PAPER.md §4, generic over what the inputs
+// mean: a 1-D signal (a LiDAR scan) goes through two strided convolutions and a
+// dense layer; a flat feature vector joins after the encoder.
+//
+// Ensembles (the twin critics): K members share one call of the first
+// convolution (K*32 output channels; the same maths as K separate ones).
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <torch/nn/module.h>
+#include <torch/types.h>
+
+#include "hrlnav/core/random.hpp"
+
+namespace hrlnav::learn {
+
+struct ObservationShape {
+  int signal_length = 512;  ///< e.g. LiDAR rays
+  int feature_dim = 9;      ///< e.g. goal polar (2) + velocity (2) + skill (5)
+};
+
+struct NetworkShape {
+  int channels = 32;         ///< per convolution (Long et al.: 32)
+  int encoder_hidden = 256;  ///< dense layer after the convolutions
+  int hidden = 128;          ///< dense layer after the features join
+};
+
+/// Length of the flattened convolution output for a signal length (4096 for 512).
+int encoder_output_size(int signal_length, int channels);
+
+/// K encoders + K MLP heads. forward() gives [K, B, out].
+class EnsembleNetImpl : public torch::nn::Module {
+ public:
+  /// `extra_dim`: inputs joined after the encoder; `out_dim`: outputs per member.
+  EnsembleNetImpl(int members, ObservationShape obs, int extra_dim, int out_dim, NetworkShape shape);
+
+  /// signal [B, L] -> [K, B, encoder_hidden].
+  torch::Tensor encode(const torch::Tensor& signal) const;
+  /// encoded [K, B, H], extra [B, E] -> [K, B, out]. With `frozen`, the head's
+  /// parameters are detached: gradients flow only into `extra` (SAC's policy loss
+  /// must not train the critic).
+  torch::Tensor head(const torch::Tensor& encoded, const torch::Tensor& extra, bool frozen = false) const;
+  torch::Tensor forward(const torch::Tensor& signal, const torch::Tensor& extra) const {
+    return head(encode(signal), extra);
+  }
+
+  /// Re-initialises every parameter from `rng` (PyTorch's default fan-in uniform;
+  /// output layer U(-3e-3, 3e-3) as in the SAC reference), independent of torch's RNG.
+  void initialise(Rng& rng);
+
+  int members() const noexcept { return members_; }
+  ObservationShape observation() const noexcept { return obs_; }
+  NetworkShape shape() const noexcept { return shape_; }
+
+ private:
+  int members_;
+  ObservationShape obs_;
+  NetworkShape shape_;
+  struct Member {
+    torch::Tensor conv2_w, conv2_b;  // [C, C, 3]
+    torch::Tensor enc_w, enc_b;      // [flat, H]
+    torch::Tensor hid_w, hid_b;      // [H + E, hidden]
+    torch::Tensor out_w, out_b;      // [hidden, out]
+  };
+  torch::Tensor conv1_w_, conv1_b_;  // [K*C, 1, 5]: all members' first convolution at once
+  std::vector<Member> members_params_;
+};
+TORCH_MODULE(EnsembleNet);
+
+/// Copies `source`'s parameters into `target` (same architecture).
+void copy_parameters(torch::nn::Module& target, const torch::nn::Module& source);
+/// FNV-1a over the parameters' float bytes, as 16 hex digits: identifies weights.
+std::string fingerprint(const torch::nn::Module& module);
+/// target <- (1 - tau) target + tau source, without gradients (Polyak averaging).
+void polyak_update(torch::nn::Module& target, const torch::nn::Module& source, double tau);
+
+}  // namespace hrlnav::learn

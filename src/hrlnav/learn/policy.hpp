@@ -1,0 +1,43 @@
+#pragma once
+// A trained actor for deployment: loads the actor of a SAC checkpoint or policy
+// file and gives deterministic actions (tanh of the mean), without gradients.
+#include <filesystem>
+#include <string>
+
+#include <nlohmann/json.hpp>
+#include <torch/types.h>
+
+#include "hrlnav/learn/networks.hpp"
+
+namespace hrlnav::learn {
+
+class Policy {
+ public:
+  /// Throws InputError naming the file and field for a missing, corrupt or
+  /// mismatched file.
+  static Policy load(const std::filesystem::path& path, torch::Device device = torch::kCPU);
+
+  /// Deterministic actions in [-1, 1]^A (signal [B, L], features [B, D]), on the CPU.
+  torch::Tensor act(const torch::Tensor& signal, const torch::Tensor& features) const;
+
+  /// The caller's information saved with the weights (e.g. normalisation, names).
+  const nlohmann::json& info() const noexcept { return info_; }
+  ObservationShape observation() const noexcept { return actor_->observation(); }
+  int action_dim() const noexcept { return action_dim_; }
+  const std::string& source() const noexcept { return source_; }
+  /// A fingerprint of the weights (FNV-1a over the parameters' bytes), so that a
+  /// policy trained on top of this one can check it gets the same weights.
+  std::string fingerprint() const;
+
+ private:
+  Policy(EnsembleNet actor, int action_dim, double log_std_min, double log_std_max, nlohmann::json info,
+         std::string source, torch::Device device);
+  EnsembleNet actor_;
+  int action_dim_;
+  double log_std_min_, log_std_max_;
+  nlohmann::json info_;
+  std::string source_;
+  torch::Device device_;
+};
+
+}  // namespace hrlnav::learn

@@ -1,0 +1,213 @@
+#include "hrlnav/learn/sac.hpp"
+
+#include <cmath>
+#include <vector>
+
+#include <torch/torch.h>
+
+#include "hrlnav/core/error.hpp"
+#include "hrlnav/learn/archive_io.hpp"
+#include "hrlnav/learn/tanh_gaussian.hpp"
+
+namespace hrlnav::learn {
+
+namespace {
+
+constexpr const char* kFormat = "hrlnav-sac";
+constexpr int kFormatVersion = 1;
+
+torch::optim::Adam make_adam(std::vector<torch::Tensor> params, double lr) {
+  return torch::optim::Adam(std::move(params), torch::optim::AdamOptions(lr));
+}
+
+}  // namespace
+
+std::pair<torch::Tensor, torch::Tensor> split_actor_output(const torch::Tensor& out, int action_dim,
+                                                           double log_std_min, double log_std_max) {
+  return {out.narrow(-1, 0, action_dim), out.narrow(-1, action_dim, action_dim).clamp(log_std_min, log_std_max)};
+}
+
+Sac::Sac(ObservationShape obs, int action_dim, SacConfig config, std::uint64_t seed, torch::Device device)
+    : obs_(obs),
+      action_dim_(action_dim),
+      config_(config),
+      target_entropy_(config.target_entropy.value_or(-static_cast<double>(action_dim))),
+      device_(device),
+      actor_(1, obs, obs.feature_dim, 2 * action_dim, config.network),
+      critic_(2, obs, obs.feature_dim + action_dim, 1, config.network),
+      target_critic_(2, obs, obs.feature_dim + action_dim, 1, config.network) {
+  if (config.batch_size < 1 || config.gamma < 0 || config.gamma > 1 || config.tau <= 0 || config.tau > 1 ||
+      config.initial_alpha <= 0) {
+    throw std::invalid_argument("SAC: batch_size >= 1, gamma in [0, 1], tau in (0, 1], initial_alpha > 0 required");
+  }
+  Rng rng(seed);
+  actor_->initialise(rng);
+  critic_->initialise(rng);
+  actor_->to(device);
+  critic_->to(device);
+  target_critic_->to(device);
+  copy_parameters(*target_critic_, *critic_);
+  for (auto& p : target_critic_->parameters()) p.set_requires_grad(false);
+  log_alpha_ = torch::full({1}, std::log(config.initial_alpha), torch::TensorOptions().device(device)).set_requires_grad(true);
+  actor_optim_ = std::make_unique<torch::optim::Adam>(make_adam(actor_->parameters(), config.actor_lr));
+  critic_optim_ = std::make_unique<torch::optim::Adam>(make_adam(critic_->parameters(), config.critic_lr));
+  alpha_optim_ = std::make_unique<torch::optim::Adam>(make_adam({log_alpha_}, config.alpha_lr));
+}
+
+double Sac::alpha() const { return std::exp(log_alpha_.item<double>()); }
+
+torch::Tensor Sac::noise(std::int64_t rows, Rng& rng) const {
+  std::vector<float> values(static_cast<std::size_t>(rows * action_dim_));
+  for (float& v : values) v = static_cast<float>(rng.normal());
+  return torch::from_blob(values.data(), {rows, action_dim_}, torch::kFloat).clone().to(device_);
+}
+
+torch::Tensor Sac::act(const torch::Tensor& signal, const torch::Tensor& features, bool deterministic, Rng& rng) const {
+  torch::NoGradGuard no_grad;
+  const torch::Tensor out = actor_->forward(signal.to(device_), features.to(device_)).squeeze(0);
+  auto [mean, log_std] = split_actor_output(out, action_dim_, config_.log_std_min, config_.log_std_max);
+  if (deterministic) return torch::tanh(mean).to(torch::kCPU);
+  return sample_tanh_gaussian(mean, log_std, noise(mean.size(0), rng)).action.to(torch::kCPU);
+}
+
+UpdateMetrics Sac::update(const TransitionBatch& host_batch, Rng& rng) {
+  const TransitionBatch b = host_batch.to(device_);
+  const std::int64_t n = b.reward.size(0);
+  const torch::Tensor alpha = log_alpha_.exp().detach();
+
+  // Bootstrapped target, without gradients.
+  torch::Tensor target;
+  {
+    torch::NoGradGuard no_grad;
+    const torch::Tensor out = actor_->forward(b.next_signal, b.next_features).squeeze(0);
+    auto [mean, log_std] = split_actor_output(out, action_dim_, config_.log_std_min, config_.log_std_max);
+    const SquashedSample next = sample_tanh_gaussian(mean, log_std, noise(n, rng));
+    const torch::Tensor q_next =
+        std::get<0>(target_critic_->forward(b.next_signal, torch::cat({b.next_features, next.action}, 1)).squeeze(2).min(0));
+    target = b.reward + config_.gamma * (1.0 - b.terminal) * (q_next - alpha * next.log_prob);
+  }
+
+  // Critics: each encoder runs once; the policy loss reuses the encodings, detached.
+  const torch::Tensor encoded = critic_->encode(b.signal);
+  const torch::Tensor q = critic_->head(encoded, torch::cat({b.features, b.action}, 1)).squeeze(2);  // [2, B]
+  const torch::Tensor critic_loss = (q - target.unsqueeze(0)).pow(2).mean(1).sum();
+
+  // Policy: gradients reach the actor only (frozen critic head, detached encoding).
+  const torch::Tensor out = actor_->forward(b.signal, b.features).squeeze(0);
+  auto [mean, log_std] = split_actor_output(out, action_dim_, config_.log_std_min, config_.log_std_max);
+  const SquashedSample pi = sample_tanh_gaussian(mean, log_std, noise(n, rng));
+  const torch::Tensor q_pi =
+      std::get<0>(critic_->head(encoded.detach(), torch::cat({b.features, pi.action}, 1), true).squeeze(2).min(0));
+  const torch::Tensor actor_loss = (alpha * pi.log_prob - q_pi).mean();
+  const torch::Tensor alpha_loss = config_.auto_entropy
+                                       ? -(log_alpha_ * (pi.log_prob.detach() + target_entropy_)).mean()
+                                       : torch::zeros({}, log_alpha_.options());
+
+  actor_optim_->zero_grad();
+  critic_optim_->zero_grad();
+  alpha_optim_->zero_grad();
+  (critic_loss + actor_loss + alpha_loss).backward();
+  critic_optim_->step();
+  actor_optim_->step();
+  if (config_.auto_entropy) alpha_optim_->step();
+  polyak_update(*target_critic_, *critic_, config_.tau);
+  ++updates_;
+
+  UpdateMetrics m;
+  m.critic_loss = critic_loss.item<double>();
+  m.actor_loss = actor_loss.item<double>();
+  m.alpha_loss = alpha_loss.item<double>();
+  m.alpha = alpha.item<double>();
+  m.q_mean = q.mean().item<double>();
+  m.log_prob_mean = pi.log_prob.mean().item<double>();
+  return m;
+}
+
+nlohmann::json Sac::header() const {
+  return {{"format", kFormat},
+          {"version", kFormatVersion},
+          {"signal_length", obs_.signal_length},
+          {"feature_dim", obs_.feature_dim},
+          {"action_dim", action_dim_},
+          {"channels", config_.network.channels},
+          {"encoder_hidden", config_.network.encoder_hidden},
+          {"hidden", config_.network.hidden},
+          {"log_std_min", config_.log_std_min},
+          {"log_std_max", config_.log_std_max}};
+}
+
+void Sac::save(const std::filesystem::path& path, const nlohmann::json& state) const {
+  torch::serialize::OutputArchive archive;
+  nlohmann::json head = header();
+  head["kind"] = "training";
+  write_json(archive, "header", head);
+  write_json(archive, "state", state);
+  const auto sub = [&](const std::string& key, const auto& save_into) {
+    torch::serialize::OutputArchive a;
+    save_into(a);
+    archive.write(key, a);
+  };
+  sub("actor", [&](auto& a) { actor_->save(a); });
+  sub("critic", [&](auto& a) { critic_->save(a); });
+  sub("target_critic", [&](auto& a) { target_critic_->save(a); });
+  sub("actor_optim", [&](auto& a) { actor_optim_->save(a); });
+  sub("critic_optim", [&](auto& a) { critic_optim_->save(a); });
+  sub("alpha_optim", [&](auto& a) { alpha_optim_->save(a); });
+  archive.write("log_alpha", log_alpha_.detach());
+  archive.write("updates", c10::IValue(updates_));
+  save_archive_atomically(archive, path);
+}
+
+nlohmann::json Sac::load(const std::filesystem::path& path) {
+  const std::string source = path.string();
+  torch::serialize::InputArchive archive;
+  open_archive(archive, path, device_);
+  const nlohmann::json head = read_json(archive, "header", source);
+  const nlohmann::json expected = header();
+  for (const auto& [field, value] : expected.items()) expect_header(head, field, value, source);
+  expect_header(head, "kind", "training", source);
+  nlohmann::json state = read_json(archive, "state", source);
+  load_module(*actor_, archive, "actor", source);
+  load_module(*critic_, archive, "critic", source);
+  load_module(*target_critic_, archive, "target_critic", source);
+  const auto load_optim = [&](torch::optim::Optimizer& optim, const std::string& key) {
+    torch::serialize::InputArchive a;
+    try {
+      if (!archive.try_read(key, a)) throw InputError(source, key, "missing");
+      optim.load(a);
+    } catch (const c10::Error&) {
+      throw InputError(source, key, "unreadable optimiser state");
+    }
+  };
+  load_optim(*actor_optim_, "actor_optim");
+  load_optim(*critic_optim_, "critic_optim");
+  load_optim(*alpha_optim_, "alpha_optim");
+  torch::Tensor log_alpha;
+  c10::IValue updates;
+  try {
+    if (!archive.try_read("log_alpha", log_alpha) || log_alpha.numel() != 1) throw InputError(source, "log_alpha", "missing");
+    if (!archive.try_read("updates", updates) || !updates.isInt()) throw InputError(source, "updates", "missing");
+  } catch (const c10::Error&) {
+    throw InputError(source, "log_alpha", "unreadable");
+  }
+  {
+    torch::NoGradGuard no_grad;
+    log_alpha_.copy_(log_alpha.reshape({1}));
+  }
+  updates_ = updates.toInt();
+  return state;
+}
+
+void Sac::save_policy(const std::filesystem::path& path, const nlohmann::json& info) const {
+  torch::serialize::OutputArchive archive;
+  nlohmann::json head = header();
+  head["kind"] = "policy";
+  write_json(archive, "header", head);
+  write_json(archive, "info", info);
+  torch::serialize::OutputArchive a;
+  actor_->save(a);
+  archive.write("actor", a);
+  save_archive_atomically(archive, path);
+}
+
+}  // namespace hrlnav::learn

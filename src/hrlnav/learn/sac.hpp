@@ -1,0 +1,97 @@
+#pragma once
+// Soft Actor-Critic (Haarnoja et al. 2018) with automatic entropy tuning, twin
+// critics with Polyak-averaged targets and Adam, on the Long et al. network.
+// Navigation-agnostic: observations are a signal plus a feature vector.
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <optional>
+
+#include <nlohmann/json.hpp>
+#include <torch/optim/adam.h>
+#include <torch/types.h>
+
+#include "hrlnav/core/random.hpp"
+#include "hrlnav/learn/networks.hpp"
+#include "hrlnav/learn/replay_buffer.hpp"
+
+namespace hrlnav::learn {
+
+/// Defaults are the paper's phase-1 values (PAPER.md §4).
+struct SacConfig {
+  double actor_lr = 1e-4;
+  double critic_lr = 1e-4;
+  double alpha_lr = 1e-4;
+  double tau = 5e-4;    ///< target smoothing
+  double gamma = 0.99;  ///< discount
+  int batch_size = 256;
+  double initial_alpha = 1.0;
+  bool auto_entropy = true;
+  std::optional<double> target_entropy;  ///< default: -action_dim
+  double log_std_min = -20.0;
+  double log_std_max = 2.0;
+  NetworkShape network;
+};
+
+struct UpdateMetrics {
+  double critic_loss = 0;
+  double actor_loss = 0;
+  double alpha_loss = 0;
+  double alpha = 0;
+  double q_mean = 0;
+  double log_prob_mean = 0;
+};
+
+class Sac {
+ public:
+  Sac(ObservationShape obs, int action_dim, SacConfig config, std::uint64_t seed, torch::Device device = torch::kCPU);
+
+  /// Actions in [-1, 1]^A for a batch (signal [B, L], features [B, D]; any device),
+  /// returned on the CPU. Stochastic draws use `rng`; deterministic is tanh(mean).
+  torch::Tensor act(const torch::Tensor& signal, const torch::Tensor& features, bool deterministic, Rng& rng) const;
+
+  /// One gradient step on a batch.
+  UpdateMetrics update(const TransitionBatch& batch, Rng& rng);
+
+  /// Full training state: networks, targets, optimisers, entropy coefficient,
+  /// update count, plus the caller's `state` (e.g. counters, RNG). Atomic.
+  void save(const std::filesystem::path& path, const nlohmann::json& state) const;
+  /// Restores what save() wrote and returns the caller's state. A file for
+  /// another architecture, or a corrupt one, is an InputError naming file and field.
+  nlohmann::json load(const std::filesystem::path& path);
+  /// The actor alone (a few MB), for deployment with Policy; `info` travels with it.
+  void save_policy(const std::filesystem::path& path, const nlohmann::json& info) const;
+
+  std::int64_t updates() const noexcept { return updates_; }
+  double alpha() const;
+  const SacConfig& config() const noexcept { return config_; }
+  ObservationShape observation() const noexcept { return obs_; }
+  int action_dim() const noexcept { return action_dim_; }
+  torch::Device device() const noexcept { return device_; }
+  EnsembleNet& actor() noexcept { return actor_; }
+  EnsembleNet& critic() noexcept { return critic_; }
+  EnsembleNet& target_critic() noexcept { return target_critic_; }
+  /// The header written into checkpoints (architecture), checked on load.
+  nlohmann::json header() const;
+
+ private:
+  torch::Tensor noise(std::int64_t rows, Rng& rng) const;
+
+  ObservationShape obs_;
+  int action_dim_;
+  SacConfig config_;
+  double target_entropy_;
+  torch::Device device_;
+  EnsembleNet actor_;
+  EnsembleNet critic_;
+  EnsembleNet target_critic_;
+  torch::Tensor log_alpha_;
+  std::unique_ptr<torch::optim::Adam> actor_optim_, critic_optim_, alpha_optim_;
+  std::int64_t updates_ = 0;
+};
+
+/// Splits actor output [B, 2A] into mean and clamped log-std.
+std::pair<torch::Tensor, torch::Tensor> split_actor_output(const torch::Tensor& out, int action_dim,
+                                                           double log_std_min, double log_std_max);
+
+}  // namespace hrlnav::learn

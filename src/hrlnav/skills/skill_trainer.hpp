@@ -1,0 +1,43 @@
+#pragma once
+// Phase 1 (PAPER.md §4): one SAC network learns the whole family of navigation
+// skills. Each episode draws a skill vector from U[0, 0.2]^5; the reward is the
+// skill-weighted sum of the environment's terms; the skill is part of the input.
+//
+// Output folder: checkpoint.pt (resume), policy.pt (deployable actor),
+// metrics.csv (one row per epoch), learning_curve.png, learning_returns.png.
+#include <atomic>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+#include "hrlnav/scenario/scenario.hpp"
+#include "hrlnav/skills/training_config.hpp"
+
+namespace hrlnav {
+
+struct TrainOptions {
+  std::filesystem::path out;
+  bool resume = false;
+  std::uint64_t seed = 0;
+  std::string device = "cpu";
+  bool progress = true;
+  /// Set (e.g. by SIGINT) to stop: a checkpoint is written and training returns.
+  const std::atomic<bool>* stop = nullptr;
+};
+
+struct TrainSummary {
+  int epochs_done = 0;
+  std::int64_t env_steps = 0;
+  std::int64_t updates = 0;
+  double wall_time_s = 0;
+  double updates_per_s = 0;     ///< during update phases
+  double env_steps_per_s = 0;   ///< during collection phases
+  double last_eval_success = -1;  ///< -1 if never evaluated
+  bool interrupted = false;
+};
+
+/// Trains (or resumes) a skill family on `scenario` (usually the training
+/// distribution). Throws InputError for a checkpoint that does not fit.
+TrainSummary train_skills(const TrainingConfig& config, const Scenario& scenario, const TrainOptions& options);
+
+}  // namespace hrlnav

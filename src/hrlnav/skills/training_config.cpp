@@ -1,0 +1,109 @@
+#include "hrlnav/skills/training_config.hpp"
+
+#include <cstdlib>
+
+#include "hrlnav/core/atomic_file.hpp"
+#include "hrlnav/scenario/yaml_reader.hpp"
+
+#ifndef HRLNAV_CONFIGS_DIR
+#define HRLNAV_CONFIGS_DIR "configs"
+#endif
+
+namespace hrlnav {
+
+std::filesystem::path configs_dir() {
+  if (const char* env = std::getenv("HRLNAV_CONFIGS"); env && *env) return env;
+  return HRLNAV_CONFIGS_DIR;
+}
+
+TrainingConfig parse_training_config(const std::string& yaml_text, const std::string& source) {
+  const YamlReader r(source);
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    r.fail("yaml", "cannot parse: " + std::string(e.what()));
+  }
+  if (!root.IsMap()) r.fail("", "expected a mapping of settings");
+  r.only_keys(root, "", {"sac", "schedule", "replay", "env", "eval", "her_ratio", "threads"});
+  TrainingConfig c;
+  c.source = source;
+  const auto positive = [&](const YAML::Node& n, const std::string& key) {
+    const int v = r.integer(n, key);
+    if (v < 1) r.fail(key, "must be at least 1");
+    return v;
+  };
+  const auto in_range = [&](const YAML::Node& n, const std::string& key, double lo, double hi) {
+    const double v = r.number(n, key);
+    if (v < lo || v > hi) r.fail(key, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    return v;
+  };
+  if (const YAML::Node n = root["sac"]) {
+    r.only_keys(n, "sac", {"actor_lr", "critic_lr", "alpha_lr", "tau", "gamma", "batch_size", "initial_alpha",
+                           "auto_entropy", "target_entropy", "channels", "encoder_hidden", "hidden"});
+    learn::SacConfig& s = c.sac;
+    if (n["actor_lr"]) s.actor_lr = in_range(n["actor_lr"], "sac.actor_lr", 1e-8, 1.0);
+    if (n["critic_lr"]) s.critic_lr = in_range(n["critic_lr"], "sac.critic_lr", 1e-8, 1.0);
+    if (n["alpha_lr"]) s.alpha_lr = in_range(n["alpha_lr"], "sac.alpha_lr", 1e-8, 1.0);
+    if (n["tau"]) s.tau = in_range(n["tau"], "sac.tau", 1e-8, 1.0);
+    if (n["gamma"]) s.gamma = in_range(n["gamma"], "sac.gamma", 0.0, 1.0);
+    if (n["batch_size"]) s.batch_size = positive(n["batch_size"], "sac.batch_size");
+    if (n["initial_alpha"]) s.initial_alpha = in_range(n["initial_alpha"], "sac.initial_alpha", 1e-8, 1e3);
+    if (n["auto_entropy"]) s.auto_entropy = r.boolean(n["auto_entropy"], "sac.auto_entropy");
+    if (n["target_entropy"]) s.target_entropy = r.number(n["target_entropy"], "sac.target_entropy");
+    if (n["channels"]) s.network.channels = positive(n["channels"], "sac.channels");
+    if (n["encoder_hidden"]) s.network.encoder_hidden = positive(n["encoder_hidden"], "sac.encoder_hidden");
+    if (n["hidden"]) s.network.hidden = positive(n["hidden"], "sac.hidden");
+  }
+  if (const YAML::Node n = root["schedule"]) {
+    r.only_keys(n, "schedule", {"epochs", "steps_per_epoch", "updates_per_epoch", "warmup_steps"});
+    if (n["epochs"]) c.epochs = positive(n["epochs"], "schedule.epochs");
+    if (n["steps_per_epoch"]) c.steps_per_epoch = positive(n["steps_per_epoch"], "schedule.steps_per_epoch");
+    if (n["updates_per_epoch"]) c.updates_per_epoch = r.integer(n["updates_per_epoch"], "schedule.updates_per_epoch");
+    if (c.updates_per_epoch < 0) r.fail("schedule.updates_per_epoch", "must not be negative");
+    if (n["warmup_steps"]) c.warmup_steps = r.integer(n["warmup_steps"], "schedule.warmup_steps");
+    if (c.warmup_steps < 0) r.fail("schedule.warmup_steps", "must not be negative");
+  }
+  if (const YAML::Node n = root["replay"]) {
+    r.only_keys(n, "replay", {"capacity", "save_with_checkpoint"});
+    if (n["capacity"]) {
+      const double cap = r.number(n["capacity"], "replay.capacity");
+      if (cap < 1000 || cap > 1e9 || cap != static_cast<double>(static_cast<std::int64_t>(cap))) {
+        r.fail("replay.capacity", "must be an integer in [1000, 1e9]");
+      }
+      c.replay_capacity = static_cast<std::int64_t>(cap);
+    }
+    if (n["save_with_checkpoint"]) c.save_replay = r.boolean(n["save_with_checkpoint"], "replay.save_with_checkpoint");
+  }
+  if (const YAML::Node n = root["env"]) {
+    r.only_keys(n, "env", {"envs", "scenario", "reward_scale"});
+    if (n["envs"]) c.envs = positive(n["envs"], "env.envs");
+    if (n["scenario"]) c.scenario = r.text(n["scenario"], "env.scenario");
+    if (n["reward_scale"]) c.reward_scale = in_range(n["reward_scale"], "env.reward_scale", 1e-6, 1e6);
+  }
+  if (const YAML::Node n = root["eval"]) {
+    r.only_keys(n, "eval", {"every", "episodes", "skill"});
+    if (n["every"]) c.eval_every = r.integer(n["every"], "eval.every");
+    if (c.eval_every < 0) r.fail("eval.every", "must not be negative");
+    if (n["episodes"]) c.eval_episodes = positive(n["episodes"], "eval.episodes");
+    if (n["skill"]) c.eval_skill = r.text(n["skill"], "eval.skill");
+  }
+  if (root["her_ratio"]) c.her_ratio = in_range(root["her_ratio"], "her_ratio", 0.0, 1.0);
+  if (root["threads"]) c.threads = r.integer(root["threads"], "threads");
+  if (c.threads < 0) r.fail("threads", "must not be negative");
+  if (static_cast<std::int64_t>(c.envs) * 4 > c.replay_capacity) r.fail("replay.capacity", "too small for env.envs");
+  return c;
+}
+
+TrainingConfig load_training_config(const std::string& phase, const std::string& name) {
+  std::filesystem::path file = name;
+  if (name.find('/') == std::string::npos && name.find('.') == std::string::npos) {
+    file = configs_dir() / (phase + "_" + name + ".yaml");
+    if (!std::filesystem::exists(file)) {
+      throw InputError(name, "config", "no preset of that name in " + configs_dir().string() + " (paper, cpu) and no such file");
+    }
+  }
+  return parse_training_config(read_file(file), file.string());
+}
+
+}  // namespace hrlnav

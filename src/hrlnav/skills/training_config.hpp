@@ -1,0 +1,40 @@
+#pragma once
+// Training configurations (YAML), shared by both phases: the SAC
+// hyper-parameters, the epoch schedule, replay, environments and evaluation.
+// Presets live in configs/ ("paper", "cpu"); any file with the same keys works.
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+#include "hrlnav/learn/sac.hpp"
+
+namespace hrlnav {
+
+struct TrainingConfig {
+  std::string source;  ///< file it came from
+  learn::SacConfig sac;
+  int epochs = 121;
+  int steps_per_epoch = 5000;   ///< environment steps (all environments together)
+  int updates_per_epoch = 1000;
+  int warmup_steps = 5000;      ///< uniform random actions before the policy acts
+  std::int64_t replay_capacity = 5'000'000;
+  bool save_replay = false;     ///< keep the buffer in checkpoints (exact resume; large)
+  int envs = 8;                 ///< parallel environments
+  std::string scenario = "training";
+  double reward_scale = 15.0;
+  int eval_every = 5;           ///< epochs between evaluations (0: never)
+  int eval_episodes = 20;
+  std::string eval_skill = "goal-oriented";  ///< phase 1: the skill evaluated during training
+  double her_ratio = 0.8;       ///< phase 2: share of relabelled goals
+  int threads = 0;              ///< torch and environment threads (0: all cores)
+};
+
+/// The preset directory: $HRLNAV_CONFIGS if set, else the source tree's configs/.
+std::filesystem::path configs_dir();
+
+/// `phase` is "low" or "high"; `name` a preset ("paper", "cpu": configs/<phase>_<name>.yaml)
+/// or a YAML file. Unknown keys and bad values are InputErrors naming file and key.
+TrainingConfig load_training_config(const std::string& phase, const std::string& name);
+TrainingConfig parse_training_config(const std::string& yaml_text, const std::string& source);
+
+}  // namespace hrlnav

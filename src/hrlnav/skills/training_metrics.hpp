@@ -1,0 +1,51 @@
+#pragma once
+// Per-epoch training metrics: episode statistics and losses accumulated during
+// an epoch, one CSV row per epoch (rewritten atomically), and the learning-curve
+// pictures drawn from the CSV.
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "hrlnav/learn/sac.hpp"
+
+namespace hrlnav {
+
+class EpochStats {
+ public:
+  void add_episode(double episode_return, int length, bool success, bool crash);
+  void add_update(const learn::UpdateMetrics& m);
+  int episodes() const noexcept { return episodes_; }
+  double mean_return() const;
+  double mean_length() const;
+  double success_rate() const;
+  double crash_rate() const;
+  double critic_loss() const;
+  double actor_loss() const;
+  double q_mean() const;
+
+ private:
+  int episodes_ = 0, successes_ = 0, crashes_ = 0, updates_ = 0;
+  double return_sum_ = 0, length_sum_ = 0, critic_sum_ = 0, actor_sum_ = 0, q_sum_ = 0;
+};
+
+class TrainingMetrics {
+ public:
+  explicit TrainingMetrics(std::filesystem::path csv);
+  void start_new();
+  /// On resume: keeps the rows of epochs <= `epochs_done` from an existing file.
+  void keep_rows_before(int epochs_done);
+  void append(int epoch, std::int64_t env_steps, std::int64_t updates, const EpochStats& stats, double alpha,
+              double updates_per_s, double env_steps_per_s, double eval_success, double eval_crash, double wall_s);
+  /// learning_curve.png (success/crash rates) and learning_returns.png into `dir`.
+  void plot(const std::filesystem::path& dir) const;
+
+  static const char* header();
+
+ private:
+  void write() const;
+  std::filesystem::path csv_;
+  std::vector<std::string> rows_;
+};
+
+}  // namespace hrlnav

@@ -1,0 +1,73 @@
+#include "hrlnav/learn/networks.hpp"
+
+#include <gtest/gtest.h>
+
+#include <torch/torch.h>
+
+namespace hrlnav::learn {
+namespace {
+
+constexpr ObservationShape kObs{64, 3};
+constexpr NetworkShape kShape{4, 16, 8};
+
+TEST(Networks, EncoderSizeFollowsTheConvolutionArithmetic) {
+  EXPECT_EQ(encoder_output_size(512, 32), 4096);  // the paper's 512 rays -> 255 -> 128 positions
+  EXPECT_EQ(encoder_output_size(64, 4), 4 * 16);
+  EXPECT_THROW(encoder_output_size(1, 32), std::invalid_argument);
+}
+
+TEST(Networks, PolyakUpdateAveragesWithTau) {
+  EnsembleNet source(2, kObs, 3, 1, kShape), target(2, kObs, 3, 1, kShape);
+  Rng a(1), b(2);
+  source->initialise(a);
+  target->initialise(b);
+  std::vector<torch::Tensor> before;
+  for (const auto& p : target->parameters()) before.push_back(p.detach().clone());
+  polyak_update(*target, *source, 0.25);
+  const auto src = source->parameters(), dst = target->parameters();
+  for (std::size_t i = 0; i < dst.size(); ++i) {
+    EXPECT_TRUE(torch::allclose(dst[i], 0.75 * before[i] + 0.25 * src[i], 1e-6, 1e-7)) << i;
+  }
+  polyak_update(*target, *source, 1.0);
+  EXPECT_EQ(fingerprint(*target), fingerprint(*source));
+}
+
+TEST(Networks, EnsembleMembersAreIndependentNetworks) {
+  // Changing member 1's parameters must not change member 0's output.
+  EnsembleNet net(2, kObs, 3, 1, kShape);
+  const torch::Tensor signal = torch::rand({5, kObs.signal_length}), extra = torch::rand({5, 3});
+  const torch::Tensor before = net->forward(signal, extra);
+  ASSERT_EQ(before.sizes(), (std::vector<std::int64_t>{2, 5, 1}));
+  {
+    torch::NoGradGuard no_grad;
+    for (auto& item : net->named_parameters()) {
+      if (item.key().rfind("m1_", 0) == 0) item.value().add_(0.5);
+    }
+  }
+  const torch::Tensor after = net->forward(signal, extra);
+  EXPECT_TRUE(torch::equal(before[0], after[0]));
+  EXPECT_FALSE(torch::equal(before[1], after[1]));
+}
+
+TEST(Networks, FrozenHeadPassesGradientsOnlyToItsInput) {
+  EnsembleNet net(2, kObs, 3, 1, kShape);
+  const torch::Tensor signal = torch::rand({4, kObs.signal_length});
+  const torch::Tensor extra = torch::rand({4, 3}, torch::requires_grad());
+  net->head(net->encode(signal).detach(), extra, true).sum().backward();
+  for (const auto& p : net->parameters()) EXPECT_FALSE(p.grad().defined());
+  ASSERT_TRUE(extra.grad().defined());
+  EXPECT_GT(extra.grad().abs().sum().item<float>(), 0.0F);
+}
+
+TEST(Networks, InitialisationComesFromTheCallersGenerator) {
+  EnsembleNet a(1, kObs, 3, 2, kShape), b(1, kObs, 3, 2, kShape);
+  Rng r1(7), r2(7), r3(8);
+  a->initialise(r1);
+  b->initialise(r2);
+  EXPECT_EQ(fingerprint(*a), fingerprint(*b));
+  b->initialise(r3);
+  EXPECT_NE(fingerprint(*a), fingerprint(*b));
+}
+
+}  // namespace
+}  // namespace hrlnav::learn

@@ -1,0 +1,216 @@
+#include "hrlnav/learn/replay_buffer.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+#include <torch/torch.h>
+
+#include "support/expect_input_error.hpp"
+
+namespace hrlnav::learn {
+namespace {
+
+// Observations that identify themselves: signal[0] = the step's id (exact in
+// float16 up to 2048), features[0] = id, achieved = (episode, step).
+struct Recorder {
+  ReplayLayout layout{4, 2, 1, 2};
+  std::vector<float> signal = std::vector<float>(4), features = std::vector<float>(2), achieved = std::vector<float>(2);
+  ObservationView obs(float id, float episode, float step) {
+    signal.assign(4, id);
+    features = {id, -id};
+    achieved = {episode, step};
+    return {signal, features, achieved};
+  }
+};
+
+/// Fills `buffer` with `episodes` episodes of `length` steps in stream `stream`;
+/// the step's reward is its id, the last step of each episode is terminal.
+void fill(ReplayBuffer& buffer, Recorder& r, int stream, int episodes, int length, float& next_id) {
+  for (int e = 0; e < episodes; ++e) {
+    buffer.begin_episode(stream, r.obs(next_id++, static_cast<float>(e), 0));
+    for (int t = 0; t < length; ++t) {
+      const float action[1] = {next_id - 1};
+      const float id = next_id++;
+      buffer.add_step(stream, action, next_id - 2, t == length - 1, r.obs(id, static_cast<float>(e), static_cast<float>(t + 1)), t == length - 1);
+    }
+  }
+}
+
+TEST(ReplayBuffer, StoresEachObservationOnceAndPairsItWithTheNext) {
+  Recorder r;
+  ReplayBuffer buffer(r.layout, 1000, 1);
+  float id = 0;
+  fill(buffer, r, 0, 3, 10, id);
+  EXPECT_EQ(buffer.transitions(), 30);  // 33 observations stored, 30 transitions between them
+  Rng rng(1);
+  const TransitionBatch b = buffer.sample(500, rng);
+  for (int i = 0; i < 500; ++i) {
+    const float obs_id = b.features[i][0].item<float>();
+    EXPECT_EQ(b.next_features[i][0].item<float>(), obs_id + 1) << "next observation is the next row";
+    EXPECT_EQ(b.signal[i][3].item<float>(), obs_id);
+    EXPECT_EQ(b.next_signal[i][0].item<float>(), obs_id + 1);
+    EXPECT_EQ(b.action[i][0].item<float>(), obs_id);
+    EXPECT_EQ(b.reward[i].item<float>(), obs_id);
+    // Each episode is 11 rows; its last transition (rows 9 -> 10 of it) is terminal.
+    const int within = static_cast<int>(obs_id) % 11;
+    EXPECT_NE(within, 10) << "the episode's last observation has no transition";
+    EXPECT_EQ(b.terminal[i].item<float>(), within == 9 ? 1.0F : 0.0F);
+  }
+}
+
+TEST(ReplayBuffer, AMillionPaperTransitionsFitInAboutAGigabyte) {
+  const ReplayBuffer buffer({512, 9, 2, 0}, 16, 1);
+  EXPECT_LE(buffer.bytes_per_row(), 1100U);  // 512 rays in float16 = 1024 bytes
+}
+
+TEST(ReplayBuffer, StoresSignalsAsHalfPrecision) {
+  ReplayBuffer buffer({3, 1, 1, 0}, 100, 1);
+  const std::vector<float> signal = {0.1F, -0.4999F, 5.0F}, features = {0.1F};
+  buffer.begin_episode(0, {signal, features, {}});
+  const float a[1] = {0};
+  buffer.add_step(0, a, 0, false, {signal, features, {}}, false);
+  Rng rng(1);
+  const TransitionBatch b = buffer.sample(1, rng);
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(b.signal[0][k].item<float>(), signal[k], 2e-3 * std::abs(signal[k]) + 1e-4);
+  EXPECT_EQ(b.features[0][0].item<float>(), 0.1F);  // features stay float32
+}
+
+TEST(ReplayBuffer, RingOverwritesTheOldestAndNeverPairsAcrossTheGap) {
+  Recorder r;
+  ReplayBuffer buffer(r.layout, 50, 1);
+  float id = 0;
+  fill(buffer, r, 0, 20, 10, id);  // 220 rows into a ring of 50
+  EXPECT_LE(buffer.transitions(), 49);
+  Rng rng(2);
+  const TransitionBatch b = buffer.sample(400, rng);
+  for (int i = 0; i < 400; ++i) {
+    const float obs_id = b.features[i][0].item<float>();
+    EXPECT_GE(obs_id, id - 50) << "only the newest 50 rows remain";
+    EXPECT_EQ(b.next_features[i][0].item<float>(), obs_id + 1);
+  }
+}
+
+TEST(ReplayBuffer, SamplesStreamsInProportionToTheirData) {
+  Recorder r;
+  ReplayBuffer buffer(r.layout, 4000, 2);
+  float id = 0;
+  fill(buffer, r, 0, 30, 10, id);   // 300 transitions, ids < 330
+  const float split = id;
+  fill(buffer, r, 1, 10, 10, id);   // 100 transitions
+  Rng rng(3);
+  const TransitionBatch b = buffer.sample(4000, rng);
+  const double from_second = (b.features.select(1, 0) >= split).to(torch::kDouble).mean().item<double>();
+  EXPECT_NEAR(from_second, 0.25, 0.03);
+}
+
+TEST(ReplayBuffer, HindsightGoalsComeFromLaterInTheSameEpisode) {
+  Recorder r;
+  ReplayBuffer buffer(r.layout, 1000, 1);
+  float id = 0;
+  fill(buffer, r, 0, 5, 10, id);
+  GoalRelabelling her;
+  her.ratio = 0.8;
+  her.goal_dim = 2;
+  // Task: features[1] := the goal's step; reward -1 unless the next step is the goal's.
+  her.relabel_features = [](const torch::Tensor& f, const torch::Tensor&, const torch::Tensor& goal) {
+    torch::Tensor out = f.clone();
+    out.select(1, 1).copy_(goal.select(1, 1));
+    return out;
+  };
+  her.reward = [](const torch::Tensor& next_achieved, const torch::Tensor& goal) {
+    const torch::Tensor reached = (next_achieved.select(1, 1) == goal.select(1, 1)).to(torch::kFloat);
+    return std::make_pair(reached - 1.0, reached);
+  };
+  Rng rng(4);
+  const int n = 5000;
+  const TransitionBatch b = buffer.sample(n, rng, &her);
+  int relabelled = 0;
+  for (int i = 0; i < n; ++i) {
+    const float obs_id = b.features[i][0].item<float>();
+    const int step = static_cast<int>(obs_id) % 11;  // step of the observation within its episode
+    if (!b.relabelled[i].item<bool>()) {
+      EXPECT_EQ(b.features[i][1].item<float>(), -obs_id);
+      EXPECT_EQ(b.reward[i].item<float>(), obs_id);
+      continue;
+    }
+    ++relabelled;
+    const float goal_step = b.features[i][1].item<float>();
+    EXPECT_GT(goal_step, step) << "future strategy: a later step";
+    EXPECT_LE(goal_step, 10) << "of the same episode";
+    EXPECT_EQ(b.next_features[i][1].item<float>(), goal_step) << "both observations get the new goal";
+    const bool reached = goal_step == step + 1;
+    EXPECT_EQ(b.reward[i].item<float>(), reached ? 0.0F : -1.0F);
+    EXPECT_EQ(b.terminal[i].item<float>(), reached ? 1.0F : 0.0F);
+  }
+  EXPECT_NEAR(relabelled / static_cast<double>(n), 0.8, 0.03);
+}
+
+TEST(ReplayBuffer, HindsightUsesTheRunningEpisodeToo) {
+  Recorder r;
+  ReplayBuffer buffer(r.layout, 100, 1);
+  buffer.begin_episode(0, r.obs(0, 0, 0));
+  const float a[1] = {0};
+  for (int t = 0; t < 5; ++t) buffer.add_step(0, a, 0, false, r.obs(t + 1.0F, 0, t + 1.0F), false);
+  GoalRelabelling her;
+  her.ratio = 1.0;
+  her.relabel_features = [](const torch::Tensor& f, const torch::Tensor&, const torch::Tensor& g) {
+    torch::Tensor out = f.clone();
+    out.select(1, 1).copy_(g.select(1, 1));
+    return out;
+  };
+  her.reward = [](const torch::Tensor& na, const torch::Tensor&) {
+    return std::make_pair(torch::zeros({na.size(0)}), torch::zeros({na.size(0)}));
+  };
+  Rng rng(5);
+  const TransitionBatch b = buffer.sample(300, rng, &her);
+  EXPECT_LE(b.features.select(1, 1).max().item<float>(), 5.0F);
+  EXPECT_TRUE((b.features.select(1, 1) > b.features.select(1, 0)).all().item<bool>());
+}
+
+TEST(ReplayBuffer, SnapshotRoundTripsAndRejectsBadFiles) {
+  Recorder r;
+  ReplayBuffer buffer(r.layout, 200, 2);
+  float id = 0;
+  fill(buffer, r, 0, 3, 7, id);
+  fill(buffer, r, 1, 2, 5, id);
+  const auto dir = std::filesystem::temp_directory_path() / "hrlnav_replay_test";
+  std::filesystem::create_directories(dir);
+  const auto file = dir / "replay.bin";
+  buffer.save(file);
+  ReplayBuffer copy(r.layout, 200, 2);
+  copy.load(file);
+  EXPECT_EQ(copy.transitions(), buffer.transitions());
+  Rng a(9), b(9);
+  const TransitionBatch x = buffer.sample(64, a), y = copy.sample(64, b);
+  EXPECT_TRUE(torch::equal(x.signal, y.signal));
+  EXPECT_TRUE(torch::equal(x.next_features, y.next_features));
+  EXPECT_TRUE(torch::equal(x.reward, y.reward));
+
+  // Another layout, a truncated file, a foreign file: clear errors, buffer unchanged.
+  ReplayBuffer other({4, 3, 1, 2}, 200, 2);
+  testing::expect_input_error([&] { other.load(file); }, file.string(), "feature_dim", "replay.bin");
+  std::filesystem::resize_file(file, std::filesystem::file_size(file) / 2);
+  testing::expect_input_error([&] { copy.load(file); }, file.string(), "data", "truncated");
+  EXPECT_EQ(copy.transitions(), buffer.transitions());
+  std::ofstream(file) << "not a buffer at all";
+  testing::expect_input_error([&] { copy.load(file); }, file.string(), "magic", "text");
+  std::filesystem::remove_all(dir);
+}
+
+TEST(ReplayBuffer, RefusesMisuse) {
+  Recorder r;
+  ReplayBuffer buffer(r.layout, 100, 1);
+  Rng rng(1);
+  EXPECT_THROW(buffer.sample(1, rng), std::logic_error);
+  const float a[1] = {0};
+  EXPECT_THROW(buffer.add_step(0, a, 0, false, r.obs(1, 0, 0), false), std::logic_error);
+  const std::vector<float> wrong(3);
+  EXPECT_THROW(buffer.begin_episode(0, {wrong, r.features, r.achieved}), std::invalid_argument);
+  EXPECT_THROW(ReplayBuffer(r.layout, 10, 8), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace hrlnav::learn

@@ -1,0 +1,207 @@
+#include "hrlnav/learn/sac.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include <torch/torch.h>
+
+#include "hrlnav/learn/policy.hpp"
+#include "support/expect_input_error.hpp"
+
+namespace hrlnav::learn {
+namespace {
+
+constexpr ObservationShape kObs{32, 3};
+
+SacConfig small_config() {
+  SacConfig c;
+  c.network = {4, 16, 16};
+  c.batch_size = 32;
+  c.actor_lr = c.critic_lr = c.alpha_lr = 3e-3;
+  return c;
+}
+
+ReplayBuffer random_buffer(std::uint64_t seed) {
+  ReplayBuffer buffer({kObs.signal_length, kObs.feature_dim, 2, 0}, 2000, 1);
+  Rng rng(seed);
+  std::vector<float> s(kObs.signal_length), f(kObs.feature_dim), a(2);
+  const auto obs = [&] {
+    for (float& v : s) v = static_cast<float>(rng.uniform(-0.5, 0.5));
+    for (float& v : f) v = static_cast<float>(rng.uniform(-0.5, 0.5));
+    return ObservationView{s, f, {}};
+  };
+  buffer.begin_episode(0, obs());
+  for (int t = 0; t < 500; ++t) {
+    for (float& v : a) v = static_cast<float>(rng.uniform(-1, 1));
+    buffer.add_step(0, a, static_cast<float>(a[0]), t % 50 == 49, obs(), t % 50 == 49);
+    if (t % 50 == 49) buffer.begin_episode(0, obs());
+  }
+  return buffer;
+}
+
+std::filesystem::path temp_dir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("hrlnav_sac_test_" + name);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+TEST(Sac, EntropyTuningMovesAlphaTowardsTheTarget) {
+  const ReplayBuffer buffer = random_buffer(1);
+  // A target entropy far above what the policy has: alpha must grow (more
+  // exploration bonus); far below: alpha must shrink.
+  for (const double target : {50.0, -50.0}) {
+    SacConfig c = small_config();
+    c.target_entropy = target;
+    Sac sac(kObs, 2, c, 1);
+    Rng rng(2);
+    const double before = sac.alpha();
+    for (int i = 0; i < 20; ++i) sac.update(buffer.sample(c.batch_size, rng), rng);
+    if (target > 0) {
+      EXPECT_GT(sac.alpha(), before * 1.02);
+    } else {
+      EXPECT_LT(sac.alpha(), before / 1.02);
+    }
+  }
+}
+
+TEST(Sac, TargetCriticFollowsByPolyakAveraging) {
+  SacConfig c = small_config();
+  c.tau = 0.1;
+  Sac sac(kObs, 2, c, 1);
+  EXPECT_EQ(fingerprint(*sac.target_critic()), fingerprint(*sac.critic()));
+  std::vector<torch::Tensor> target_before;
+  for (const auto& p : sac.target_critic()->parameters()) target_before.push_back(p.detach().clone());
+  const ReplayBuffer buffer = random_buffer(2);
+  Rng rng(3);
+  sac.update(buffer.sample(c.batch_size, rng), rng);
+  const auto critic = sac.critic()->parameters(), target = sac.target_critic()->parameters();
+  for (std::size_t i = 0; i < target.size(); ++i) {
+    EXPECT_TRUE(torch::allclose(target[i], 0.9 * target_before[i] + 0.1 * critic[i], 1e-5, 1e-6)) << i;
+    EXPECT_FALSE(target[i].requires_grad());
+  }
+}
+
+TEST(Sac, LearnsQValuesOfAKnownProblem) {
+  // One-step problem (every transition terminal), reward = first action: the
+  // critic's Q(s, a) must approach a[0], and the actor must push a[0] towards 1.
+  ReplayBuffer buffer({kObs.signal_length, kObs.feature_dim, 2, 0}, 5000, 1);
+  Rng data(4);
+  std::vector<float> s(kObs.signal_length, 0.1F), f(kObs.feature_dim, 0.2F), a(2);
+  buffer.begin_episode(0, {s, f, {}});
+  for (int t = 0; t < 2000; ++t) {
+    for (float& v : a) v = static_cast<float>(data.uniform(-1, 1));
+    buffer.add_step(0, a, a[0], true, {s, f, {}}, true);
+    buffer.begin_episode(0, {s, f, {}});
+  }
+  SacConfig c = small_config();
+  c.initial_alpha = 0.01;
+  c.auto_entropy = false;
+  Sac sac(kObs, 2, c, 5);
+  Rng rng(6);
+  for (int i = 0; i < 400; ++i) sac.update(buffer.sample(64, rng), rng);
+  const torch::Tensor action = sac.act(torch::full({1, kObs.signal_length}, 0.1), torch::full({1, kObs.feature_dim}, 0.2), true, rng);
+  EXPECT_GT(action[0][0].item<float>(), 0.8F);
+}
+
+TEST(Sac, CheckpointRoundTripGivesBitIdenticalActions) {
+  const auto dir = temp_dir("roundtrip");
+  const ReplayBuffer buffer = random_buffer(3);
+  Sac sac(kObs, 2, small_config(), 1);
+  Rng rng(4);
+  for (int i = 0; i < 5; ++i) sac.update(buffer.sample(32, rng), rng);
+  sac.save(dir / "ckpt.pt", {{"note", "hello"}});
+  sac.save_policy(dir / "policy.pt", {{"kind", "test"}});
+
+  Sac restored(kObs, 2, small_config(), 99);  // different initial weights
+  EXPECT_EQ(restored.load(dir / "ckpt.pt").at("note"), "hello");
+  EXPECT_EQ(restored.updates(), 5);
+  EXPECT_DOUBLE_EQ(restored.alpha(), sac.alpha());
+  const torch::Tensor s = torch::rand({7, kObs.signal_length}) - 0.5, f = torch::rand({7, kObs.feature_dim}) - 0.5;
+  Rng r1(5), r2(5);
+  EXPECT_TRUE(torch::equal(sac.act(s, f, true, r1), restored.act(s, f, true, r2)));
+  EXPECT_TRUE(torch::equal(sac.act(s, f, false, r1), restored.act(s, f, false, r2)));
+
+  const Policy policy = Policy::load(dir / "policy.pt");
+  EXPECT_EQ(policy.info().at("kind"), "test");
+  EXPECT_TRUE(torch::equal(policy.act(s, f), sac.act(s, f, true, r1)));
+  EXPECT_EQ(policy.fingerprint(), fingerprint(*sac.actor()));
+  EXPECT_EQ(Policy::load(dir / "ckpt.pt").fingerprint(), policy.fingerprint());  // a training checkpoint works too
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Sac, ResumedTrainingContinuesTheSameRun) {
+  const auto dir = temp_dir("resume");
+  const ReplayBuffer buffer = random_buffer(4);
+  const auto state_of = [](const Rng& rng) {
+    const Rng::State s = rng.state();
+    return nlohmann::json{{"w", {s.words[0], s.words[1], s.words[2], s.words[3]}}, {"spare", s.spare}, {"has", s.has_spare}};
+  };
+  // Uninterrupted: 10 updates.
+  Sac straight(kObs, 2, small_config(), 1);
+  Rng rng_a(7);
+  for (int i = 0; i < 10; ++i) straight.update(buffer.sample(32, rng_a), rng_a);
+  // Interrupted after 4, saved with its generator, resumed in a fresh object.
+  Sac first(kObs, 2, small_config(), 1);
+  Rng rng_b(7);
+  for (int i = 0; i < 4; ++i) first.update(buffer.sample(32, rng_b), rng_b);
+  first.save(dir / "ckpt.pt", {{"rng", state_of(rng_b)}});
+  Sac second(kObs, 2, small_config(), 2);
+  const nlohmann::json state = second.load(dir / "ckpt.pt");
+  Rng::State s{};
+  for (int i = 0; i < 4; ++i) s.words[i] = state["rng"]["w"][i].get<std::uint64_t>();
+  s.spare = state["rng"]["spare"].get<double>();
+  s.has_spare = state["rng"]["has"].get<bool>();
+  Rng rng_c;
+  rng_c.set_state(s);
+  for (int i = 0; i < 6; ++i) second.update(buffer.sample(32, rng_c), rng_c);
+  EXPECT_EQ(fingerprint(*second.actor()), fingerprint(*straight.actor()));
+  EXPECT_EQ(fingerprint(*second.critic()), fingerprint(*straight.critic()));
+  EXPECT_EQ(fingerprint(*second.target_critic()), fingerprint(*straight.target_critic()));
+  EXPECT_DOUBLE_EQ(second.alpha(), straight.alpha());
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Sac, CorruptOrMismatchedCheckpointsAreClearErrors) {
+  const auto dir = temp_dir("bad");
+  Sac sac(kObs, 2, small_config(), 1);
+  const auto good = dir / "ckpt.pt";
+  sac.save(good, {});
+  const std::string g = good.string();
+
+  Sac wider(kObs, 3, small_config(), 1);
+  testing::expect_input_error([&] { wider.load(good); }, g, "action_dim", "3 actions");
+  Sac other_obs({kObs.signal_length, 5}, 2, small_config(), 1);
+  testing::expect_input_error([&] { other_obs.load(good); }, g, "feature_dim", "5 features");
+  SacConfig bigger = small_config();
+  bigger.network.hidden = 32;
+  Sac other_net(kObs, 2, bigger, 1);
+  testing::expect_input_error([&] { other_net.load(good); }, g, "hidden", "hidden 32");
+
+  const auto missing = dir / "none.pt";
+  testing::expect_input_error([&] { sac.load(missing); }, missing.string(), "file", "missing");
+  const auto truncated = dir / "truncated.pt";
+  std::filesystem::copy_file(good, truncated);
+  std::filesystem::resize_file(truncated, std::filesystem::file_size(good) / 3);
+  testing::expect_input_error([&] { sac.load(truncated); }, truncated.string(), "file", "truncated");
+  testing::expect_input_error([&] { (void)Policy::load(truncated); }, truncated.string(), "file", "truncated");
+  const auto text = dir / "text.pt";
+  std::ofstream(text) << "weights: none\n";
+  testing::expect_input_error([&] { sac.load(text); }, text.string(), "file", "text");
+
+  // The policy file is not a training checkpoint.
+  sac.save_policy(dir / "policy.pt", {});
+  testing::expect_input_error([&] { sac.load(dir / "policy.pt"); }, (dir / "policy.pt").string(), "kind", "policy");
+  // A failed load leaves no temporary files behind and the object usable.
+  Rng rng(1);
+  EXPECT_NO_THROW(sac.act(torch::zeros({1, kObs.signal_length}), torch::zeros({1, kObs.feature_dim}), true, rng));
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    EXPECT_EQ(entry.path().string().find(".tmp"), std::string::npos) << entry.path();
+  }
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace hrlnav::learn
