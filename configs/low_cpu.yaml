@@ -1,8 +1,9 @@
-# Phase 1 tuned for a 2-core CPU: the reference network and rewards, a faster
-# schedule (higher learning rates and target smoothing, batch 128, fewer updates
-# per environment step) so that a useful skill family trains in about an hour.
-sac: {actor_lr: 3.0e-4, critic_lr: 3.0e-4, alpha_lr: 3.0e-4, tau: 5.0e-3, gamma: 0.99, batch_size: 128}
-schedule: {epochs: 120, steps_per_epoch: 2500, updates_per_epoch: 500, warmup_steps: 5000}
+# Phase 1 tuned for a 2-core CPU: the reference network, rewards and skill
+# distribution, with a faster schedule: higher learning rates and target
+# smoothing, a smaller initial entropy coefficient, batch 128, and one update per
+# two environment steps, so that the skill family trains in about an hour.
+sac: {actor_lr: 3.0e-4, critic_lr: 3.0e-4, alpha_lr: 3.0e-4, tau: 5.0e-3, gamma: 0.99, batch_size: 128, initial_alpha: 0.2}
+schedule: {epochs: 60, steps_per_epoch: 2000, updates_per_epoch: 1000, warmup_steps: 5000}
 replay: {capacity: 1000000, save_with_checkpoint: false}
 env: {envs: 8, scenario: training, reward_scale: 15}
 eval: {every: 5, episodes: 20, skill: goal-oriented}

@@ -41,3 +41,24 @@ set_tests_properties(cli.sim_unknown_scenario PROPERTIES PASS_REGULAR_EXPRESSION
 hrlnav_test(ros_bridge SOURCES ros_bridge/controller_core_test.cpp DEPS hrlnav::ros_bridge)
 hrlnav_test(learn SOURCES learn/tanh_gaussian_test.cpp learn/networks_test.cpp learn/replay_buffer_test.cpp
   learn/sac_test.cpp DEPS hrlnav::learn)
+hrlnav_test(skills SOURCES skills/skill_vector_test.cpp skills/training_config_test.cpp skills/skill_trainer_test.cpp
+  DEPS hrlnav::skills)
+# SAC must learn to reach a near goal (about a minute on 2 cores; skipped under sanitizers).
+hrlnav_test(learning SOURCES skills/learning_test.cpp DEPS hrlnav::skills)
+
+# Phase-1 training and a trained skill driving, end to end.
+add_test(NAME cli.train_low_tiny COMMAND hrlnav train low --config ${CMAKE_CURRENT_SOURCE_DIR}/data/train_low_tiny.yaml
+  --out ${CMAKE_CURRENT_BINARY_DIR}/cli_train_low --seed 4)
+set_tests_properties(cli.train_low_tiny PROPERTIES FIXTURES_SETUP tiny_skills
+  PASS_REGULAR_EXPRESSION "done after 2 epochs: 80 environment steps, 10 updates")
+add_test(NAME cli.sim_skill_agent COMMAND hrlnav sim --scenario mall --episodes 1 --seed 2
+  --agent skill:${CMAKE_CURRENT_BINARY_DIR}/cli_train_low/policy.pt:w=0.1,0.2,0,0.05,0.1)
+set_tests_properties(cli.sim_skill_agent PROPERTIES FIXTURES_REQUIRED tiny_skills
+  PASS_REGULAR_EXPRESSION "mall: 1 episodes of 'skill:")
+add_test(NAME cli.train_low_bad_config COMMAND hrlnav train low --config ${CMAKE_CURRENT_SOURCE_DIR}/data/train_low_bad.yaml
+  --out ${CMAKE_CURRENT_BINARY_DIR}/cli_train_bad)
+set_tests_properties(cli.train_low_bad_config PROPERTIES PASS_REGULAR_EXPRESSION "train_low_bad.yaml: schedule.updates_per_epoch: must not be negative")
+add_test(NAME cli.sim_skill_missing_policy COMMAND hrlnav sim --scenario mall --agent skill:/nonexistent/policy.pt:safe)
+set_tests_properties(cli.sim_skill_missing_policy PROPERTIES PASS_REGULAR_EXPRESSION "/nonexistent/policy.pt: file: does not exist")
+add_test(NAME cli.bench_learn_json COMMAND hrlnav bench learn --json --min-time 0.05)
+set_tests_properties(cli.bench_learn_json PROPERTIES PASS_REGULAR_EXPRESSION "\"sac_updates_per_s\"")

@@ -1,5 +1,5 @@
-// hrlnav bench sim [--json]: the simulator's headline speed figures, measured by
-// the same Google Benchmark code as the hrlnav_benchmarks binary.
+// hrlnav bench sim|learn [--json]: headline speed figures of the simulator and the
+// learning core, measured by the same Google Benchmark code as hrlnav_benchmarks.
 #include <benchmark/benchmark.h>
 #include <fmt/core.h>
 
@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "learn_benchmarks.hpp"
 #include "sim_benchmarks.hpp"
 
 namespace hrlnav::cli {
@@ -26,35 +27,55 @@ class CollectingReporter : public benchmark::BenchmarkReporter {
       if (items != run.counters.end()) items_per_s[run.benchmark_name()] = items->second.value;
       seconds_per_iter[run.benchmark_name()] =
           run.GetAdjustedRealTime() / benchmark::GetTimeUnitMultiplier(run.time_unit);
+      const auto t = run.counters.find("threads");
+      if (t != run.counters.end()) threads = t->second.value;
     }
   }
   std::map<std::string, double> items_per_s;
   std::map<std::string, double> seconds_per_iter;
+  double threads = 0;
 };
+
+/// Runs the registered benchmarks matching `filter` and returns their figures.
+CollectingReporter run_benchmarks(double min_time, const std::string& filter) {
+  std::string min_time_flag = fmt::format("--benchmark_min_time={}", min_time);
+  std::string filter_flag = "--benchmark_filter=" + filter;
+  std::vector<char*> argv{const_cast<char*>("hrlnav"), min_time_flag.data(), filter_flag.data()};
+  int argc = static_cast<int>(argv.size());
+  benchmark::Initialize(&argc, argv.data());
+  CollectingReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  return reporter;
+}
+
+void print_figures(const std::vector<std::pair<std::string, double>>& figures, bool json) {
+  if (json) {
+    nlohmann::json j;
+    for (const auto& [name, value] : figures) j[name] = value;
+    fmt::print("{}\n", j.dump(2));
+  } else {
+    for (const auto& [name, value] : figures) fmt::print("{:<28} {:>14.6g}\n", name, value);
+  }
+}
 
 }  // namespace
 
 void add_bench_command(CLI::App& app) {
   auto* bench = app.add_subcommand("bench", "Measure speed");
   bench->require_subcommand(1);
-  auto* sim = bench->add_subcommand("sim", "Simulator: scan rays/s, reset time, steps/s, VecEnv scaling");
   auto json = std::make_shared<bool>(false);
   auto min_time = std::make_shared<double>(0.5);
+  auto* sim = bench->add_subcommand("sim", "Simulator: scan rays/s, reset time, steps/s, VecEnv scaling");
   sim->add_flag("--json", *json, "print JSON");
   sim->add_option("--min-time", *min_time, "seconds per benchmark")->capture_default_str();
   sim->callback([json, min_time] {
     hrlnav::bench::register_sim_benchmarks();
-    std::string min_time_flag = fmt::format("--benchmark_min_time={}", *min_time);
-    std::vector<char*> argv{const_cast<char*>("hrlnav"), min_time_flag.data()};
-    int argc = static_cast<int>(argv.size());
-    benchmark::Initialize(&argc, argv.data());
-    CollectingReporter reporter;
-    benchmark::RunSpecifiedBenchmarks(&reporter);
+    const CollectingReporter reporter = run_benchmarks(*min_time, ".*");
     const auto& ips = reporter.items_per_s;
     const auto& spi = reporter.seconds_per_iter;
     const double vec1 = ips.at("vecenv/threads:1/real_time");
     const double vec2 = ips.at("vecenv/threads:2/real_time");
-    const std::vector<std::pair<std::string, double>> figures = {
+    print_figures({
         {"scan_rays_per_s", ips.at("scan/indoor")},
         {"reset_ms_indoor", spi.at("reset/indoor") * 1e3},
         {"reset_ms_outdoor", spi.at("reset/outdoor") * 1e3},
@@ -65,14 +86,21 @@ void add_bench_command(CLI::App& app) {
         {"vecenv_step_per_s_1thread", vec1},
         {"vecenv_step_per_s_2threads", vec2},
         {"vecenv_scaling_2threads", vec2 / vec1},
-    };
-    if (*json) {
-      nlohmann::json j;
-      for (const auto& [name, value] : figures) j[name] = value;
-      fmt::print("{}\n", j.dump(2));
-    } else {
-      for (const auto& [name, value] : figures) fmt::print("{:<28} {:>14.6g}\n", name, value);
-    }
+    }, *json);
+  });
+  auto* learn = bench->add_subcommand("learn", "Learning core: SAC updates/s (paper network, batch 256), actor and replay");
+  learn->add_flag("--json", *json, "print JSON");
+  learn->add_option("--min-time", *min_time, "seconds per benchmark")->capture_default_str();
+  learn->callback([json, min_time] {
+    hrlnav::bench::register_learn_benchmarks();
+    const CollectingReporter reporter = run_benchmarks(*min_time, ".*");
+    const auto& spi = reporter.seconds_per_iter;
+    print_figures({
+        {"sac_updates_per_s", reporter.items_per_s.at("learn/sac_update/real_time")},
+        {"actor_forward_us_batch1", spi.at("learn/actor_forward_batch1/real_time") * 1e6},
+        {"replay_sample_us_batch256", spi.at("learn/replay_sample_batch256/real_time") * 1e6},
+        {"torch_threads", reporter.threads},
+    }, *json);
   });
 }
 

@@ -40,11 +40,11 @@ EnsembleNetImpl::EnsembleNetImpl(int members, ObservationShape obs, int extra_di
   }
   const int c = shape.channels, h = shape.encoder_hidden;
   const int flat = encoder_output_size(obs.signal_length, c);
-  conv1_w_ = register_parameter("conv1_w", torch::zeros({members * c, 1, 5}));
-  conv1_b_ = register_parameter("conv1_b", torch::zeros({members * c}));
   for (int k = 0; k < members; ++k) {
     const std::string m = "m" + std::to_string(k) + "_";
     Member p;
+    p.conv1_w = register_parameter(m + "conv1_w", torch::zeros({c, 1, 5}));
+    p.conv1_b = register_parameter(m + "conv1_b", torch::zeros({c}));
     p.conv2_w = register_parameter(m + "conv2_w", torch::zeros({c, c, 3}));
     p.conv2_b = register_parameter(m + "conv2_b", torch::zeros({c}));
     p.enc_w = register_parameter(m + "enc_w", torch::zeros({flat, h}));
@@ -61,9 +61,9 @@ EnsembleNetImpl::EnsembleNetImpl(int members, ObservationShape obs, int extra_di
 
 void EnsembleNetImpl::initialise(Rng& rng) {
   const auto bound = [](std::int64_t fan_in) { return 1.0 / std::sqrt(static_cast<double>(fan_in)); };
-  fill_uniform(conv1_w_, bound(5), rng);
-  fill_uniform(conv1_b_, bound(5), rng);
   for (Member& p : members_params_) {
+    fill_uniform(p.conv1_w, bound(5), rng);
+    fill_uniform(p.conv1_b, bound(5), rng);
     fill_uniform(p.conv2_w, bound(3L * shape_.channels), rng);
     fill_uniform(p.conv2_b, bound(3L * shape_.channels), rng);
     fill_uniform(p.enc_w, bound(p.enc_w.size(0)), rng);
@@ -76,18 +76,21 @@ void EnsembleNetImpl::initialise(Rng& rng) {
 }
 
 torch::Tensor EnsembleNetImpl::encode(const torch::Tensor& signal) const {
+  // Every member has its own first convolution: a shared one with K*C channels,
+  // sliced per member, costs more in the backward pass (zero-filled slice
+  // gradients) than it saves. ReLUs are in place: these activations are
+  // memory-bound on a CPU.
   namespace F = torch::nn::functional;
   const std::int64_t batch = signal.size(0);
-  const int c = shape_.channels;
-  // All members' first convolution in one call (K*C output channels).
-  const torch::Tensor x1 =
-      torch::relu(F::conv1d(signal.unsqueeze(1), conv1_w_, F::Conv1dFuncOptions().bias(conv1_b_).stride(2).padding(1)));
+  const auto options = [](const torch::Tensor& bias) {
+    return F::Conv1dFuncOptions().bias(bias).stride(2).padding(1);
+  };
+  const torch::Tensor input = signal.view({batch, 1, -1});
   std::vector<torch::Tensor> encoded;
-  for (int k = 0; k < members_; ++k) {
-    const Member& p = members_params_[static_cast<std::size_t>(k)];
-    const torch::Tensor xk = members_ == 1 ? x1 : x1.narrow(1, k * c, c);
-    const torch::Tensor x2 = torch::relu(F::conv1d(xk, p.conv2_w, F::Conv1dFuncOptions().bias(p.conv2_b).stride(2).padding(1)));
-    encoded.push_back(torch::relu(torch::addmm(p.enc_b, x2.reshape({batch, -1}), p.enc_w)));
+  for (const Member& p : members_params_) {
+    const torch::Tensor x1 = F::conv1d(input, p.conv1_w, options(p.conv1_b)).relu_();
+    const torch::Tensor x2 = F::conv1d(x1, p.conv2_w, options(p.conv2_b)).relu_();
+    encoded.push_back(torch::addmm(p.enc_b, x2.reshape({batch, -1}), p.enc_w).relu_());
   }
   return torch::stack(encoded);
 }

@@ -3,8 +3,7 @@
 // mean: a 1-D signal (a LiDAR scan) goes through two strided convolutions and a
 // dense layer; a flat feature vector joins after the encoder.
 //
-// Ensembles (the twin critics): K members share one call of the first
-// convolution (K*32 output channels; the same maths as K separate ones).
+// Ensembles (the twin critics) are K members in one module, evaluated together.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -59,12 +58,12 @@ class EnsembleNetImpl : public torch::nn::Module {
   ObservationShape obs_;
   NetworkShape shape_;
   struct Member {
-    torch::Tensor conv2_w, conv2_b;  // [C, C, 3]
+    torch::Tensor conv1_w, conv1_b;  // [C, 1, 1, 5]
+    torch::Tensor conv2_w, conv2_b;  // [C, C, 1, 3]
     torch::Tensor enc_w, enc_b;      // [flat, H]
     torch::Tensor hid_w, hid_b;      // [H + E, hidden]
     torch::Tensor out_w, out_b;      // [hidden, out]
   };
-  torch::Tensor conv1_w_, conv1_b_;  // [K*C, 1, 5]: all members' first convolution at once
   std::vector<Member> members_params_;
 };
 TORCH_MODULE(EnsembleNet);

@@ -116,28 +116,32 @@ TrainSummary train_skills(const TrainingConfig& config, const Scenario& scenario
   std::vector<float> signal(static_cast<std::size_t>(config.envs) * static_cast<std::size_t>(rays));
   std::vector<float> features(static_cast<std::size_t>(config.envs) * kFeatures);
 
+  // Environments run on across epochs, as in the reference; a resumed run starts
+  // fresh episodes from seeds of its resume point.
+  VecEnv envs(prototype, config.envs, {std::max(1, torch::get_num_threads()), true});
+  std::vector<EpisodeTrack> tracks(static_cast<std::size_t>(config.envs));
+  const auto view = [&](std::size_t i) {
+    return learn::ObservationView{{signal.data() + i * rays, static_cast<std::size_t>(rays)},
+                                  {features.data() + i * kFeatures, kFeatures}, {}};
+  };
+  const auto encode = [&](std::size_t i, const Observation& o) {
+    encoding.encode_scan(o, {signal.data() + i * rays, static_cast<std::size_t>(rays)});
+    encoding.encode_features(o, tracks[i].skill, {features.data() + i * kFeatures, kFeatures});
+  };
+  {
+    const std::vector<Observation> first = envs.reset(derive_seed(options.seed, 3, static_cast<std::uint64_t>(first_epoch)));
+    for (std::size_t i = 0; i < tracks.size(); ++i) {
+      tracks[i].skill = random_skill(rng, config.skill_low, config.skill_high);
+      encode(i, first[i]);
+      buffer.begin_episode(static_cast<int>(i), view(i));
+    }
+  }
+
   for (int epoch = first_epoch; epoch < config.epochs; ++epoch) {
     if (options.stop && options.stop->load()) {
+      save_all(summary.epochs_done);
       summary.interrupted = true;
       break;
-    }
-    // Every epoch starts fresh episodes from seeds of its own, so a resumed run
-    // collects exactly what the uninterrupted one would have.
-    VecEnv envs(prototype, config.envs, {std::max(1, torch::get_num_threads()), true});
-    std::vector<Observation> obs = envs.reset(derive_seed(options.seed, 3, static_cast<std::uint64_t>(epoch)));
-    std::vector<EpisodeTrack> tracks(static_cast<std::size_t>(config.envs));
-    const auto view = [&](std::size_t i) {
-      return learn::ObservationView{{signal.data() + i * rays, static_cast<std::size_t>(rays)},
-                                    {features.data() + i * kFeatures, kFeatures}, {}};
-    };
-    const auto encode = [&](std::size_t i, const Observation& o) {
-      encoding.encode_scan(o, {signal.data() + i * rays, static_cast<std::size_t>(rays)});
-      encoding.encode_features(o, tracks[i].skill, {features.data() + i * kFeatures, kFeatures});
-    };
-    for (std::size_t i = 0; i < tracks.size(); ++i) {
-      tracks[i].skill = random_skill(rng);
-      encode(i, obs[i]);
-      buffer.begin_episode(static_cast<int>(i), view(i));
     }
     EpochStats stats;
     const auto collect_start = Clock::now();
@@ -167,7 +171,7 @@ TrainSummary train_skills(const TrainingConfig& config, const Scenario& scenario
         ++track.length;
         if (over) {
           stats.add_episode(track.return_, track.length, r.info.success, r.info.crash);
-          track = EpisodeTrack{random_skill(rng), 0, 0};
+          track = EpisodeTrack{random_skill(rng, config.skill_low, config.skill_high), 0, 0};
           encode(i, r.observation);
           buffer.begin_episode(static_cast<int>(i), view(i));
         }

@@ -6,9 +6,9 @@
 
 namespace hrlnav {
 
-SkillVector random_skill(Rng& rng) {
+SkillVector random_skill(Rng& rng, const SkillVector& low, const SkillVector& high) {
   SkillVector w{};
-  for (double& x : w) x = rng.uniform(0.0, kSkillWeightMax);
+  for (std::size_t i = 0; i < w.size(); ++i) w[i] = rng.uniform(low[i], high[i]);
   return w;
 }
 
@@ -23,7 +23,10 @@ SkillVector parse_skill(const std::string& text) {
     std::string item;
     std::size_t n = 0;
     while (std::getline(in, item, ',')) {
-      if (n >= w.size()) break;
+      if (n >= w.size()) {
+        ++n;
+        break;
+      }
       std::size_t used = 0;
       double value = 0;
       try {
@@ -36,7 +39,7 @@ SkillVector parse_skill(const std::string& text) {
       }
       w[n++] = value;
     }
-    if (n != w.size() || in.rdbuf()->in_avail() > 0) {
+    if (n != w.size()) {
       throw std::invalid_argument("skill '" + text + "': expected five weights w=crash,progress,forward,rotation,discomfort");
     }
     return w;

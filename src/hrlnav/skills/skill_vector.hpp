@@ -15,8 +15,10 @@ using SkillVector = std::array<double, 5>;
 inline constexpr double kSkillWeightMax = 0.2;
 inline const std::array<std::string, 5> kSkillNames = {"crash", "progress", "forward", "rotation", "discomfort"};
 
-/// Each weight drawn from U[0, 0.2] (the training distribution).
-SkillVector random_skill(Rng& rng);
+/// Each weight drawn from U[low[i], high[i]]; by default U[0, 0.2] (the training distribution).
+SkillVector random_skill(Rng& rng, const SkillVector& low = {0, 0, 0, 0, 0},
+                         const SkillVector& high = {kSkillWeightMax, kSkillWeightMax, kSkillWeightMax, kSkillWeightMax,
+                                                    kSkillWeightMax});
 
 /// "goal-oriented", "socially-aware", "safe", "mild" (PAPER.md §6), or
 /// "w=a,b,c,d,e". Throws std::invalid_argument naming the text otherwise.

@@ -25,7 +25,7 @@ TrainingConfig parse_training_config(const std::string& yaml_text, const std::st
     r.fail("yaml", "cannot parse: " + std::string(e.what()));
   }
   if (!root.IsMap()) r.fail("", "expected a mapping of settings");
-  r.only_keys(root, "", {"sac", "schedule", "replay", "env", "eval", "her_ratio", "threads"});
+  r.only_keys(root, "", {"sac", "schedule", "replay", "env", "skills", "eval", "her_ratio", "threads"});
   TrainingConfig c;
   c.source = source;
   const auto positive = [&](const YAML::Node& n, const std::string& key) {
@@ -80,6 +80,20 @@ TrainingConfig parse_training_config(const std::string& yaml_text, const std::st
     if (n["envs"]) c.envs = positive(n["envs"], "env.envs");
     if (n["scenario"]) c.scenario = r.text(n["scenario"], "env.scenario");
     if (n["reward_scale"]) c.reward_scale = in_range(n["reward_scale"], "env.reward_scale", 1e-6, 1e6);
+  }
+  if (const YAML::Node n = root["skills"]) {
+    r.only_keys(n, "skills", {"low", "high"});
+    for (const auto& [key, bounds] : {std::pair{"low", &c.skill_low}, std::pair{"high", &c.skill_high}}) {
+      if (!n[key]) continue;
+      const std::vector<double> v = r.numbers(n[key], std::string("skills.") + key, 5, 5);
+      for (std::size_t i = 0; i < 5; ++i) {
+        if (v[i] < 0 || v[i] > 0.2) r.fail(std::string("skills.") + key, "weights must be in [0, 0.2]");
+        (*bounds)[i] = v[i];
+      }
+    }
+    for (std::size_t i = 0; i < 5; ++i) {
+      if (c.skill_low[i] > c.skill_high[i]) r.fail("skills", "low must not exceed high");
+    }
   }
   if (const YAML::Node n = root["eval"]) {
     r.only_keys(n, "eval", {"every", "episodes", "skill"});

@@ -2,6 +2,7 @@
 // Training configurations (YAML), shared by both phases: the SAC
 // hyper-parameters, the epoch schedule, replay, environments and evaluation.
 // Presets live in configs/ ("paper", "cpu"); any file with the same keys works.
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -25,6 +26,10 @@ struct TrainingConfig {
   int eval_every = 5;           ///< epochs between evaluations (0: never)
   int eval_episodes = 20;
   std::string eval_skill = "goal-oriented";  ///< phase 1: the skill evaluated during training
+  /// Phase 1: each episode's skill weight i ~ U[skill_low[i], skill_high[i]]
+  /// (the paper: U[0, 0.2] for all five; equal bounds train one fixed skill).
+  std::array<double, 5> skill_low{0, 0, 0, 0, 0};
+  std::array<double, 5> skill_high{0.2, 0.2, 0.2, 0.2, 0.2};
   double her_ratio = 0.8;       ///< phase 2: share of relabelled goals
   int threads = 0;              ///< torch and environment threads (0: all cores)
 };

@@ -1,0 +1,124 @@
+#include "hrlnav/skills/skill_trainer.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "hrlnav/learn/policy.hpp"
+#include "support/expect_input_error.hpp"
+
+namespace hrlnav {
+namespace {
+
+Scenario small_room() {
+  Scenario s;
+  s.name = "room";
+  s.source = "test";
+  s.env.world = WorldKind::kOutdoor;
+  s.env.outdoor.size = 200;
+  s.env.outdoor.obstacles = 2;
+  s.env.min_goal_distance = 1.5;
+  s.env.max_goal_distance = 3.0;
+  s.env.max_steps = 40;
+  return s;
+}
+
+TrainingConfig tiny(int epochs) {
+  TrainingConfig c;
+  c.sac.network = {4, 16, 16};
+  c.sac.batch_size = 16;
+  c.epochs = epochs;
+  c.steps_per_epoch = 60;
+  c.updates_per_epoch = 5;
+  c.warmup_steps = 30;
+  c.replay_capacity = 2000;
+  c.save_replay = true;
+  c.envs = 2;
+  c.eval_every = 2;
+  c.eval_episodes = 2;
+  c.threads = 1;
+  return c;
+}
+
+std::filesystem::path fresh_dir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("hrlnav_trainer_test_" + name);
+  std::filesystem::remove_all(dir);
+  return dir;
+}
+
+int csv_rows(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  int n = -1;  // header
+  for (std::string line; std::getline(in, line);) n += line.empty() ? 0 : 1;
+  return n;
+}
+
+TEST(SkillTrainer, WritesCheckpointPolicyMetricsAndCurves) {
+  TrainOptions o;
+  o.out = fresh_dir("outputs");
+  o.progress = false;
+  const TrainSummary s = train_skills(tiny(2), small_room(), o);
+  EXPECT_EQ(s.epochs_done, 2);
+  EXPECT_EQ(s.env_steps, 120);
+  EXPECT_EQ(s.updates, 10);
+  EXPECT_GE(s.last_eval_success, 0.0);
+  for (const char* f : {"checkpoint.pt", "policy.pt", "replay.bin", "metrics.csv", "learning_curve.png", "learning_returns.png"}) {
+    EXPECT_TRUE(std::filesystem::exists(o.out / f)) << f;
+  }
+  EXPECT_EQ(csv_rows(o.out / "metrics.csv"), 2);
+  const learn::Policy policy = learn::Policy::load(o.out / "policy.pt");
+  EXPECT_EQ(policy.info().at("kind"), "skill-family");
+  EXPECT_LT(std::filesystem::file_size(o.out / "policy.pt"), std::filesystem::file_size(o.out / "checkpoint.pt"));
+  std::filesystem::remove_all(o.out);
+}
+
+TEST(SkillTrainer, ResumeContinuesFromTheCheckpoint) {
+  TrainOptions o;
+  o.out = fresh_dir("resume");
+  o.progress = false;
+  (void)train_skills(tiny(1), small_room(), o);
+  const std::string first = learn::Policy::load(o.out / "policy.pt").fingerprint();
+  o.resume = true;
+  const TrainSummary s = train_skills(tiny(3), small_room(), o);
+  EXPECT_EQ(s.epochs_done, 3);
+  EXPECT_EQ(s.env_steps, 180) << "counts continue from the checkpoint";
+  EXPECT_EQ(s.updates, 15);
+  EXPECT_EQ(csv_rows(o.out / "metrics.csv"), 3) << "earlier rows are kept";
+  EXPECT_NE(learn::Policy::load(o.out / "policy.pt").fingerprint(), first);
+  std::filesystem::remove_all(o.out);
+}
+
+TEST(SkillTrainer, StopRequestSavesAndReturns) {
+  TrainOptions o;
+  o.out = fresh_dir("stop");
+  o.progress = false;
+  std::atomic<bool> stop{true};
+  o.stop = &stop;
+  const TrainSummary s = train_skills(tiny(5), small_room(), o);
+  EXPECT_TRUE(s.interrupted);
+  EXPECT_LT(s.epochs_done, 5);
+  o.stop = nullptr;
+  o.resume = true;
+  EXPECT_EQ(train_skills(tiny(2), small_room(), o).epochs_done, 2);
+  std::filesystem::remove_all(o.out);
+}
+
+TEST(SkillTrainer, ResumeWithoutOrWithAForeignCheckpointIsAnError) {
+  TrainOptions o;
+  o.out = fresh_dir("foreign");
+  o.progress = false;
+  o.resume = true;
+  const std::string ckpt = (o.out / "checkpoint.pt").string();
+  testing::expect_input_error([&] { (void)train_skills(tiny(1), small_room(), o); }, ckpt, "file", "no checkpoint");
+  o.resume = false;
+  (void)train_skills(tiny(1), small_room(), o);
+  TrainingConfig other = tiny(2);
+  other.sac.network.hidden = 32;  // another architecture
+  o.resume = true;
+  testing::expect_input_error([&] { (void)train_skills(other, small_room(), o); }, ckpt, "hidden", "hidden 32");
+  std::filesystem::remove_all(o.out);
+}
+
+}  // namespace
+}  // namespace hrlnav

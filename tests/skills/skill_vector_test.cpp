@@ -1,0 +1,94 @@
+#include "hrlnav/skills/skill_vector.hpp"
+
+#include <gtest/gtest.h>
+
+#include "hrlnav/skills/observation_encoding.hpp"
+
+namespace hrlnav {
+namespace {
+
+TEST(SkillVector, NamedSkillsAreThePapers) {
+  EXPECT_EQ(parse_skill("goal-oriented"), (SkillVector{0, 0.2, 0.1, 0, 0}));
+  EXPECT_EQ(parse_skill("socially-aware"), (SkillVector{0.1, 0, 0, 0.1, 0.2}));
+  EXPECT_EQ(parse_skill("safe"), (SkillVector{0.2, 0, 0, 0.1, 0.1}));
+  EXPECT_EQ(parse_skill("mild"), (SkillVector{0.1, 0.1, 0.1, 0.2, 0}));
+  EXPECT_EQ(parse_skill("w=0.05,0.1,0,0.2,0.15"), (SkillVector{0.05, 0.1, 0, 0.2, 0.15}));
+}
+
+TEST(SkillVector, MalformedSkillsAreRefused) {
+  for (const char* bad : {"fast", "w=0.1,0.1", "w=0.1,0.1,0.1,0.1,0.1,0.1", "w=0.1,x,0,0,0", "w=0.3,0,0,0,0",
+                          "w=-0.1,0,0,0,0", "w=nan,0,0,0,0", ""}) {
+    EXPECT_THROW(parse_skill(bad), std::invalid_argument) << bad;
+  }
+}
+
+TEST(SkillVector, RandomSkillsStayInTheirBounds) {
+  Rng rng(1);
+  SkillVector lo{0, 0, 0, 0, 0}, hi{0, 0, 0, 0, 0};
+  for (int k = 0; k < 1000; ++k) {
+    const SkillVector w = random_skill(rng);
+    for (std::size_t i = 0; i < 5; ++i) {
+      EXPECT_GE(w[i], 0.0);
+      EXPECT_LT(w[i], 0.2);
+      hi[i] = std::max(hi[i], w[i]);
+    }
+  }
+  for (double h : hi) EXPECT_GT(h, 0.19);  // the whole range is used
+  const SkillVector fixed = random_skill(rng, {0.1, 0.2, 0, 0, 0}, {0.1, 0.2, 0, 0, 0});
+  EXPECT_EQ(fixed, (SkillVector{0.1, 0.2, 0, 0, 0}));
+  (void)lo;
+}
+
+TEST(SkillReward, WeighsEachTermAsTheReference) {
+  RewardTerms t;
+  t.progress = 0.1;
+  t.forward = 0.5;
+  t.rotation = 0.25;
+  t.discomfort = 0.4;
+  const SkillVector w{0.2, 0.1, 0.05, 0.2, 0.15};
+  EXPECT_NEAR(skill_reward(t, w), 15 * (0.1 * 0.1 + 0.05 * 0.5 - 0.2 * 0.25 - 0.15 * 0.4), 1e-12);
+  t.success = 1;
+  EXPECT_NEAR(skill_reward(t, {0, 0, 0, 0, 0}), 15.0, 1e-12);
+  t = {};
+  t.crash = 1;
+  EXPECT_NEAR(skill_reward(t, w, 10.0), -2.0, 1e-12);
+}
+
+TEST(ObservationEncoding, NormalisesAsTheReference) {
+  ObservationEncoding e;
+  Observation o;
+  o.scan = {0.0F, 3.0F, 6.0F, 25.0F};
+  o.goal_distance = 10.0;
+  o.goal_angle = -1.25;
+  o.velocity = {0.5, -0.64};
+  std::vector<float> scan(4), f(9);
+  e.encode_scan(o, scan);
+  EXPECT_EQ(scan, (std::vector<float>{-0.5F, 0.0F, 0.5F, 0.5F}));  // clipped at 6 m
+  e.encode_features(o, SkillVector{0, 0.1, 0.2, 0.05, 0.2}, f);
+  EXPECT_FLOAT_EQ(f[0], 0.0F);     // 10/20 - 0.5
+  EXPECT_FLOAT_EQ(f[1], -1.25F);   // heading as is
+  EXPECT_FLOAT_EQ(f[2], 0.5F);     // v = v_max
+  EXPECT_FLOAT_EQ(f[3], -0.5F);    // w = -w_max
+  EXPECT_FLOAT_EQ(f[4], -0.5F);
+  EXPECT_FLOAT_EQ(f[5], 0.0F);
+  EXPECT_FLOAT_EQ(f[6], 0.5F);
+  EXPECT_FLOAT_EQ(f[7], -0.25F);
+}
+
+TEST(ObservationEncoding, ActionsMapOntoTheRobotLimitsAndBack) {
+  ObservationEncoding e;
+  const Twist lo = e.action_to_twist(-1, -1), hi = e.action_to_twist(1, 1), mid = e.action_to_twist(0, 0);
+  EXPECT_DOUBLE_EQ(lo.v, e.robot.v_min);
+  EXPECT_DOUBLE_EQ(hi.v, e.robot.v_max);
+  EXPECT_DOUBLE_EQ(lo.w, -e.robot.w_max);
+  EXPECT_DOUBLE_EQ(mid.w, 0.0);
+  const Twist over = e.action_to_twist(3, -7);  // clamped, never beyond the limits
+  EXPECT_DOUBLE_EQ(over.v, e.robot.v_max);
+  EXPECT_DOUBLE_EQ(over.w, -e.robot.w_max);
+  const auto back = e.twist_to_action({0.125, 0.32});
+  EXPECT_FLOAT_EQ(back[0], -0.5F);
+  EXPECT_FLOAT_EQ(back[1], 0.5F);
+}
+
+}  // namespace
+}  // namespace hrlnav

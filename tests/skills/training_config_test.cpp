@@ -1,0 +1,82 @@
+#include "hrlnav/skills/training_config.hpp"
+
+#include <gtest/gtest.h>
+
+#include "support/expect_input_error.hpp"
+
+namespace hrlnav {
+namespace {
+
+TEST(TrainingConfig, DefaultsAreThePapersPhaseOne) {
+  const TrainingConfig c = parse_training_config("{}", "empty.yaml");
+  EXPECT_EQ(c.epochs, 121);
+  EXPECT_EQ(c.steps_per_epoch, 5000);
+  EXPECT_EQ(c.updates_per_epoch, 1000);
+  EXPECT_EQ(c.warmup_steps, 5000);
+  EXPECT_EQ(c.replay_capacity, 5'000'000);
+  EXPECT_DOUBLE_EQ(c.sac.actor_lr, 1e-4);
+  EXPECT_DOUBLE_EQ(c.sac.tau, 5e-4);
+  EXPECT_DOUBLE_EQ(c.sac.gamma, 0.99);
+  EXPECT_EQ(c.sac.batch_size, 256);
+  EXPECT_DOUBLE_EQ(c.reward_scale, 15.0);
+}
+
+TEST(TrainingConfig, PresetsLoadAndThePaperPresetIsTheReference) {
+  const TrainingConfig paper = load_training_config("low", "paper");
+  const TrainingConfig defaults = parse_training_config("{}", "x");
+  EXPECT_EQ(paper.epochs, defaults.epochs);
+  EXPECT_EQ(paper.replay_capacity, defaults.replay_capacity);
+  EXPECT_DOUBLE_EQ(paper.sac.critic_lr, defaults.sac.critic_lr);
+  const TrainingConfig cpu = load_training_config("low", "cpu");
+  EXPECT_LT(cpu.epochs * cpu.updates_per_epoch, paper.epochs * paper.updates_per_epoch);
+  testing::expect_input_error([] { (void)load_training_config("low", "turbo"); }, "turbo", "config", "turbo");
+}
+
+TEST(TrainingConfig, ReadsEverySection) {
+  const TrainingConfig c = parse_training_config(R"(
+sac: {actor_lr: 0.001, batch_size: 64, hidden: 32, auto_entropy: false}
+schedule: {epochs: 3, steps_per_epoch: 100, updates_per_epoch: 0, warmup_steps: 0}
+replay: {capacity: 5000, save_with_checkpoint: true}
+env: {envs: 2, scenario: mall, reward_scale: 10}
+skills: {low: [0.1, 0.2, 0, 0, 0], high: [0.1, 0.2, 0, 0, 0.2]}
+eval: {every: 0, episodes: 3, skill: safe}
+threads: 1
+)", "c.yaml");
+  EXPECT_DOUBLE_EQ(c.sac.actor_lr, 0.001);
+  EXPECT_EQ(c.sac.batch_size, 64);
+  EXPECT_EQ(c.sac.network.hidden, 32);
+  EXPECT_FALSE(c.sac.auto_entropy);
+  EXPECT_EQ(c.updates_per_epoch, 0);
+  EXPECT_TRUE(c.save_replay);
+  EXPECT_EQ(c.scenario, "mall");
+  EXPECT_DOUBLE_EQ(c.skill_high[4], 0.2);
+  EXPECT_EQ(c.eval_skill, "safe");
+  EXPECT_EQ(c.threads, 1);
+}
+
+TEST(TrainingConfig, BadValuesNameTheFileAndKey) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"sac: {learning_rate: 0.1}", "sac.learning_rate"},
+      {"sac: {tau: 0}", "sac.tau"},
+      {"sac: {gamma: 1.5}", "sac.gamma"},
+      {"sac: {batch_size: 0}", "sac.batch_size"},
+      {"sac: {batch_size: 12.5}", "sac.batch_size"},
+      {"schedule: {epochs: -1}", "schedule.epochs"},
+      {"schedule: {warmup_steps: many}", "schedule.warmup_steps"},
+      {"replay: {capacity: 10}", "replay.capacity"},
+      {"env: {envs: 0}", "env.envs"},
+      {"skills: {low: [0, 0, 0]}", "skills.low"},
+      {"skills: {high: [0.5, 0, 0, 0, 0]}", "skills.high"},
+      {"skills: {low: [0.2, 0, 0, 0, 0], high: [0.1, 0.2, 0.2, 0.2, 0.2]}", "skills"},
+      {"her_ratio: 2", "her_ratio"},
+      {"epochs: 3", "epochs"},
+      {"sac: [1, 2]", "sac"},
+      {"[1, 2", "yaml"},
+  };
+  for (const auto& [text, field] : cases) {
+    testing::expect_input_error([&] { (void)parse_training_config(text, "bad.yaml"); }, "bad.yaml", field, text);
+  }
+}
+
+}  // namespace
+}  // namespace hrlnav
