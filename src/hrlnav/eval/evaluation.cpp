@@ -30,9 +30,13 @@ EpisodeRecord run_recorded(const NavEnv& prototype, const Agent& agent_prototype
   double min_gap = std::numeric_limits<double>::infinity();
   const Rect& body = env.config().robot.body;
   const double dt = env.config().robot.dt;
+  double min_range = std::numeric_limits<double>::infinity();
+  double turn_sum = 0.0;
   const StepObserver observer = [&](const NavEnv& e, const StepResult* last) {
     rec.trajectory.push_back(e.pose());
+    for (const float r : e.observation().scan) min_range = std::min(min_range, static_cast<double>(r));
     if (last != nullptr) {
+      turn_sum += std::abs(last->observation.velocity.w);
       if (last->info.discomfort) rec.discomfort_time_s += dt;
       if (auto ex = agent->explanation()) rec.explanations.push_back(ex->values);
     }
@@ -47,6 +51,8 @@ EpisodeRecord run_recorded(const NavEnv& prototype, const Agent& agent_prototype
   };
   rec.result = run_episode(env, *agent, derive_seed(options.seed, 0, static_cast<std::uint64_t>(k)), observer);
   rec.min_pedestrian_distance_m = std::isfinite(min_gap) ? min_gap : -1.0;
+  rec.min_clearance_m = std::isfinite(min_range) ? min_range : -1.0;
+  rec.mean_abs_turn_rad_s = rec.result.steps > 0 ? turn_sum / rec.result.steps : 0.0;
   return rec;
 }
 
@@ -134,6 +140,8 @@ EvalSummary summarize(const EvalRun& run) {
   std::vector<double> gaps;
   std::vector<double> intrusions;
   std::vector<double> discomfort;
+  std::vector<double> clearance;
+  std::vector<double> turning;
   std::vector<std::vector<double>> expl(run.explanation_names.size());
   for (const EpisodeRecord& e : run.episodes) {
     ++counts[static_cast<int>(e.result.outcome)];
@@ -144,6 +152,8 @@ EvalSummary summarize(const EvalRun& run) {
     if (e.min_pedestrian_distance_m >= -0.5) gaps.push_back(e.min_pedestrian_distance_m);
     intrusions.push_back(e.personal_space_intrusions);
     discomfort.push_back(e.discomfort_time_s);
+    if (e.min_clearance_m >= 0) clearance.push_back(e.min_clearance_m);
+    turning.push_back(e.mean_abs_turn_rad_s);
     for (const auto& step : e.explanations) {
       for (std::size_t i = 0; i < expl.size() && i < step.size(); ++i) expl[i].push_back(step[i]);
     }
@@ -156,6 +166,8 @@ EvalSummary summarize(const EvalRun& run) {
   s.min_pedestrian_distance_m = describe(gaps);
   s.personal_space_intrusions = describe(intrusions);
   s.discomfort_time_s = describe(discomfort);
+  s.min_clearance_m = describe(clearance);
+  s.mean_abs_turn_rad_s = describe(turning);
   for (const auto& v : expl) s.explanation.push_back(describe(v));
   return s;
 }
@@ -178,6 +190,8 @@ std::string summary_json(const EvalRun& run, const EvalSummary& s) {
   j["personal_space_intrusions"] = to_json(s.personal_space_intrusions);
   j["personal_space_m"] = run.options.personal_space_m;
   j["discomfort_time_s"] = to_json(s.discomfort_time_s);
+  j["min_clearance_m"] = to_json(s.min_clearance_m);
+  j["mean_abs_turn_rad_s"] = to_json(s.mean_abs_turn_rad_s);
   if (!run.explanation_names.empty()) {
     nlohmann::json e = nlohmann::json::object();
     for (std::size_t i = 0; i < run.explanation_names.size() && i < s.explanation.size(); ++i) {
@@ -193,11 +207,12 @@ void write_eval(const EvalRun& run, const EvalSummary& summary, const std::files
   std::ostringstream ep;
   ep.precision(10);
   ep << "episode,seed,outcome,steps,time_s,path_length_m,collisions,min_pedestrian_distance_m,"
-        "personal_space_intrusions,discomfort_time_s\n";
+        "personal_space_intrusions,discomfort_time_s,min_clearance_m,mean_abs_turn_rad_s\n";
   for (const EpisodeRecord& e : run.episodes) {
     ep << e.episode << ',' << e.result.seed << ',' << to_string(e.result.outcome) << ',' << e.result.steps << ','
        << e.result.time_s << ',' << e.result.path_length_m << ',' << e.result.collisions << ','
-       << e.min_pedestrian_distance_m << ',' << e.personal_space_intrusions << ',' << e.discomfort_time_s << '\n';
+       << e.min_pedestrian_distance_m << ',' << e.personal_space_intrusions << ',' << e.discomfort_time_s << ','
+       << e.min_clearance_m << ',' << e.mean_abs_turn_rad_s << '\n';
   }
   write_file_atomically(dir / "episodes.csv", ep.str());
 

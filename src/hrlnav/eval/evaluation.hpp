@@ -18,6 +18,8 @@ struct EpisodeRecord {
   double min_pedestrian_distance_m = -1.0;  ///< gap between the robot body and the nearest body; -1 without pedestrians
   int personal_space_intrusions = 0;        ///< times the gap fell below the personal-space radius
   double discomfort_time_s = 0.0;           ///< time with the scan inside the discomfort footprint
+  double min_clearance_m = -1.0;            ///< shortest LiDAR range seen (distance to anything)
+  double mean_abs_turn_rad_s = 0.0;         ///< mean |w| commanded: how much the agent turns
   std::vector<Pose2> trajectory;            ///< pose after reset and after every step
   std::vector<std::vector<double>> explanations;  ///< per step, if the agent explains
 };
@@ -70,6 +72,8 @@ struct EvalSummary {
   Stat min_pedestrian_distance_m;  ///< over episodes with pedestrians
   Stat personal_space_intrusions;
   Stat discomfort_time_s;
+  Stat min_clearance_m;
+  Stat mean_abs_turn_rad_s;
   std::vector<Stat> explanation;  ///< per explanation value, over all steps
 };
 EvalSummary summarize(const EvalRun& run);
