@@ -62,3 +62,11 @@ add_test(NAME cli.sim_skill_missing_policy COMMAND hrlnav sim --scenario mall --
 set_tests_properties(cli.sim_skill_missing_policy PROPERTIES PASS_REGULAR_EXPRESSION "/nonexistent/policy.pt: file: does not exist")
 add_test(NAME cli.bench_learn_json COMMAND hrlnav bench learn --json --min-time 0.05)
 set_tests_properties(cli.bench_learn_json PROPERTIES PASS_REGULAR_EXPRESSION "\"sac_updates_per_s\"")
+hrlnav_test(hierarchy SOURCES hierarchy/hierarchy_test.cpp DEPS hrlnav::hierarchy)
+add_test(NAME cli.train_high_tiny COMMAND hrlnav train high --config ${CMAKE_CURRENT_SOURCE_DIR}/data/train_high_tiny.yaml
+  --low ${CMAKE_CURRENT_BINARY_DIR}/cli_train_low/policy.pt --out ${CMAKE_CURRENT_BINARY_DIR}/cli_train_high --seed 5)
+set_tests_properties(cli.train_high_tiny PROPERTIES FIXTURES_REQUIRED tiny_skills FIXTURES_SETUP tiny_hierarchy
+  PASS_REGULAR_EXPRESSION "done after 2 epochs: 80 environment steps, 10 updates")
+add_test(NAME cli.eval_hrl_agent COMMAND hrlnav eval --scenario corridor --episodes 2 --jobs 2 --seed 1 --quiet
+  --agent hrl:${CMAKE_CURRENT_BINARY_DIR}/cli_train_high/policy.pt --out ${CMAKE_CURRENT_BINARY_DIR}/cli_eval_hrl)
+set_tests_properties(cli.eval_hrl_agent PROPERTIES FIXTURES_REQUIRED tiny_hierarchy PASS_REGULAR_EXPRESSION "corridor")

@@ -7,7 +7,7 @@
 #include <memory>
 #include <string>
 
-#include "hrlnav/skills/skill_agent.hpp"
+#include "hrlnav/hierarchy/hrl_agent.hpp"
 #include "hrlnav/scenario/scenario.hpp"
 
 namespace hrlnav::cli {

@@ -1,4 +1,5 @@
-// hrlnav train low: phase-1 training of the skill family (PAPER.md §4).
+// hrlnav train low|high: phase-1 training of the skill family (PAPER.md §4) and
+// phase-2 training of the high-level policy on top of it (§5).
 // Ctrl-C writes a checkpoint and exits; --resume continues from it.
 #include <fmt/core.h>
 
@@ -9,6 +10,7 @@
 
 #include "commands.hpp"
 #include "hrlnav/scenario/scenario.hpp"
+#include "hrlnav/hierarchy/hierarchy_trainer.hpp"
 #include "hrlnav/skills/skill_trainer.hpp"
 
 namespace hrlnav::cli {
@@ -24,7 +26,15 @@ struct TrainArgs {
   bool resume = false;
   std::uint64_t seed = 0;
   std::string device = "cpu";
+  std::string low;  ///< phase 2: the skill family's policy file
 };
+
+void report(const TrainSummary& s, const std::string& out) {
+  fmt::print("{} after {} epochs: {} environment steps, {} updates, {:.0f} s ({:.1f} updates/s, {:.0f} env steps/s); "
+             "policy in {}/policy.pt\n",
+             s.interrupted ? "interrupted" : "done", s.epochs_done, s.env_steps, s.updates, s.wall_time_s,
+             s.updates_per_s, s.env_steps_per_s, out);
+}
 
 void add_common(CLI::App* cmd, TrainArgs& a) {
   cmd->add_option("--config", a.config, "preset (paper, cpu) or a YAML file")->capture_default_str();
@@ -48,11 +58,19 @@ void add_train_command(CLI::App& app) {
     std::signal(SIGINT, request_stop);
     std::signal(SIGTERM, request_stop);
     TrainOptions options{args->out, args->resume, args->seed, args->device, true, &g_stop};
-    const TrainSummary s = train_skills(config, scenario, options);
-    fmt::print("{} after {} epochs: {} environment steps, {} updates, {:.0f} s ({:.1f} updates/s, {:.0f} env steps/s); "
-               "policy in {}/policy.pt\n",
-               s.interrupted ? "interrupted" : "done", s.epochs_done, s.env_steps, s.updates, s.wall_time_s,
-               s.updates_per_s, s.env_steps_per_s, args->out);
+    report(train_skills(config, scenario, options), args->out);
+  });
+  auto* high = train->add_subcommand("high", "Phase 2: the high-level policy that picks a skill vector every step (SAC + HER)");
+  auto high_args = std::make_shared<TrainArgs>();
+  add_common(high, *high_args);
+  high->add_option("--low", high_args->low, "the skill family's policy file (from train low)")->required();
+  high->callback([high_args] {
+    const TrainingConfig config = load_training_config("high", high_args->config);
+    const Scenario scenario = resolve_scenario(config.scenario);
+    std::signal(SIGINT, request_stop);
+    std::signal(SIGTERM, request_stop);
+    TrainOptions options{high_args->out, high_args->resume, high_args->seed, high_args->device, true, &g_stop};
+    report(train_hierarchy(config, scenario, high_args->low, options), high_args->out);
   });
 }
 

@@ -56,7 +56,12 @@ TEST(VecEnv, SlotsMatchASingleEnvWithDerivedSeeds) {
   EXPECT_EQ(vec.env(1).goal(), solo.goal());
   std::vector<Twist> actions(2, Twist{0.0, 0.3});
   std::vector<StepResult> r;
-  for (int i = 0; i < 10; ++i) r = vec.step(actions);
+  for (int i = 0; i < 10; ++i) {
+    r = vec.step(actions);
+    solo.step(actions[1]);
+  }
+  EXPECT_EQ(vec.final_poses()[1].x, solo.pose().x) << "the pose where the episode ended, not the new start";
+  EXPECT_EQ(vec.final_poses()[1].theta, solo.pose().theta);
   EXPECT_TRUE(r[1].truncated);
   EXPECT_EQ(vec.episodes_started(1), 2U);
   // The new episode of slot 1 is episode 1 of its seed stream.

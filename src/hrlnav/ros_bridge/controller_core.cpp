@@ -6,7 +6,7 @@
 #include <optional>
 #include <stdexcept>
 
-#include "hrlnav/skills/skill_agent.hpp"
+#include "hrlnav/hierarchy/hrl_agent.hpp"
 
 namespace hrlnav::ros_bridge {
 

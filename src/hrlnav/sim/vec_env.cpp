@@ -15,6 +15,7 @@ VecEnv::VecEnv(const NavEnv& prototype, int count, const VecEnvOptions& options)
     if (auto_reset_) s.next = std::make_unique<NavEnv>(prototype);
   }
   final_observations_.resize(slots_.size());
+  final_poses_.resize(slots_.size());
   pool_ = std::make_unique<ThreadPool>(options.threads);
 }
 
@@ -58,6 +59,7 @@ std::vector<StepResult> VecEnv::step(std::span<const Twist> actions) {
     Slot& s = slots_[k];
     results[k] = s.active->step(actions[k]);
     if (auto_reset_ && (results[k].terminated || results[k].truncated)) {
+      final_poses_[k] = s.active->pose();
       s.prepare->run_or_wait();  // usually done already, in the background
       std::swap(s.active, s.next);
       ++s.episode;

@@ -41,6 +41,8 @@ class VecEnv {
   std::vector<StepResult> step(std::span<const Twist> actions);
 
   const std::vector<Observation>& final_observations() const noexcept { return final_observations_; }
+  /// The robot's pose at those final observations (e.g. the achieved goal for relabelling).
+  const std::vector<Pose2>& final_poses() const noexcept { return final_poses_; }
   const NavEnv& env(int i) const { return *slots_.at(static_cast<std::size_t>(i)).active; }
   /// Episodes started so far in slot i.
   std::uint64_t episodes_started(int i) const { return slots_.at(static_cast<std::size_t>(i)).episode + 1; }
@@ -59,6 +61,7 @@ class VecEnv {
   std::uint64_t seed_ = 0;
   std::vector<Slot> slots_;
   std::vector<Observation> final_observations_;
+  std::vector<Pose2> final_poses_;
   std::unique_ptr<ThreadPool> pool_;  // last: its workers stop before the slots go
 };
 

@@ -57,18 +57,4 @@ std::optional<Explanation> SkillAgent::explanation() const {
   return Explanation{{kSkillNames.begin(), kSkillNames.end()}, {skill_.begin(), skill_.end()}};
 }
 
-std::unique_ptr<Agent> make_navigation_agent(const std::string& spec, const AgentContext& context) {
-  if (spec.rfind("skill:", 0) == 0) {
-    const std::string rest = spec.substr(6);
-    const std::size_t colon = rest.rfind(':');
-    if (colon == std::string::npos || colon == 0) {
-      throw std::invalid_argument("agent '" + spec + "': expected skill:POLICY_FILE:SKILL");
-    }
-    const SkillVector skill = parse_skill(rest.substr(colon + 1));
-    auto policy = std::make_shared<const learn::Policy>(learn::Policy::load(rest.substr(0, colon)));
-    return std::make_unique<SkillAgent>(std::move(policy), skill, spec, context.lidar.rays);
-  }
-  return make_agent(spec, context);
-}
-
 }  // namespace hrlnav

@@ -34,8 +34,4 @@ class SkillAgent : public Agent {
   std::string spec_;
 };
 
-/// make_agent() plus the learned agents: "skill:FILE:SKILL". Throws
-/// std::invalid_argument (bad spec) or InputError (bad file).
-std::unique_ptr<Agent> make_navigation_agent(const std::string& spec, const AgentContext& context = {});
-
 }  // namespace hrlnav

@@ -1,232 +1,69 @@
 #include "hrlnav/skills/skill_trainer.hpp"
 
-#include <chrono>
-#include <fstream>
-#include <sstream>
-#include <vector>
-
-#include <fmt/core.h>
 #include <torch/torch.h>
 
-#include "hrlnav/core/atomic_file.hpp"
-#include "hrlnav/core/error.hpp"
-#include "hrlnav/core/progress.hpp"
-#include "hrlnav/eval/evaluation.hpp"
-#include "hrlnav/learn/runtime.hpp"
-#include "hrlnav/report/report.hpp"
-#include "hrlnav/sim/vec_env.hpp"
 #include "hrlnav/skills/observation_encoding.hpp"
 #include "hrlnav/skills/skill_agent.hpp"
-#include "hrlnav/skills/training_metrics.hpp"
+#include "hrlnav/skills/training_loop.hpp"
 
 namespace hrlnav {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
-
-constexpr int kFeatures = ObservationEncoding::kBaseFeatures + 5;
-
-/// One environment's running episode as the trainer sees it.
-struct EpisodeTrack {
-  SkillVector skill{};
-  double return_ = 0;
-  int length = 0;
-};
-
-nlohmann::json rng_to_json(const Rng& rng) {
-  const Rng::State s = rng.state();
-  return {{"words", {s.words[0], s.words[1], s.words[2], s.words[3]}}, {"has_spare", s.has_spare}, {"spare", s.spare}};
-}
-
-Rng rng_from_json(const nlohmann::json& j, const std::string& source) {
-  try {
-    Rng::State s{};
-    for (int i = 0; i < 4; ++i) s.words[i] = j.at("words").at(static_cast<std::size_t>(i)).get<std::uint64_t>();
-    s.has_spare = j.at("has_spare").get<bool>();
-    s.spare = j.at("spare").get<double>();
-    Rng rng;
-    rng.set_state(s);
-    return rng;
-  } catch (const nlohmann::json::exception&) {
-    throw InputError(source, "state.rng", "missing or malformed");
+/// Phase 1: the skill vector is drawn per episode and is part of the input; the
+/// reward is the skill-weighted sum of the environment's terms.
+class SkillTask : public TrainingTask {
+ public:
+  SkillTask(const TrainingConfig& config, const NavEnvConfig& env)
+      : config_(config), skills_(static_cast<std::size_t>(config.envs)), eval_skill_(parse_skill(config.eval_skill)) {
+    encoding_.robot = env.robot;
+    rays_ = env.lidar.rays;
   }
-}
+
+  std::string phase() const override { return "low"; }
+  const ObservationEncoding& encoding() const override { return encoding_; }
+  int feature_dim() const override { return ObservationEncoding::kBaseFeatures + 5; }
+  int action_dim() const override { return 2; }
+
+  void begin_episode(int env, Rng& rng) override {
+    skills_[static_cast<std::size_t>(env)] = random_skill(rng, config_.skill_low, config_.skill_high);
+  }
+
+  void encode(int env, const Observation& obs, const Pose2&, std::span<float> features, std::span<float>) const override {
+    encoding_.encode_features(obs, skills_[static_cast<std::size_t>(env)], features);
+  }
+
+  std::vector<Twist> commands(const torch::Tensor& actions, const torch::Tensor&, const torch::Tensor&) override {
+    std::vector<Twist> twists(static_cast<std::size_t>(actions.size(0)));
+    const float* a = actions.data_ptr<float>();
+    for (std::size_t i = 0; i < twists.size(); ++i) twists[i] = encoding_.action_to_twist(a[2 * i], a[2 * i + 1]);
+    return twists;
+  }
+
+  double reward(int env, const StepResult& step) const override {
+    return skill_reward(step.terms, skills_[static_cast<std::size_t>(env)], config_.reward_scale);
+  }
+
+  nlohmann::json policy_info() const override { return skill_policy_info(encoding_); }
+
+  std::unique_ptr<Agent> evaluation_agent(const std::filesystem::path& policy_file) const override {
+    auto policy = std::make_shared<const learn::Policy>(learn::Policy::load(policy_file));
+    return std::make_unique<SkillAgent>(policy, eval_skill_, "skill:" + policy_file.string() + ":" + config_.eval_skill, rays_);
+  }
+
+ private:
+  const TrainingConfig& config_;
+  ObservationEncoding encoding_;
+  int rays_ = 0;
+  std::vector<SkillVector> skills_;
+  SkillVector eval_skill_;
+};
 
 }  // namespace
 
 TrainSummary train_skills(const TrainingConfig& config, const Scenario& scenario, const TrainOptions& options) {
-  learn::configure_runtime(config.threads);
-  const torch::Device device = learn::parse_device(options.device);
-  std::filesystem::create_directories(options.out);
-  const std::filesystem::path checkpoint = options.out / "checkpoint.pt";
-  const std::filesystem::path replay_file = options.out / "replay.bin";
-  const std::filesystem::path policy_file = options.out / "policy.pt";
-
-  const NavEnv prototype = scenario.make_env();
-  const int rays = prototype.config().lidar.rays;
-  ObservationEncoding encoding;
-  encoding.robot = prototype.config().robot;
-  const SkillVector eval_skill = parse_skill(config.eval_skill);
-
-  learn::Sac sac({rays, kFeatures}, 2, config.sac, derive_seed(options.seed, 1), device);
-  learn::ReplayBuffer buffer({rays, kFeatures, 2, 0}, config.replay_capacity, config.envs);
-  Rng rng(derive_seed(options.seed, 2));
-  TrainingMetrics metrics(options.out / "metrics.csv");
-  TrainSummary summary;
-  int first_epoch = 0;
-  if (options.resume) {
-    if (!std::filesystem::exists(checkpoint)) throw InputError(checkpoint.string(), "file", "nothing to resume from");
-    const nlohmann::json state = sac.load(checkpoint);
-    try {
-      first_epoch = state.at("epochs_done").get<int>();
-      summary.env_steps = state.at("env_steps").get<std::int64_t>();
-    } catch (const nlohmann::json::exception&) {
-      throw InputError(checkpoint.string(), "state", "missing epochs_done or env_steps");
-    }
-    rng = rng_from_json(state.value("rng", nlohmann::json()), checkpoint.string());
-    if (state.value("replay_saved", false) && config.save_replay) buffer.load(replay_file);
-    metrics.keep_rows_before(first_epoch);
-  } else {
-    metrics.start_new();
-  }
-  summary.epochs_done = first_epoch;
-  summary.updates = sac.updates();
-
-  const auto save_all = [&](int epochs_done) {
-    nlohmann::json state = {{"phase", "low"},
-                            {"epochs_done", epochs_done},
-                            {"env_steps", summary.env_steps},
-                            {"seed", options.seed},
-                            {"rng", rng_to_json(rng)},
-                            {"replay_saved", config.save_replay},
-                            {"config", config.source},
-                            {"policy_info", skill_policy_info(encoding)}};
-    if (config.save_replay) buffer.save(replay_file);
-    sac.save(checkpoint, state);
-    sac.save_policy(policy_file, skill_policy_info(encoding));
-  };
-
-  ProgressLine progress("train low", config.epochs, "epochs", options.progress ? stderr : nullptr);
-  progress.advance(first_epoch);
-  const auto start = Clock::now();
-  double update_seconds = 0, collect_seconds = 0;
-  std::int64_t updates_timed = 0, steps_timed = 0;
-  std::vector<float> signal(static_cast<std::size_t>(config.envs) * static_cast<std::size_t>(rays));
-  std::vector<float> features(static_cast<std::size_t>(config.envs) * kFeatures);
-
-  // Environments run on across epochs, as in the reference; a resumed run starts
-  // fresh episodes from seeds of its resume point.
-  VecEnv envs(prototype, config.envs, {std::max(1, torch::get_num_threads()), true});
-  std::vector<EpisodeTrack> tracks(static_cast<std::size_t>(config.envs));
-  const auto view = [&](std::size_t i) {
-    return learn::ObservationView{{signal.data() + i * rays, static_cast<std::size_t>(rays)},
-                                  {features.data() + i * kFeatures, kFeatures}, {}};
-  };
-  const auto encode = [&](std::size_t i, const Observation& o) {
-    encoding.encode_scan(o, {signal.data() + i * rays, static_cast<std::size_t>(rays)});
-    encoding.encode_features(o, tracks[i].skill, {features.data() + i * kFeatures, kFeatures});
-  };
-  {
-    const std::vector<Observation> first = envs.reset(derive_seed(options.seed, 3, static_cast<std::uint64_t>(first_epoch)));
-    for (std::size_t i = 0; i < tracks.size(); ++i) {
-      tracks[i].skill = random_skill(rng, config.skill_low, config.skill_high);
-      encode(i, first[i]);
-      buffer.begin_episode(static_cast<int>(i), view(i));
-    }
-  }
-
-  for (int epoch = first_epoch; epoch < config.epochs; ++epoch) {
-    if (options.stop && options.stop->load()) {
-      save_all(summary.epochs_done);
-      summary.interrupted = true;
-      break;
-    }
-    EpochStats stats;
-    const auto collect_start = Clock::now();
-    const int rounds = (config.steps_per_epoch + config.envs - 1) / config.envs;
-    for (int round = 0; round < rounds && !(options.stop && options.stop->load()); ++round) {
-      torch::Tensor actions;
-      if (summary.env_steps < config.warmup_steps) {
-        actions = torch::empty({config.envs, 2});
-        for (std::int64_t k = 0; k < actions.numel(); ++k) actions.data_ptr<float>()[k] = static_cast<float>(rng.uniform(-1, 1));
-      } else {
-        const torch::Tensor s = torch::from_blob(signal.data(), {config.envs, rays}, torch::kFloat);
-        const torch::Tensor f = torch::from_blob(features.data(), {config.envs, kFeatures}, torch::kFloat);
-        actions = sac.act(s, f, false, rng).contiguous();
-      }
-      std::vector<Twist> twists(static_cast<std::size_t>(config.envs));
-      for (int i = 0; i < config.envs; ++i) twists[i] = encoding.action_to_twist(actions[i][0].item<float>(), actions[i][1].item<float>());
-      const std::vector<StepResult> results = envs.step(twists);
-      for (std::size_t i = 0; i < results.size(); ++i) {
-        const StepResult& r = results[i];
-        EpisodeTrack& track = tracks[i];
-        const double reward = skill_reward(r.terms, track.skill, config.reward_scale);
-        const bool over = r.terminated || r.truncated;
-        encode(i, over ? envs.final_observations()[i] : r.observation);
-        const float action[2] = {actions[static_cast<std::int64_t>(i)][0].item<float>(), actions[static_cast<std::int64_t>(i)][1].item<float>()};
-        buffer.add_step(static_cast<int>(i), action, static_cast<float>(reward), r.terminated, view(i), over);
-        track.return_ += reward;
-        ++track.length;
-        if (over) {
-          stats.add_episode(track.return_, track.length, r.info.success, r.info.crash);
-          track = EpisodeTrack{random_skill(rng, config.skill_low, config.skill_high), 0, 0};
-          encode(i, r.observation);
-          buffer.begin_episode(static_cast<int>(i), view(i));
-        }
-      }
-      summary.env_steps += config.envs;
-    }
-    collect_seconds += seconds_since(collect_start);
-    steps_timed += static_cast<std::int64_t>(rounds) * config.envs;
-
-    const auto update_start = Clock::now();
-    if (summary.env_steps >= config.warmup_steps) {
-      for (int u = 0; u < config.updates_per_epoch && !(options.stop && options.stop->load()); ++u) {
-        stats.add_update(sac.update(buffer.sample(config.sac.batch_size, rng), rng));
-        ++updates_timed;
-      }
-    }
-    update_seconds += seconds_since(update_start);
-    summary.updates = sac.updates();
-    const bool interrupted = options.stop && options.stop->load();
-    summary.epochs_done = interrupted ? epoch : epoch + 1;
-    save_all(summary.epochs_done);
-
-    double eval_success = -1, eval_crash = -1;
-    if (!interrupted && config.eval_every > 0 && ((epoch + 1) % config.eval_every == 0 || epoch + 1 == config.epochs)) {
-      auto policy = std::make_shared<const learn::Policy>(learn::Policy::load(policy_file));
-      const SkillAgent agent(policy, eval_skill, "skill:" + policy_file.string() + ":" + config.eval_skill, rays);
-      EvalOptions eo;
-      eo.episodes = config.eval_episodes;
-      eo.seed = derive_seed(options.seed, 4);  // the same episodes every time: comparable points on the curve
-      eo.progress = false;
-      const EvalSummary es = summarize(evaluate(scenario, agent, eo));
-      eval_success = es.success.value;
-      eval_crash = es.collision.value;
-      summary.last_eval_success = eval_success;
-    }
-    summary.wall_time_s = seconds_since(start);
-    summary.updates_per_s = updates_timed > 0 ? static_cast<double>(updates_timed) / update_seconds : 0;
-    summary.env_steps_per_s = steps_timed > 0 ? static_cast<double>(steps_timed) / collect_seconds : 0;
-    metrics.append(epoch + 1, summary.env_steps, summary.updates, stats, sac.alpha(), summary.updates_per_s,
-                   summary.env_steps_per_s, eval_success, eval_crash, summary.wall_time_s);
-    metrics.plot(options.out);
-    if (options.progress) {
-      fmt::print(stderr, "\nepoch {}: return {:.2f}, success {:.2f}, crash {:.2f}{}, alpha {:.3f}, {:.1f} updates/s\n",
-                 epoch + 1, stats.mean_return(), stats.success_rate(), stats.crash_rate(),
-                 eval_success >= 0 ? fmt::format(", eval success {:.2f}", eval_success) : "", sac.alpha(),
-                 summary.updates_per_s);
-    }
-    progress.advance();
-    if (interrupted) {
-      summary.interrupted = true;
-      break;
-    }
-  }
-  progress.finish();
-  return summary;
+  SkillTask task(config, scenario.env);
+  return run_training(task, config, scenario, options);
 }
 
 }  // namespace hrlnav

@@ -1,0 +1,86 @@
+#include "hrlnav/hierarchy/hierarchy_trainer.hpp"
+
+#include <torch/torch.h>
+
+#include "hrlnav/core/error.hpp"
+#include "hrlnav/hierarchy/goal_relabelling.hpp"
+#include "hrlnav/hierarchy/hrl_agent.hpp"
+#include "hrlnav/skills/skill_agent.hpp"
+#include "hrlnav/skills/training_loop.hpp"
+
+namespace hrlnav {
+
+namespace {
+
+constexpr int kFeatures = ObservationEncoding::kBaseFeatures;
+
+class HighLevelTask : public TrainingTask {
+ public:
+  HighLevelTask(const TrainingConfig& config, const NavEnvConfig& env, std::shared_ptr<const learn::Policy> low,
+                std::string low_file)
+      : low_(std::move(low)),
+        low_file_(std::move(low_file)),
+        encoding_(skill_encoding_of(*low_, env.lidar.rays)),
+        relabelling_(goal_relabelling(config.her_ratio, encoding_, env.goal_tolerance)),
+        rays_(env.lidar.rays) {}
+
+  std::string phase() const override { return "high"; }
+  const ObservationEncoding& encoding() const override { return encoding_; }
+  int feature_dim() const override { return kFeatures; }
+  int action_dim() const override { return 5; }
+  int achieved_dim() const override { return 3; }
+  void begin_episode(int, Rng&) override {}
+
+  void encode(int, const Observation& obs, const Pose2& pose, std::span<float> features,
+              std::span<float> achieved) const override {
+    encoding_.encode_features(obs, std::nullopt, features);
+    achieved[0] = static_cast<float>(pose.x);
+    achieved[1] = static_cast<float>(pose.y);
+    achieved[2] = static_cast<float>(pose.theta);
+  }
+
+  std::vector<Twist> commands(const torch::Tensor& actions, const torch::Tensor& signal,
+                              const torch::Tensor& features) override {
+    // The low level's skill input, min-max scaled as in phase 1: w/0.2 - 0.5 = a/2.
+    const torch::Tensor low_features = torch::cat({features, actions.clamp(-1.0, 1.0) * 0.5}, 1);
+    const torch::Tensor a = low_->act(signal, low_features).contiguous();  // no gradients, deterministic
+    std::vector<Twist> twists(static_cast<std::size_t>(a.size(0)));
+    const float* p = a.data_ptr<float>();
+    for (std::size_t i = 0; i < twists.size(); ++i) twists[i] = encoding_.action_to_twist(p[2 * i], p[2 * i + 1]);
+    return twists;
+  }
+
+  double reward(int, const StepResult& step) const override { return step.info.success ? 0.0 : -1.0; }
+  bool terminal(const StepResult& step) const override { return step.info.success; }
+  const learn::GoalRelabelling* relabelling() const override { return &relabelling_; }
+  nlohmann::json policy_info() const override { return high_policy_info(*low_, low_file_, encoding_); }
+
+  std::unique_ptr<Agent> evaluation_agent(const std::filesystem::path& policy_file) const override {
+    auto high = std::make_shared<const learn::Policy>(learn::Policy::load(policy_file));
+    return std::make_unique<HrlAgent>(high, low_, "hrl:" + policy_file.string(), rays_);
+  }
+
+ private:
+  std::shared_ptr<const learn::Policy> low_;
+  std::string low_file_;
+  ObservationEncoding encoding_;
+  learn::GoalRelabelling relabelling_;
+  int rays_;
+};
+
+}  // namespace
+
+TrainSummary train_hierarchy(const TrainingConfig& config, const Scenario& scenario,
+                             const std::filesystem::path& low_policy, const TrainOptions& options) {
+  auto low = std::make_shared<const learn::Policy>(learn::Policy::load(low_policy));
+  if (options.resume && std::filesystem::exists(options.out / "policy.pt")) {
+    (void)load_matching_low_level(learn::Policy::load(options.out / "policy.pt"), low_policy.string());
+  }
+  Scenario phase2 = scenario;
+  phase2.env.end_on_crash = false;          // only the goal or the time limit ends an episode
+  phase2.env.restore_pose_on_crash = true;  // a crash puts the robot back where it was
+  HighLevelTask task(config, phase2.env, std::move(low), std::filesystem::absolute(low_policy).string());
+  return run_training(task, config, phase2, options);
+}
+
+}  // namespace hrlnav

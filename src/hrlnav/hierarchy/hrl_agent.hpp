@@ -1,0 +1,50 @@
+#pragma once
+// The hierarchical agent of PAPER.md §5: every step the high-level policy picks
+// a skill vector from the scan, velocity and goal; the frozen phase-1 network
+// turns (observation, skill) into a velocity command. The skill vector is the
+// explanation. Spec: "hrl:HIGH.pt" (the low level it was trained with) or
+// "hrl:HIGH.pt:LOW.pt".
+#include <memory>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "hrlnav/agents/agent.hpp"
+#include "hrlnav/learn/policy.hpp"
+#include "hrlnav/skills/observation_encoding.hpp"
+#include "hrlnav/skills/skill_vector.hpp"
+
+namespace hrlnav {
+
+/// Skill vector from high-level actions in [-1, 1]^5: w = (a + 1) / 2 * 0.2.
+SkillVector skill_from_action(const float* action);
+
+/// What a high-level policy file carries: which low level (file and fingerprint).
+nlohmann::json high_policy_info(const learn::Policy& low, const std::string& low_file, const ObservationEncoding& encoding);
+
+/// Loads the low level recorded in `high` (or `low_file` if given), resolving a
+/// relative path against the high-level file's folder, and refuses weights whose
+/// fingerprint differs from the recorded one (InputError naming the high file).
+std::shared_ptr<const learn::Policy> load_matching_low_level(const learn::Policy& high, const std::string& low_file = "");
+
+class HrlAgent : public Agent {
+ public:
+  HrlAgent(std::shared_ptr<const learn::Policy> high, std::shared_ptr<const learn::Policy> low, std::string spec, int rays);
+
+  std::string spec() const override { return spec_; }
+  Twist act(const Observation& observation) override;
+  std::optional<Explanation> explanation() const override;
+  std::unique_ptr<Agent> clone() const override { return std::make_unique<HrlAgent>(*this); }
+
+ private:
+  std::shared_ptr<const learn::Policy> high_, low_;
+  ObservationEncoding encoding_;
+  std::string spec_;
+  SkillVector last_skill_{};
+};
+
+/// make_agent() plus the learned agents: "skill:FILE:SKILL" and "hrl:HIGH[:LOW]".
+/// Throws std::invalid_argument (bad spec) or InputError (bad file).
+std::unique_ptr<Agent> make_navigation_agent(const std::string& spec, const AgentContext& context = {});
+
+}  // namespace hrlnav

@@ -1,0 +1,234 @@
+#include "hrlnav/skills/training_loop.hpp"
+
+#include <chrono>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+#include <fmt/core.h>
+#include <torch/torch.h>
+
+#include "hrlnav/core/atomic_file.hpp"
+#include "hrlnav/core/error.hpp"
+#include "hrlnav/core/progress.hpp"
+#include "hrlnav/eval/evaluation.hpp"
+#include "hrlnav/learn/runtime.hpp"
+#include "hrlnav/report/report.hpp"
+#include "hrlnav/sim/vec_env.hpp"
+#include "hrlnav/skills/observation_encoding.hpp"
+#include "hrlnav/skills/training_metrics.hpp"
+
+namespace hrlnav {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+/// One environment's running episode as the trainer sees it.
+struct EpisodeTrack {
+  double return_ = 0;
+  int length = 0;
+};
+
+nlohmann::json rng_to_json(const Rng& rng) {
+  const Rng::State s = rng.state();
+  return {{"words", {s.words[0], s.words[1], s.words[2], s.words[3]}}, {"has_spare", s.has_spare}, {"spare", s.spare}};
+}
+
+Rng rng_from_json(const nlohmann::json& j, const std::string& source) {
+  try {
+    Rng::State s{};
+    for (int i = 0; i < 4; ++i) s.words[i] = j.at("words").at(static_cast<std::size_t>(i)).get<std::uint64_t>();
+    s.has_spare = j.at("has_spare").get<bool>();
+    s.spare = j.at("spare").get<double>();
+    Rng rng;
+    rng.set_state(s);
+    return rng;
+  } catch (const nlohmann::json::exception&) {
+    throw InputError(source, "state.rng", "missing or malformed");
+  }
+}
+
+}  // namespace
+
+TrainSummary run_training(TrainingTask& task, const TrainingConfig& config, const Scenario& scenario,
+                          const TrainOptions& options) {
+  learn::configure_runtime(config.threads);
+  const torch::Device device = learn::parse_device(options.device);
+  std::filesystem::create_directories(options.out);
+  const std::filesystem::path checkpoint = options.out / "checkpoint.pt";
+  const std::filesystem::path replay_file = options.out / "replay.bin";
+  const std::filesystem::path policy_file = options.out / "policy.pt";
+
+  const NavEnv prototype = scenario.make_env();
+  const int rays = prototype.config().lidar.rays;
+  const int features_n = task.feature_dim();
+  const int achieved_n = task.achieved_dim();
+  const int actions_n = task.action_dim();
+
+  learn::Sac sac({rays, features_n}, actions_n, config.sac, derive_seed(options.seed, 1), device);
+  learn::ReplayBuffer buffer({rays, features_n, actions_n, achieved_n}, config.replay_capacity, config.envs);
+  Rng rng(derive_seed(options.seed, 2));
+  TrainingMetrics metrics(options.out / "metrics.csv");
+  TrainSummary summary;
+  int first_epoch = 0;
+  if (options.resume) {
+    if (!std::filesystem::exists(checkpoint)) throw InputError(checkpoint.string(), "file", "nothing to resume from");
+    const nlohmann::json state = sac.load(checkpoint);
+    try {
+      first_epoch = state.at("epochs_done").get<int>();
+      summary.env_steps = state.at("env_steps").get<std::int64_t>();
+    } catch (const nlohmann::json::exception&) {
+      throw InputError(checkpoint.string(), "state", "missing epochs_done or env_steps");
+    }
+    rng = rng_from_json(state.value("rng", nlohmann::json()), checkpoint.string());
+    if (state.value("replay_saved", false) && config.save_replay) buffer.load(replay_file);
+    metrics.keep_rows_before(first_epoch);
+  } else {
+    metrics.start_new();
+  }
+  summary.epochs_done = first_epoch;
+  summary.updates = sac.updates();
+
+  const auto save_all = [&](int epochs_done) {
+    nlohmann::json state = {{"phase", task.phase()},
+                            {"epochs_done", epochs_done},
+                            {"env_steps", summary.env_steps},
+                            {"seed", options.seed},
+                            {"rng", rng_to_json(rng)},
+                            {"replay_saved", config.save_replay},
+                            {"config", config.source},
+                            {"policy_info", task.policy_info()}};
+    if (config.save_replay) buffer.save(replay_file);
+    sac.save(checkpoint, state);
+    sac.save_policy(policy_file, task.policy_info());
+  };
+
+  ProgressLine progress("train " + task.phase(), config.epochs, "epochs", options.progress ? stderr : nullptr);
+  progress.advance(first_epoch);
+  const auto start = Clock::now();
+  double update_seconds = 0, collect_seconds = 0;
+  std::int64_t updates_timed = 0, steps_timed = 0;
+  std::vector<float> signal(static_cast<std::size_t>(config.envs) * static_cast<std::size_t>(rays));
+  std::vector<float> features(static_cast<std::size_t>(config.envs) * static_cast<std::size_t>(features_n));
+  std::vector<float> achieved(static_cast<std::size_t>(config.envs) * static_cast<std::size_t>(achieved_n));
+
+  // Environments run on across epochs, as in the reference; a resumed run starts
+  // fresh episodes from seeds of its resume point.
+  VecEnv envs(prototype, config.envs, {std::max(1, torch::get_num_threads()), true});
+  std::vector<EpisodeTrack> tracks(static_cast<std::size_t>(config.envs));
+  const auto fn = static_cast<std::size_t>(features_n), an = static_cast<std::size_t>(achieved_n);
+  const auto view = [&](std::size_t i) {
+    return learn::ObservationView{{signal.data() + i * rays, static_cast<std::size_t>(rays)},
+                                  {features.data() + i * fn, fn}, {achieved.data() + i * an, an}};
+  };
+  const auto encode = [&](std::size_t i, const Observation& o, const Pose2& pose) {
+    task.encoding().encode_scan(o, {signal.data() + i * rays, static_cast<std::size_t>(rays)});
+    task.encode(static_cast<int>(i), o, pose, {features.data() + i * fn, fn}, {achieved.data() + i * an, an});
+  };
+  {
+    const std::vector<Observation> first = envs.reset(derive_seed(options.seed, 3, static_cast<std::uint64_t>(first_epoch)));
+    for (std::size_t i = 0; i < tracks.size(); ++i) {
+      task.begin_episode(static_cast<int>(i), rng);
+      encode(i, first[i], envs.env(static_cast<int>(i)).pose());
+      buffer.begin_episode(static_cast<int>(i), view(i));
+    }
+  }
+
+  for (int epoch = first_epoch; epoch < config.epochs; ++epoch) {
+    if (options.stop && options.stop->load()) {
+      save_all(summary.epochs_done);
+      summary.interrupted = true;
+      break;
+    }
+    EpochStats stats;
+    const auto collect_start = Clock::now();
+    const int rounds = (config.steps_per_epoch + config.envs - 1) / config.envs;
+    for (int round = 0; round < rounds && !(options.stop && options.stop->load()); ++round) {
+      const torch::Tensor s = torch::from_blob(signal.data(), {config.envs, rays}, torch::kFloat);
+      const torch::Tensor f = torch::from_blob(features.data(), {config.envs, features_n}, torch::kFloat);
+      torch::Tensor actions;
+      if (summary.env_steps < config.warmup_steps) {
+        actions = torch::empty({config.envs, actions_n});
+        for (std::int64_t k = 0; k < actions.numel(); ++k) actions.data_ptr<float>()[k] = static_cast<float>(rng.uniform(-1, 1));
+      } else {
+        actions = sac.act(s, f, false, rng).contiguous();
+      }
+      const std::vector<StepResult> results = envs.step(task.commands(actions, s, f));
+      for (std::size_t i = 0; i < results.size(); ++i) {
+        const StepResult& r = results[i];
+        EpisodeTrack& track = tracks[i];
+        const double reward = task.reward(static_cast<int>(i), r);
+        const bool over = r.terminated || r.truncated;
+        if (over) {
+          encode(i, envs.final_observations()[i], envs.final_poses()[i]);
+        } else {
+          encode(i, r.observation, envs.env(static_cast<int>(i)).pose());
+        }
+        const std::span<const float> action(actions.data_ptr<float>() + static_cast<std::int64_t>(i) * actions_n,
+                                            static_cast<std::size_t>(actions_n));
+        buffer.add_step(static_cast<int>(i), action, static_cast<float>(reward), task.terminal(r), view(i), over);
+        track.return_ += reward;
+        ++track.length;
+        if (over) {
+          stats.add_episode(track.return_, track.length, r.info.success, r.info.crash);
+          track = EpisodeTrack{};
+          task.begin_episode(static_cast<int>(i), rng);
+          encode(i, r.observation, envs.env(static_cast<int>(i)).pose());
+          buffer.begin_episode(static_cast<int>(i), view(i));
+        }
+      }
+      summary.env_steps += config.envs;
+    }
+    collect_seconds += seconds_since(collect_start);
+    steps_timed += static_cast<std::int64_t>(rounds) * config.envs;
+
+    const auto update_start = Clock::now();
+    if (summary.env_steps >= config.warmup_steps) {
+      for (int u = 0; u < config.updates_per_epoch && !(options.stop && options.stop->load()); ++u) {
+        stats.add_update(sac.update(buffer.sample(config.sac.batch_size, rng, task.relabelling()), rng));
+        ++updates_timed;
+      }
+    }
+    update_seconds += seconds_since(update_start);
+    summary.updates = sac.updates();
+    const bool interrupted = options.stop && options.stop->load();
+    summary.epochs_done = interrupted ? epoch : epoch + 1;
+    save_all(summary.epochs_done);
+
+    double eval_success = -1, eval_crash = -1;
+    if (!interrupted && config.eval_every > 0 && ((epoch + 1) % config.eval_every == 0 || epoch + 1 == config.epochs)) {
+      const std::unique_ptr<Agent> agent = task.evaluation_agent(policy_file);
+      EvalOptions eo;
+      eo.episodes = config.eval_episodes;
+      eo.seed = derive_seed(options.seed, 4);  // the same episodes every time: comparable points on the curve
+      eo.progress = false;
+      const EvalSummary es = summarize(evaluate(scenario, *agent, eo));
+      eval_success = es.success.value;
+      eval_crash = es.collision.value;
+      summary.last_eval_success = eval_success;
+    }
+    summary.wall_time_s = seconds_since(start);
+    summary.updates_per_s = updates_timed > 0 ? static_cast<double>(updates_timed) / update_seconds : 0;
+    summary.env_steps_per_s = steps_timed > 0 ? static_cast<double>(steps_timed) / collect_seconds : 0;
+    metrics.append(epoch + 1, summary.env_steps, summary.updates, stats, sac.alpha(), summary.updates_per_s,
+                   summary.env_steps_per_s, eval_success, eval_crash, summary.wall_time_s);
+    metrics.plot(options.out);
+    if (options.progress) {
+      fmt::print(stderr, "\nepoch {}: return {:.2f}, success {:.2f}, crash {:.2f}{}, alpha {:.3f}, {:.1f} updates/s\n",
+                 epoch + 1, stats.mean_return(), stats.success_rate(), stats.crash_rate(),
+                 eval_success >= 0 ? fmt::format(", eval success {:.2f}", eval_success) : "", sac.alpha(),
+                 summary.updates_per_s);
+    }
+    progress.advance();
+    if (interrupted) {
+      summary.interrupted = true;
+      break;
+    }
+  }
+  progress.finish();
+  return summary;
+}
+
+}  // namespace hrlnav

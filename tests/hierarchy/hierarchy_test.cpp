@@ -1,0 +1,176 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include <torch/torch.h>
+
+#include "hrlnav/hierarchy/goal_relabelling.hpp"
+#include "hrlnav/hierarchy/hierarchy_trainer.hpp"
+#include "hrlnav/hierarchy/hrl_agent.hpp"
+#include "hrlnav/learn/policy.hpp"
+#include "hrlnav/skills/skill_trainer.hpp"
+#include "support/expect_input_error.hpp"
+
+namespace hrlnav {
+namespace {
+
+Scenario room() {
+  Scenario s;
+  s.name = "room";
+  s.source = "test";
+  s.env.world = WorldKind::kOutdoor;
+  s.env.outdoor.size = 200;
+  s.env.outdoor.obstacles = 2;
+  s.env.min_goal_distance = 1.5;
+  s.env.max_goal_distance = 3.0;
+  s.env.max_steps = 40;
+  return s;
+}
+
+TrainingConfig tiny(int epochs) {
+  TrainingConfig c;
+  c.sac.network = {4, 16, 16};
+  c.sac.batch_size = 16;
+  c.epochs = epochs;
+  c.steps_per_epoch = 60;
+  c.updates_per_epoch = 5;
+  c.warmup_steps = 30;
+  c.replay_capacity = 2000;
+  c.envs = 2;
+  c.eval_every = 0;
+  c.threads = 1;
+  return c;
+}
+
+std::filesystem::path train_low(const std::string& name, std::uint64_t seed) {
+  TrainOptions o;
+  o.out = std::filesystem::temp_directory_path() / ("hrlnav_hierarchy_test_" + name);
+  std::filesystem::remove_all(o.out);
+  o.seed = seed;
+  o.progress = false;
+  (void)train_skills(tiny(1), room(), o);
+  return o.out / "policy.pt";
+}
+
+TEST(GoalRelabelling, FeaturesMatchWhatTheEnvironmentReports) {
+  // For a real observation, recomputing the goal features from the pose and the
+  // episode's own goal must give what NavEnv reported.
+  NavEnv env(room().env);
+  ObservationEncoding e;
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    const Observation obs = env.reset(seed);
+    std::vector<float> f(4);
+    e.encode_features(obs, std::nullopt, f);
+    const torch::Tensor features = torch::tensor(f).reshape({1, 4});
+    const torch::Tensor pose = torch::tensor({env.pose().x, env.pose().y, env.pose().theta}, torch::kFloat).reshape({1, 3});
+    const torch::Tensor goal = torch::tensor({env.goal().x, env.goal().y}, torch::kFloat).reshape({1, 2});
+    const torch::Tensor wiped = features.clone().index_fill_(1, torch::tensor({0, 1}), 7.0F);
+    const torch::Tensor out = relabel_goal_features(wiped, pose, goal, e);
+    EXPECT_NEAR(out[0][0].item<float>(), f[0], 1e-5);
+    EXPECT_NEAR(out[0][1].item<float>(), f[1], 1e-5);
+    EXPECT_EQ(out[0][2].item<float>(), f[2]) << "velocity features untouched";
+  }
+}
+
+TEST(GoalRelabelling, RewardIsZeroOnlyWithinTheTolerance) {
+  const torch::Tensor pose = torch::tensor({{0.0F, 0.0F, 1.0F}, {3.0F, 4.0F, 0.0F}, {1.0F, 1.0F, -2.0F}});
+  const torch::Tensor goal = torch::tensor({{0.3F, 0.3F}, {3.0F, 5.2F}, {1.0F, 1.0F}});
+  const auto [reward, terminal] = goal_reward(pose, goal, 0.5);
+  EXPECT_TRUE(torch::equal(reward, torch::tensor({0.0F, -1.0F, 0.0F})));
+  EXPECT_TRUE(torch::equal(terminal, torch::tensor({1.0F, 0.0F, 1.0F})));
+}
+
+TEST(GoalRelabelling, RelabelledTransitionsGetTheRightRewards) {
+  // A robot driving along x: pose x = t / 10. Relabelled goals are later poses of
+  // the same episode; the reward is 0 exactly when the next pose is within 0.25 m.
+  ObservationEncoding e;
+  learn::ReplayBuffer buffer({1, 4, 5, 3}, 1000, 1);
+  const std::vector<float> scan = {0.0F}, action = {0, 0, 0, 0, 0};
+  const auto obs = [&](int t, std::vector<float>& f, std::vector<float>& a) {
+    f = {0.0F, 0.0F, 0.0F, 0.0F};
+    a = {static_cast<float>(t) / 10.0F, 0.0F, 0.0F};
+    return learn::ObservationView{scan, f, a};
+  };
+  std::vector<float> f, a;
+  buffer.begin_episode(0, obs(0, f, a));
+  for (int t = 1; t <= 30; ++t) buffer.add_step(0, action, -1.0F, false, obs(t, f, a), t == 30);
+  const learn::GoalRelabelling her = goal_relabelling(1.0, e, 0.25);
+  Rng rng(3);
+  const learn::TransitionBatch b = buffer.sample(500, rng, &her);
+  int reached = 0;
+  for (int i = 0; i < 500; ++i) {
+    // Goal distance from the observation: (d + 0.5) * 20; next pose is 0.1 m further.
+    const double d_next = (b.next_features[i][0].item<float>() + 0.5) * e.goal_distance_scale;
+    const bool arrive = d_next < 0.25;
+    EXPECT_EQ(b.reward[i].item<float>(), arrive ? 0.0F : -1.0F) << d_next;
+    EXPECT_EQ(b.terminal[i].item<float>(), arrive ? 1.0F : 0.0F);
+    reached += arrive ? 1 : 0;
+  }
+  EXPECT_GT(reached, 20);  // goals one step ahead are common enough to test both cases
+}
+
+TEST(Hierarchy, SkillFromActionMapsOntoTheSkillRange) {
+  const float lo[5] = {-1, -1, -1, -1, -1}, hi[5] = {1, 1, 1, 1, 1}, mid[5] = {0, 0.5F, -0.5F, 2, -3};
+  EXPECT_EQ(skill_from_action(lo), (SkillVector{0, 0, 0, 0, 0}));
+  EXPECT_EQ(skill_from_action(hi), (SkillVector{0.2, 0.2, 0.2, 0.2, 0.2}));
+  const SkillVector w = skill_from_action(mid);
+  EXPECT_DOUBLE_EQ(w[0], 0.1);
+  EXPECT_DOUBLE_EQ(w[1], 0.15);
+  EXPECT_DOUBLE_EQ(w[3], 0.2);  // clamped
+  EXPECT_DOUBLE_EQ(w[4], 0.0);
+}
+
+TEST(Hierarchy, TrainingNeverChangesTheLowLevel) {
+  const std::filesystem::path low = train_low("frozen", 1);
+  const std::string before = learn::Policy::load(low).fingerprint();
+  TrainOptions o;
+  o.out = std::filesystem::temp_directory_path() / "hrlnav_hierarchy_test_high";
+  std::filesystem::remove_all(o.out);
+  o.progress = false;
+  const TrainSummary s = train_hierarchy(tiny(2), room(), low, o);
+  EXPECT_EQ(s.updates, 10);
+  const learn::Policy high = learn::Policy::load(o.out / "policy.pt");
+  EXPECT_EQ(high.info().at("low_fingerprint"), before);
+  EXPECT_EQ(learn::Policy::load(low).fingerprint(), before);
+  // The low level's outputs carry no gradient even for inputs that want one.
+  const learn::Policy frozen = learn::Policy::load(low);
+  const torch::Tensor signal = torch::rand({3, 512}, torch::requires_grad());
+  EXPECT_FALSE(frozen.act(signal, torch::rand({3, 9}, torch::requires_grad())).requires_grad());
+
+  // The hierarchical agent drives and explains with the five named weights.
+  AgentContext context;
+  const auto agent = make_navigation_agent("hrl:" + (o.out / "policy.pt").string(), context);
+  NavEnv env(room().env);
+  const Twist cmd = agent->act(env.reset(4));
+  EXPECT_TRUE(std::isfinite(cmd.v) && std::isfinite(cmd.w));
+  const auto ex = agent->explanation();
+  ASSERT_TRUE(ex.has_value());
+  EXPECT_EQ(ex->names, (std::vector<std::string>{"crash", "progress", "forward", "rotation", "discomfort"}));
+  for (double w : ex->values) {
+    EXPECT_GE(w, 0.0);
+    EXPECT_LE(w, 0.2);
+  }
+}
+
+TEST(Hierarchy, AMismatchedLowLevelIsRefused) {
+  const std::filesystem::path low_a = train_low("a", 1), low_b = train_low("b", 2);
+  TrainOptions o;
+  o.out = std::filesystem::temp_directory_path() / "hrlnav_hierarchy_test_pair";
+  std::filesystem::remove_all(o.out);
+  o.progress = false;
+  (void)train_hierarchy(tiny(1), room(), low_a, o);
+  const std::string high = (o.out / "policy.pt").string();
+  testing::expect_input_error([&] { (void)make_navigation_agent("hrl:" + high + ":" + low_b.string()); }, high,
+                              "info.low_fingerprint", "other skill family");
+  EXPECT_NO_THROW((void)make_navigation_agent("hrl:" + high + ":" + low_a.string()));
+  // Resuming phase 2 on another low level is refused too.
+  o.resume = true;
+  testing::expect_input_error([&] { (void)train_hierarchy(tiny(2), room(), low_b, o); }, high, "info.low_fingerprint",
+                              "resume on other skills");
+  // A skill family is not a high-level policy.
+  testing::expect_input_error([&] { (void)make_navigation_agent("hrl:" + low_a.string()); }, low_a.string(), "info.kind",
+                              "low as high");
+}
+
+}  // namespace
+}  // namespace hrlnav
