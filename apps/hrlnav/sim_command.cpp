@@ -10,7 +10,9 @@
 #include "hrlnav/eval/episode.hpp"
 #include "hrlnav/render/gif_writer.hpp"
 #include "hrlnav/render/scene_renderer.hpp"
+#include "hrlnav/render/value_panel.hpp"
 #include "hrlnav/scenario/scenario.hpp"
+#include "hrlnav/skills/skill_vector.hpp"
 
 namespace hrlnav::cli {
 
@@ -48,14 +50,17 @@ void add_sim_command(CLI::App& app) {
         observer = [&](const NavEnv& e, const StepResult* last) {
           const bool final_step = last != nullptr && (last->terminated || last->truncated);
           if (e.steps() % args->gif_every != 0 && !final_step) return;
-          if (!gif) {
-            options.pixels_per_metre = args->scale > 0.0 ? args->scale : fit_pixels_per_metre(e.world().map->geometry(), 800.0);
-            const Image first = render_scene(scene_of(e), options);
-            gif = std::make_unique<GifWriter>(args->gif, first.width, first.height, 10 * args->gif_every);
-            gif->add_frame(first);
-            return;
+          if (!gif) options.pixels_per_metre = args->scale > 0.0 ? args->scale : fit_pixels_per_metre(e.world().map->geometry(), 800.0);
+          Image frame = render_scene(scene_of(e), options);
+          // Agents that explain themselves get a live bar chart of the explanation
+          // (the hierarchical agent: the skill vector chosen at this step).
+          if (const auto ex = agent->explanation(); ex && !ex->values.empty()) {
+            const bool skills = ex->names.size() == kSkillNames.size() && std::equal(ex->names.begin(), ex->names.end(), kSkillNames.begin());
+            const double top = std::max(skills ? kSkillWeightMax : 0.0, *std::max_element(ex->values.begin(), ex->values.end()));
+            frame = with_value_panel(frame, skills ? "skill vector" : "explanation", ex->names, ex->values, top);
           }
-          gif->add_frame(render_scene(scene_of(e), options));
+          if (!gif) gif = std::make_unique<GifWriter>(args->gif, frame.width, frame.height, 10 * args->gif_every);
+          gif->add_frame(frame);
         };
       }
       const EpisodeResult r = run_episode(env, *agent, seed, observer);

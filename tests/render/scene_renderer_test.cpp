@@ -68,3 +68,33 @@ TEST(RenderPng, RejectsEmptySceneAndAbsurdScale) {
 
 }  // namespace
 }  // namespace hrlnav
+
+#include "hrlnav/render/value_panel.hpp"
+
+namespace hrlnav {
+namespace {
+
+TEST(ValuePanel, AddsAPanelWhoseBarsGrowWithTheValues) {
+  Image frame;
+  frame.width = 100;
+  frame.height = 80;
+  frame.argb.assign(100 * 80, 0xFF102030U);
+  const std::vector<std::string> names = {"a", "b"};
+  const Image small = with_value_panel(frame, "t", names, {0.0, 0.02}, 0.2, 280);
+  const Image large = with_value_panel(frame, "t", names, {0.2, 0.02}, 0.2, 280);
+  EXPECT_EQ(small.width, 380);
+  EXPECT_GE(small.height, 80);
+  EXPECT_EQ(small.at(10, 10), 0xFF102030U) << "the frame is kept";
+  // Bar "a": empty at 0, full at the maximum; count bar-coloured pixels in its row.
+  const auto bar_pixels = [](const Image& img, int y) {
+    int n = 0;
+    for (int x = 100; x < img.width; ++x) n += (img.at(x, y) & 0x00FFFFFFU) == 0x3380CCU ? 1 : 0;
+    return n;
+  };
+  EXPECT_EQ(bar_pixels(small, 61), 0);
+  EXPECT_GT(bar_pixels(large, 61), 100);
+  EXPECT_THROW(with_value_panel(frame, "t", names, {0.1}, 0.2), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace hrlnav
