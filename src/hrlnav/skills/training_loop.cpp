@@ -73,12 +73,14 @@ TrainSummary run_training(TrainingTask& task, const TrainingConfig& config, cons
   TrainingMetrics metrics(options.out / "metrics.csv");
   TrainSummary summary;
   int first_epoch = 0;
+  double wall_before = 0;  // training time of the run before a resume
   if (options.resume) {
     if (!std::filesystem::exists(checkpoint)) throw InputError(checkpoint.string(), "file", "nothing to resume from");
     const nlohmann::json state = sac.load(checkpoint);
     try {
       first_epoch = state.at("epochs_done").get<int>();
       summary.env_steps = state.at("env_steps").get<std::int64_t>();
+      wall_before = state.value("wall_time_s", 0.0);
     } catch (const nlohmann::json::exception&) {
       throw InputError(checkpoint.string(), "state", "missing epochs_done or env_steps");
     }
@@ -95,6 +97,7 @@ TrainSummary run_training(TrainingTask& task, const TrainingConfig& config, cons
     nlohmann::json state = {{"phase", task.phase()},
                             {"epochs_done", epochs_done},
                             {"env_steps", summary.env_steps},
+                            {"wall_time_s", summary.wall_time_s},
                             {"seed", options.seed},
                             {"rng", rng_to_json(rng)},
                             {"replay_saved", config.save_replay},
@@ -195,6 +198,7 @@ TrainSummary run_training(TrainingTask& task, const TrainingConfig& config, cons
     summary.updates = sac.updates();
     const bool interrupted = options.stop && options.stop->load();
     summary.epochs_done = interrupted ? epoch : epoch + 1;
+    summary.wall_time_s = wall_before + seconds_since(start);
     save_all(summary.epochs_done);
 
     double eval_success = -1, eval_crash = -1;
@@ -209,7 +213,7 @@ TrainSummary run_training(TrainingTask& task, const TrainingConfig& config, cons
       eval_crash = es.collision.value;
       summary.last_eval_success = eval_success;
     }
-    summary.wall_time_s = seconds_since(start);
+    summary.wall_time_s = wall_before + seconds_since(start);
     summary.updates_per_s = updates_timed > 0 ? static_cast<double>(updates_timed) / update_seconds : 0;
     summary.env_steps_per_s = steps_timed > 0 ? static_cast<double>(steps_timed) / collect_seconds : 0;
     metrics.append(epoch + 1, summary.env_steps, summary.updates, stats, sac.alpha(), summary.updates_per_s,
