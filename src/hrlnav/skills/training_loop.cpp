@@ -232,6 +232,7 @@ TrainSummary run_training(TrainingTask& task, const TrainingConfig& config, cons
     }
   }
   progress.finish();
+  metrics.plot(options.out);  // also after a resume with nothing left to do
   return summary;
 }
 

@@ -84,7 +84,7 @@ void TrainingMetrics::write() const {
 }
 
 void TrainingMetrics::plot(const std::filesystem::path& dir) const {
-  std::vector<double> steps, success, crash, returns, eval_steps, eval_success;
+  std::vector<double> steps, success, crash, timeout, returns, eval_steps, eval_success;
   for (const std::string& row : rows_) {
     std::vector<std::string> f;
     std::stringstream in(row);
@@ -94,6 +94,7 @@ void TrainingMetrics::plot(const std::filesystem::path& dir) const {
     steps.push_back(s);
     success.push_back(std::stod(f[6]));
     crash.push_back(std::stod(f[7]));
+    timeout.push_back(std::stoi(f[3]) > 0 ? 1.0 - success.back() - crash.back() : 0.0);
     returns.push_back(std::stod(f[4]));
     if (!f[14].empty()) {
       eval_steps.push_back(s);
@@ -101,8 +102,8 @@ void TrainingMetrics::plot(const std::filesystem::path& dir) const {
     }
   }
   if (steps.size() < 2) return;
-  plot_series(dir / "learning_curve.png", "Training episodes: success and crash rate per epoch", "environment steps (thousands)",
-              steps, {"success", "crash"}, {success, crash});
+  plot_series(dir / "learning_curve.png", "Training episodes ending in each epoch: success, crash, time limit",
+              "environment steps (thousands)", steps, {"success", "crash", "time limit"}, {success, crash, timeout});
   plot_series(dir / "learning_returns.png", "Mean episode return per epoch", "environment steps (thousands)", steps,
               {"return"}, {returns});
   if (eval_steps.size() >= 2) {
