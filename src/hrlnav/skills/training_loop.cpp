@@ -92,6 +92,7 @@ TrainSummary run_training(TrainingTask& task, const TrainingConfig& config, cons
   }
   summary.epochs_done = first_epoch;
   summary.updates = sac.updates();
+  summary.wall_time_s = wall_before;
 
   const auto save_all = [&](int epochs_done) {
     nlohmann::json state = {{"phase", task.phase()},
