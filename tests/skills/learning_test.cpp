@@ -9,20 +9,17 @@
 #include "hrlnav/learn/policy.hpp"
 #include "hrlnav/skills/skill_agent.hpp"
 #include "hrlnav/skills/skill_trainer.hpp"
+#include "support/training_fixtures.hpp"
 
 namespace hrlnav {
 namespace {
 
-/// A 10 m x 10 m walled, empty room; goals 1.5-3 m away; 20 s per episode.
+/// The test room without obstacles, without scan noise, 20 s per episode.
 Scenario near_goal_room() {
-  Scenario s;
+  Scenario s = testing::small_room();
   s.name = "near-goal room";
   s.source = "learning_test";
-  s.env.world = WorldKind::kOutdoor;
-  s.env.outdoor.size = 200;
   s.env.outdoor.obstacles = 0;
-  s.env.min_goal_distance = 1.5;
-  s.env.max_goal_distance = 3.0;
   s.env.max_steps = 100;
   s.env.noise_std_max = 0.0;
   return s;

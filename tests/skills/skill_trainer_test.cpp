@@ -7,37 +7,18 @@
 
 #include "hrlnav/learn/policy.hpp"
 #include "support/expect_input_error.hpp"
+#include "support/training_fixtures.hpp"
 
 namespace hrlnav {
 namespace {
 
-Scenario small_room() {
-  Scenario s;
-  s.name = "room";
-  s.source = "test";
-  s.env.world = WorldKind::kOutdoor;
-  s.env.outdoor.size = 200;
-  s.env.outdoor.obstacles = 2;
-  s.env.min_goal_distance = 1.5;
-  s.env.max_goal_distance = 3.0;
-  s.env.max_steps = 40;
-  return s;
-}
+using testing::small_room;
 
 TrainingConfig tiny(int epochs) {
-  TrainingConfig c;
-  c.sac.network = {4, 16, 16};
-  c.sac.batch_size = 16;
-  c.epochs = epochs;
-  c.steps_per_epoch = 60;
-  c.updates_per_epoch = 5;
-  c.warmup_steps = 30;
-  c.replay_capacity = 2000;
+  TrainingConfig c = testing::tiny_training(epochs);
   c.save_replay = true;
-  c.envs = 2;
   c.eval_every = 2;
   c.eval_episodes = 2;
-  c.threads = 1;
   return c;
 }
 
