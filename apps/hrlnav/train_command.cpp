@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <csignal>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -44,6 +45,16 @@ void add_common(CLI::App* cmd, TrainArgs& a) {
   cmd->add_option("--device", a.device, "cpu, cuda or cuda:N")->capture_default_str();
 }
 
+/// Loads the phase's config and scenario, arms Ctrl-C, trains and reports.
+void run_phase(const std::string& phase, const TrainArgs& a,
+               const std::function<TrainSummary(const TrainingConfig&, const Scenario&, const TrainOptions&)>& train) {
+  const TrainingConfig config = load_training_config(phase, a.config);
+  const Scenario scenario = resolve_scenario(config.scenario);
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
+  report(train(config, scenario, TrainOptions{a.out, a.resume, a.seed, a.device, true, &g_stop}), a.out);
+}
+
 }  // namespace
 
 void add_train_command(CLI::App& app) {
@@ -53,24 +64,18 @@ void add_train_command(CLI::App& app) {
   auto args = std::make_shared<TrainArgs>();
   add_common(low, *args);
   low->callback([args] {
-    const TrainingConfig config = load_training_config("low", args->config);
-    const Scenario scenario = resolve_scenario(config.scenario);
-    std::signal(SIGINT, request_stop);
-    std::signal(SIGTERM, request_stop);
-    TrainOptions options{args->out, args->resume, args->seed, args->device, true, &g_stop};
-    report(train_skills(config, scenario, options), args->out);
+    run_phase("low", *args, [](const TrainingConfig& config, const Scenario& scenario, const TrainOptions& options) {
+      return train_skills(config, scenario, options);
+    });
   });
   auto* high = train->add_subcommand("high", "Phase 2: the high-level policy that picks a skill vector every step (SAC + HER)");
   auto high_args = std::make_shared<TrainArgs>();
   add_common(high, *high_args);
   high->add_option("--low", high_args->low, "the skill family's policy file (from train low)")->required();
   high->callback([high_args] {
-    const TrainingConfig config = load_training_config("high", high_args->config);
-    const Scenario scenario = resolve_scenario(config.scenario);
-    std::signal(SIGINT, request_stop);
-    std::signal(SIGTERM, request_stop);
-    TrainOptions options{high_args->out, high_args->resume, high_args->seed, high_args->device, true, &g_stop};
-    report(train_hierarchy(config, scenario, high_args->low, options), high_args->out);
+    run_phase("high", *high_args, [&](const TrainingConfig& config, const Scenario& scenario, const TrainOptions& options) {
+      return train_hierarchy(config, scenario, high_args->low, options);
+    });
   });
 }
 
