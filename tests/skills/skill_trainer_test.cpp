@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "hrlnav/learn/policy.hpp"
 #include "support/expect_input_error.hpp"
@@ -52,6 +53,39 @@ TEST(SkillTrainer, WritesCheckpointPolicyMetricsAndCurves) {
   EXPECT_EQ(policy.info().at("kind"), "skill-family");
   EXPECT_LT(std::filesystem::file_size(o.out / "policy.pt"), std::filesystem::file_size(o.out / "checkpoint.pt"));
   std::filesystem::remove_all(o.out);
+}
+
+/// return_mean of the metrics' first epoch.
+double first_epoch_return(const std::filesystem::path& metrics) {
+  std::ifstream in(metrics);
+  std::string line;
+  std::getline(in, line);  // header
+  std::getline(in, line);
+  std::stringstream row(line);
+  std::string cell;
+  for (int column = 0; column < 5; ++column) std::getline(row, cell, ',');
+  return std::stod(cell);
+}
+
+TEST(SkillTrainer, SpeedDeficitRewardIsUsedWhenConfigured) {
+  // Forward weight only, uniform random actions throughout: with the reference's
+  // term every step earns, with the speed deficit only arriving can earn (15).
+  double returns[2] = {0, 0};
+  for (int i = 0; i < 2; ++i) {
+    TrainingConfig c = testing::tiny_training(1);
+    c.steps_per_epoch = c.warmup_steps = 200;  // several 40-step episodes per environment
+    c.skill_low = c.skill_high = {0, 0, 0.2, 0, 0};
+    c.forward_term = i == 0 ? "speed" : "speed_deficit";
+    TrainOptions o;
+    o.out = fresh_dir("forward_term");
+    o.progress = false;
+    (void)train_skills(c, small_room(), o);
+    returns[i] = first_epoch_return(o.out / "metrics.csv");
+    std::filesystem::remove_all(o.out);
+  }
+  EXPECT_GT(returns[0], 15.0) << "about 40 steps at a mean 0.25 m/s earn 15 * 0.2 * 0.25 each";
+  EXPECT_LE(returns[1], 15.0);
+  EXPECT_LT(returns[1], returns[0]);
 }
 
 TEST(SkillTrainer, ResumeContinuesFromTheCheckpoint) {

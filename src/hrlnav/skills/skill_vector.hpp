@@ -25,7 +25,12 @@ SkillVector random_skill(Rng& rng, const SkillVector& low = {0, 0, 0, 0, 0},
 SkillVector parse_skill(const std::string& text);
 
 /// The per-step reward of the reference: scale * (success - w_crash crash +
-/// w_progress progress + w_forward v - w_rotation w^2 - w_discomfort discomfort).
-double skill_reward(const RewardTerms& terms, const SkillVector& skill, double scale = 15.0);
+/// w_progress progress + w_forward (v - forward_baseline) - w_rotation w^2 -
+/// w_discomfort discomfort). The reference's baseline is 0, which makes the forward
+/// term a living reward: driving on forever at full speed out-earns arriving.
+/// A baseline of v_max (the "speed deficit") keeps the same preference for speed
+/// within a step but is never positive, so arriving sooner always pays.
+double skill_reward(const RewardTerms& terms, const SkillVector& skill, double scale = 15.0,
+                    double forward_baseline = 0.0);
 
 }  // namespace hrlnav
