@@ -1,7 +1,8 @@
-# Phase 2 for a 2-core CPU: the reference's rates and relabelling, batch 128 and
-# one update per two environment steps.
+# Phase 2 for a 2-core CPU: the reference's rates and relabelling, batch 128, and
+# the reference's 5000 environment steps per 1000 updates (collection is cheap
+# next to updates), with fewer epochs.
 sac: {actor_lr: 3.0e-4, critic_lr: 3.0e-4, alpha_lr: 3.0e-4, tau: 5.0e-3, gamma: 0.99, batch_size: 128, initial_alpha: 0.2}
-schedule: {epochs: 40, steps_per_epoch: 2000, updates_per_epoch: 1000, warmup_steps: 5000}
+schedule: {epochs: 30, steps_per_epoch: 5000, updates_per_epoch: 1000, warmup_steps: 5000}
 replay: {capacity: 1000000, save_with_checkpoint: false}
 env: {envs: 8, scenario: training}
 eval: {every: 5, episodes: 20}

@@ -10,7 +10,7 @@ function(hrlnav_test name)
   gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${name})
 endfunction()
 
-hrlnav_test(core SOURCES core/random_test.cpp core/atomic_file_test.cpp core/thread_pool_test.cpp DEPS hrlnav::core)
+hrlnav_test(core SOURCES core/random_test.cpp core/atomic_file_test.cpp core/thread_pool_test.cpp core/progress_test.cpp DEPS hrlnav::core)
 hrlnav_test(geometry SOURCES geometry/shapes_test.cpp DEPS hrlnav::geometry)
 hrlnav_test(map SOURCES map/gray_image_test.cpp map/ros_map_test.cpp map/distance_transform_test.cpp
   map/cost_map_test.cpp map/grid_planner_test.cpp map/procedural_worlds_test.cpp DEPS hrlnav::map PNG::PNG)

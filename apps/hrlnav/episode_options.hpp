@@ -24,7 +24,7 @@ struct EpisodeOptions {
 
 inline void add_episode_options(CLI::App* cmd, EpisodeOptions& o) {
   cmd->add_option("--scenario", o.scenario, "corridor, building, mall, training, or a scenario YAML")->capture_default_str();
-  cmd->add_option("--agent", o.agent, "agent spec: idle, random, straight, dwa[:key=value,...], skill:POLICY.pt:SKILL")->capture_default_str();
+  cmd->add_option("--agent", o.agent, "agent spec: idle, random, straight, dwa[:key=value,...], skill:POLICY.pt:SKILL, hrl:HIGH.pt[:LOW.pt]")->capture_default_str();
   cmd->add_option("--episodes", o.episodes, "number of episodes")->check(CLI::PositiveNumber)->capture_default_str();
   cmd->add_option("--seed", o.seed, "run seed; episode k uses derive_seed(seed, 0, k)")->capture_default_str();
 }

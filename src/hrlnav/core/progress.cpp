@@ -4,12 +4,13 @@
 
 namespace hrlnav {
 
-ProgressLine::ProgressLine(std::string label, long total, std::string unit, std::FILE* out)
+ProgressLine::ProgressLine(std::string label, long total, std::string unit, std::FILE* out, double interval_s)
     : label_(std::move(label)),
       total_(total),
       unit_(std::move(unit)),
       out_(out),
       tty_(out != nullptr && ::isatty(::fileno(out)) != 0),
+      interval_s_(interval_s >= 0 ? interval_s : (tty_ ? 0.5 : 10.0)),
       start_(std::chrono::steady_clock::now()),
       last_print_(start_) {}
 
@@ -20,7 +21,7 @@ void ProgressLine::advance(long n) {
   done_ += n;
   const auto now = std::chrono::steady_clock::now();
   const double since = std::chrono::duration<double>(now - last_print_).count();
-  if (since >= (tty_ ? 0.5 : 10.0)) {
+  if (since >= interval_s_) {
     last_print_ = now;
     print(false);
   }
@@ -30,11 +31,15 @@ void ProgressLine::finish() {
   const std::lock_guard lock(mutex_);
   if (finished_ || out_ == nullptr) return;
   finished_ = true;
+  // A plain log that already shows the final count gets no duplicate line; a
+  // terminal still needs its newline.
+  if (!tty_ && printed_ == done_) return;
   print(true);
 }
 
 void ProgressLine::print(bool final_line) {
   if (out_ == nullptr) return;
+  printed_ = done_;
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   const double rate = elapsed > 0 ? static_cast<double>(done_) / elapsed : 0.0;
   const double eta = rate > 0 ? static_cast<double>(total_ - done_) / rate : 0.0;

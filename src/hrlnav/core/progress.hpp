@@ -10,7 +10,8 @@ namespace hrlnav {
 
 class ProgressLine {
  public:
-  ProgressLine(std::string label, long total, std::string unit, std::FILE* out = stderr);
+  /// Redraws at most every `interval_s` seconds (default: 0.5 on a terminal, 10 in a log).
+  ProgressLine(std::string label, long total, std::string unit, std::FILE* out = stderr, double interval_s = -1);
   ~ProgressLine();
   ProgressLine(const ProgressLine&) = delete;
   ProgressLine& operator=(const ProgressLine&) = delete;
@@ -28,7 +29,9 @@ class ProgressLine {
   std::string unit_;
   std::FILE* out_;
   bool tty_;
+  double interval_s_;
   long done_ = 0;
+  long printed_ = -1;  ///< done_ at the last print
   bool finished_ = false;
   std::chrono::steady_clock::time_point start_;
   std::chrono::steady_clock::time_point last_print_;

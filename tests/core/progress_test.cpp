@@ -1,0 +1,72 @@
+#include "hrlnav/core/progress.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace hrlnav {
+namespace {
+
+/// Everything written to `file` so far.
+std::string contents(std::FILE* file) {
+  std::fflush(file);
+  std::rewind(file);
+  std::string text;
+  for (int c = std::fgetc(file); c != EOF; c = std::fgetc(file)) text += static_cast<char>(c);
+  return text;
+}
+
+TEST(ProgressLine, PlainLogGetsOneFinalLineWithCountsAndNoEta) {
+  std::FILE* log = std::tmpfile();
+  ASSERT_NE(log, nullptr);
+  {
+    ProgressLine progress("job", 4, "items", log);
+    for (int i = 0; i < 4; ++i) progress.advance();
+    progress.finish();
+    progress.finish();  // idempotent; the destructor adds nothing either
+  }
+  const std::string text = contents(log);
+  std::fclose(log);
+  EXPECT_EQ(text.find('\r'), std::string::npos) << "a file is not a terminal";
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1) << text;
+  EXPECT_NE(text.find("[job] 4/4 items"), std::string::npos) << text;
+  EXPECT_NE(text.find("ETA 0 s"), std::string::npos) << text;
+}
+
+TEST(ProgressLine, FinishDoesNotRepeatALineAlreadyPrinted) {
+  std::FILE* log = std::tmpfile();
+  ASSERT_NE(log, nullptr);
+  {
+    ProgressLine progress("job", 3, "epochs", log, 0.0);  // every advance prints
+    for (int i = 0; i < 3; ++i) progress.advance();
+  }
+  const std::string text = contents(log);
+  std::fclose(log);
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 3) << text;
+  EXPECT_EQ(text.find("3/3 epochs"), text.rfind("3/3 epochs")) << text;
+}
+
+TEST(ProgressLine, AdvanceIsThreadSafeAndCountsEveryItem) {
+  std::FILE* log = std::tmpfile();
+  ASSERT_NE(log, nullptr);
+  {
+    ProgressLine progress("par", 2000, "steps", log);
+    std::vector<std::thread> workers;
+    for (int t = 0; t < 4; ++t) {
+      workers.emplace_back([&] {
+        for (int i = 0; i < 500; ++i) progress.advance();
+      });
+    }
+    for (auto& w : workers) w.join();
+  }
+  const std::string text = contents(log);
+  std::fclose(log);
+  EXPECT_NE(text.find("2000/2000 steps"), std::string::npos) << text;
+}
+
+}  // namespace
+}  // namespace hrlnav
