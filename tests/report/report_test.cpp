@@ -52,6 +52,15 @@ TEST(Report, FiguresTableOverlaysAndExplanations) {
   EXPECT_EQ(files.written.size(), 8U);
 }
 
+TEST(Report, AgentLabelsKeepTheSpecButShortenFiles) {
+  EXPECT_EQ(agent_label("dwa"), "dwa");
+  EXPECT_EQ(agent_label("dwa:horizon=2.5,samples=6"), "dwa:horizon=2.5,samples=6");
+  EXPECT_EQ(agent_label("skill:models/skills.pt:goal-oriented"), "skill:skills:goal-oriented");
+  EXPECT_EQ(agent_label("skill:/tmp/run/policy.pt:w=0.1,0.2,0,0,0"), "skill:policy:w=0.1,0.2,0,0,0");
+  EXPECT_EQ(agent_label("hrl:models/high.pt:models/skills.pt"), "hrl:high:skills");
+  EXPECT_EQ(agent_label("hrl:high.pt"), "hrl:high");
+}
+
 TEST(Report, BadEvaluationFoldersNameTheFile) {
   const fs::path dir = fs::temp_directory_path() / "hrlnav_report_test" / "bad";
   fs::remove_all(dir);

@@ -166,6 +166,20 @@ std::optional<Scenario> scenario_of(const EvalData& run) {
 
 }  // namespace
 
+std::string agent_label(const std::string& spec) {
+  std::string label;
+  std::size_t begin = 0;
+  while (true) {
+    const std::size_t end = spec.find(':', begin);
+    const std::string part = spec.substr(begin, end == std::string::npos ? std::string::npos : end - begin);
+    const bool is_file = part.find('/') != std::string::npos || std::filesystem::path(part).extension() == ".pt";
+    if (!label.empty() || begin > 0) label += ':';
+    label += is_file ? std::filesystem::path(part).stem().string() : part;
+    if (end == std::string::npos) return label;
+    begin = end + 1;
+  }
+}
+
 EvalData load_eval_dir(const std::filesystem::path& dir) {
   EvalData d;
   d.dir = dir;
@@ -178,7 +192,7 @@ EvalData load_eval_dir(const std::filesystem::path& dir) {
     throw InputError(source, "json", e.what());
   }
   try {
-    d.agent = j.at("agent").get<std::string>();
+    d.agent = agent_label(j.at("agent").get<std::string>());
     d.scenario = j.at("scenario").get<std::string>();
     d.scenario_source = j.value("scenario_source", std::string());
     d.episodes = j.at("episodes").get<int>();

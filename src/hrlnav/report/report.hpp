@@ -15,7 +15,7 @@ namespace hrlnav {
 /// What the report needs from one evaluation folder.
 struct EvalData {
   std::filesystem::path dir;
-  std::string agent;
+  std::string agent;  ///< agent_label() of the spec it ran
   std::string scenario;
   std::string scenario_source;
   int episodes = 0;
@@ -33,6 +33,10 @@ struct EvalData {
   std::vector<std::string> explanation_names;
   std::vector<std::vector<std::vector<double>>> explanations;  ///< per episode, per step
 };
+
+/// The agent's name in tables and legends: its spec with every file part reduced
+/// to the file's stem ("skill:models/skills.pt:safe" -> "skill:skills:safe").
+std::string agent_label(const std::string& spec);
 
 /// Reads an evaluation folder; InputError naming the file and field on bad content.
 EvalData load_eval_dir(const std::filesystem::path& dir);
