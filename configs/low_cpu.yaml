@@ -3,11 +3,11 @@
 # smoothing, a smaller initial entropy coefficient, batch 128. Updates are what
 # costs here (collection is ~70x cheaper per step), so each epoch collects the
 # reference's 5000 steps for its 1000 updates: more varied data for free.
-# The forward term is the speed deficit w_forward * (v - v_max): the reference's
-# w_forward * v is a living reward that the first CPU run learned to farm by
-# circling instead of arriving (docs/TRAINING.md).
+# arrival_credit: success also pays the forward bonus that ending the episode
+# forgoes; without it the first CPU run learned to circle instead of arriving
+# (docs/TRAINING.md).
 sac: {actor_lr: 3.0e-4, critic_lr: 3.0e-4, alpha_lr: 3.0e-4, tau: 5.0e-3, gamma: 0.99, batch_size: 128, initial_alpha: 0.2}
-schedule: {epochs: 55, steps_per_epoch: 5000, updates_per_epoch: 1000, warmup_steps: 5000}
+schedule: {epochs: 100, steps_per_epoch: 5000, updates_per_epoch: 1000, warmup_steps: 5000}
 replay: {capacity: 1000000, save_with_checkpoint: false}
-env: {envs: 8, scenario: training, reward_scale: 15, forward_term: speed_deficit}
+env: {envs: 8, scenario: training, reward_scale: 15, arrival_credit: true}
 eval: {every: 5, episodes: 20, skill: goal-oriented}

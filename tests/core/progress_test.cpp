@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <string>
 #include <thread>
@@ -48,6 +49,24 @@ TEST(ProgressLine, FinishDoesNotRepeatALineAlreadyPrinted) {
   std::fclose(log);
   EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 3) << text;
   EXPECT_EQ(text.find("3/3 epochs"), text.rfind("3/3 epochs")) << text;
+}
+
+TEST(ProgressLine, ItemsDoneBeforeAResumeCountButDoNotSpeedUpTheRate) {
+  std::FILE* log = std::tmpfile();
+  ASSERT_NE(log, nullptr);
+  {
+    ProgressLine progress("resumed", 100, "epochs", log, 0.0);
+    progress.resume_from(60);
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    progress.advance();
+  }
+  const std::string text = contents(log);
+  std::fclose(log);
+  EXPECT_NE(text.find("61/100 epochs"), std::string::npos) << text;
+  // One epoch in >= 50 ms: at most 20 epochs/s, not the 1220/s that counting the 60 would give.
+  const std::size_t at = text.find("epochs  ");
+  ASSERT_NE(at, std::string::npos) << text;
+  EXPECT_LE(std::stod(text.substr(at + 8)), 20.0) << text;
 }
 
 TEST(ProgressLine, AdvanceIsThreadSafeAndCountsEveryItem) {

@@ -55,37 +55,41 @@ TEST(SkillTrainer, WritesCheckpointPolicyMetricsAndCurves) {
   std::filesystem::remove_all(o.out);
 }
 
-/// return_mean of the metrics' first epoch.
-double first_epoch_return(const std::filesystem::path& metrics) {
+/// Column `column` (0-based) of the metrics' first epoch.
+double first_epoch_value(const std::filesystem::path& metrics, int column) {
   std::ifstream in(metrics);
   std::string line;
   std::getline(in, line);  // header
   std::getline(in, line);
   std::stringstream row(line);
   std::string cell;
-  for (int column = 0; column < 5; ++column) std::getline(row, cell, ',');
+  for (int c = 0; c <= column; ++c) std::getline(row, cell, ',');
   return std::stod(cell);
 }
 
-TEST(SkillTrainer, SpeedDeficitRewardIsUsedWhenConfigured) {
-  // Forward weight only, uniform random actions throughout: with the reference's
-  // term every step earns, with the speed deficit only arriving can earn (15).
-  double returns[2] = {0, 0};
+TEST(SkillTrainer, ArrivalCreditIsPaidWhenConfigured) {
+  // Uniform random actions throughout (the same with and without the credit): the
+  // mean return differs by exactly success rate * 15 * w_forward * v_max / (1 - gamma).
+  double returns[2] = {0, 0}, success[2] = {0, 0};
   for (int i = 0; i < 2; ++i) {
     TrainingConfig c = testing::tiny_training(1);
-    c.steps_per_epoch = c.warmup_steps = 200;  // several 40-step episodes per environment
-    c.skill_low = c.skill_high = {0, 0, 0.2, 0, 0};
-    c.forward_term = i == 0 ? "speed" : "speed_deficit";
+    c.steps_per_epoch = c.warmup_steps = 400;  // many 40-step episodes
+    c.skill_low = c.skill_high = {0, 0.2, 0.2, 0, 0};
+    c.arrival_credit = i == 1;
     TrainOptions o;
-    o.out = fresh_dir("forward_term");
+    o.out = fresh_dir("arrival_credit");
     o.progress = false;
-    (void)train_skills(c, small_room(), o);
-    returns[i] = first_epoch_return(o.out / "metrics.csv");
+    Scenario near = small_room();  // goals close enough for random driving to reach some
+    near.env.min_goal_distance = 0.6;
+    near.env.max_goal_distance = 1.0;
+    (void)train_skills(c, near, o);
+    returns[i] = first_epoch_value(o.out / "metrics.csv", 4);
+    success[i] = first_epoch_value(o.out / "metrics.csv", 6);
     std::filesystem::remove_all(o.out);
   }
-  EXPECT_GT(returns[0], 15.0) << "about 40 steps at a mean 0.25 m/s earn 15 * 0.2 * 0.25 each";
-  EXPECT_LE(returns[1], 15.0);
-  EXPECT_LT(returns[1], returns[0]);
+  ASSERT_GT(success[0], 0.0) << "some random episodes must arrive for the test to mean anything";
+  EXPECT_DOUBLE_EQ(success[1], success[0]);
+  EXPECT_NEAR(returns[1] - returns[0], success[0] * 15 * 0.2 * 0.5 / (1 - 0.99), 1e-3 * returns[1]);
 }
 
 TEST(SkillTrainer, ResumeContinuesFromTheCheckpoint) {

@@ -54,19 +54,16 @@ TEST(SkillReward, WeighsEachTermAsTheReference) {
   EXPECT_NEAR(skill_reward(t, w, 10.0), -2.0, 1e-12);
 }
 
-TEST(SkillReward, SpeedDeficitNeverPaysForDrivingOn) {
-  // The forward term measured against v_max: full speed earns nothing, slower
-  // costs in proportion, the other terms are unchanged.
+TEST(SkillReward, ArrivalCreditIsPaidOnlyOnSuccessAndScalesWithTheForwardWeight) {
   RewardTerms t;
   t.forward = 0.5;
-  const SkillVector forward_only{0, 0, 0.1, 0, 0};
-  EXPECT_NEAR(skill_reward(t, forward_only, 15.0, 0.5), 0.0, 1e-12);
-  EXPECT_GT(skill_reward(t, forward_only, 15.0, 0.0), 0.0);
-  t.forward = 0.2;
-  EXPECT_NEAR(skill_reward(t, forward_only, 15.0, 0.5), 15 * 0.1 * (0.2 - 0.5), 1e-12);
   t.progress = 0.1;
-  EXPECT_NEAR(skill_reward(t, {0, 0.2, 0.1, 0, 0}, 15.0, 0.5) - skill_reward(t, {0, 0.2, 0.1, 0, 0}, 15.0, 0.0),
-              -15 * 0.1 * 0.5, 1e-12);
+  const SkillVector w{0, 0.2, 0.1, 0, 0};
+  EXPECT_DOUBLE_EQ(skill_reward(t, w, 15.0, 50.0), skill_reward(t, w, 15.0, 0.0)) << "no success, no credit";
+  t.success = 1;
+  EXPECT_NEAR(skill_reward(t, w, 15.0, 50.0) - skill_reward(t, w, 15.0, 0.0), 15 * 0.1 * 50, 1e-9);
+  EXPECT_NEAR(skill_reward(t, {0, 0.2, 0, 0, 0}, 15.0, 50.0), skill_reward(t, {0, 0.2, 0, 0, 0}, 15.0, 0.0), 1e-12)
+      << "a skill without the forward term is unchanged";
 }
 
 TEST(ObservationEncoding, NormalisesAsTheReference) {

@@ -25,7 +25,7 @@ TEST(TrainingConfig, PresetsLoadAndThePaperPresetIsTheReference) {
   const TrainingConfig paper = load_training_config("low", "paper");
   const TrainingConfig defaults = parse_training_config("{}", "x");
   EXPECT_EQ(paper.epochs, defaults.epochs);
-  EXPECT_EQ(paper.forward_term, "speed");  // the reference reward, unchanged
+  EXPECT_FALSE(paper.arrival_credit);  // the reference reward, unchanged
   EXPECT_EQ(paper.replay_capacity, defaults.replay_capacity);
   EXPECT_DOUBLE_EQ(paper.sac.critic_lr, defaults.sac.critic_lr);
   const TrainingConfig cpu = load_training_config("low", "cpu");
@@ -38,7 +38,7 @@ TEST(TrainingConfig, ReadsEverySection) {
 sac: {actor_lr: 0.001, batch_size: 64, hidden: 32, auto_entropy: false}
 schedule: {epochs: 3, steps_per_epoch: 100, updates_per_epoch: 0, warmup_steps: 0}
 replay: {capacity: 5000, save_with_checkpoint: true}
-env: {envs: 2, scenario: mall, reward_scale: 10, forward_term: speed_deficit}
+env: {envs: 2, scenario: mall, reward_scale: 10, arrival_credit: true}
 skills: {low: [0.1, 0.2, 0, 0, 0], high: [0.1, 0.2, 0, 0, 0.2]}
 eval: {every: 0, episodes: 3, skill: safe}
 threads: 1
@@ -50,7 +50,7 @@ threads: 1
   EXPECT_EQ(c.updates_per_epoch, 0);
   EXPECT_TRUE(c.save_replay);
   EXPECT_EQ(c.scenario, "mall");
-  EXPECT_EQ(c.forward_term, "speed_deficit");
+  EXPECT_TRUE(c.arrival_credit);
   EXPECT_DOUBLE_EQ(c.skill_high[4], 0.2);
   EXPECT_EQ(c.eval_skill, "safe");
   EXPECT_EQ(c.threads, 1);
@@ -67,7 +67,7 @@ TEST(TrainingConfig, BadValuesNameTheFileAndKey) {
       {"schedule: {warmup_steps: many}", "schedule.warmup_steps"},
       {"replay: {capacity: 10}", "replay.capacity"},
       {"env: {envs: 0}", "env.envs"},
-      {"env: {forward_term: velocity}", "env.forward_term"},
+      {"env: {arrival_credit: maybe}", "env.arrival_credit"},
       {"skills: {low: [0, 0, 0]}", "skills.low"},
       {"skills: {high: [0.5, 0, 0, 0, 0]}", "skills.high"},
       {"skills: {low: [0.2, 0, 0, 0, 0], high: [0.1, 0.2, 0.2, 0.2, 0.2]}", "skills"},

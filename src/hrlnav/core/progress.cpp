@@ -16,6 +16,11 @@ ProgressLine::ProgressLine(std::string label, long total, std::string unit, std:
 
 ProgressLine::~ProgressLine() { finish(); }
 
+void ProgressLine::resume_from(long n) {
+  const std::lock_guard lock(mutex_);
+  done_ = done_before_ = n;
+}
+
 void ProgressLine::advance(long n) {
   const std::lock_guard lock(mutex_);
   done_ += n;
@@ -41,7 +46,7 @@ void ProgressLine::print(bool final_line) {
   if (out_ == nullptr) return;
   printed_ = done_;
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  const double rate = elapsed > 0 ? static_cast<double>(done_) / elapsed : 0.0;
+  const double rate = elapsed > 0 ? static_cast<double>(done_ - done_before_) / elapsed : 0.0;
   const double eta = rate > 0 ? static_cast<double>(total_ - done_) / rate : 0.0;
   std::fprintf(out_, "%s[%s] %ld/%ld %s  %.2f %s/s  elapsed %.0f s  ETA %.0f s%s", tty_ ? "\r" : "", label_.c_str(),
                done_, total_, unit_.c_str(), rate, unit_.c_str(), elapsed, final_line ? 0.0 : eta,

@@ -16,6 +16,9 @@ class ProgressLine {
   ProgressLine(const ProgressLine&) = delete;
   ProgressLine& operator=(const ProgressLine&) = delete;
 
+  /// Counts `n` items finished before this job started (a resumed run): they show
+  /// in done/total but not in the rate and ETA. Call before the first advance.
+  void resume_from(long n);
   /// Adds `n` finished items (thread-safe).
   void advance(long n = 1);
   /// Prints the final line.
@@ -31,6 +34,7 @@ class ProgressLine {
   bool tty_;
   double interval_s_;
   long done_ = 0;
+  long done_before_ = 0;  ///< from resume_from()
   long printed_ = -1;  ///< done_ at the last print
   bool finished_ = false;
   std::chrono::steady_clock::time_point start_;

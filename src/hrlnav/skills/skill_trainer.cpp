@@ -18,7 +18,7 @@ class SkillTask : public TrainingTask {
       : config_(config), skills_(static_cast<std::size_t>(config.envs)), eval_skill_(parse_skill(config.eval_skill)) {
     encoding_.robot = env.robot;
     rays_ = env.lidar.rays;
-    forward_baseline_ = config.forward_term == "speed_deficit" ? env.robot.v_max : 0.0;
+    arrival_credit_ = config.arrival_credit ? env.robot.v_max / (1.0 - config.sac.gamma) : 0.0;
   }
 
   std::string phase() const override { return "low"; }
@@ -42,7 +42,7 @@ class SkillTask : public TrainingTask {
   }
 
   double reward(int env, const StepResult& step) const override {
-    return skill_reward(step.terms, skills_[static_cast<std::size_t>(env)], config_.reward_scale, forward_baseline_);
+    return skill_reward(step.terms, skills_[static_cast<std::size_t>(env)], config_.reward_scale, arrival_credit_);
   }
 
   nlohmann::json policy_info() const override { return skill_policy_info(encoding_); }
@@ -56,7 +56,7 @@ class SkillTask : public TrainingTask {
   const TrainingConfig& config_;
   ObservationEncoding encoding_;
   int rays_ = 0;
-  double forward_baseline_ = 0.0;
+  double arrival_credit_ = 0.0;
   std::vector<SkillVector> skills_;
   SkillVector eval_skill_;
 };

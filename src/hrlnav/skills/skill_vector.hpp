@@ -25,12 +25,13 @@ SkillVector random_skill(Rng& rng, const SkillVector& low = {0, 0, 0, 0, 0},
 SkillVector parse_skill(const std::string& text);
 
 /// The per-step reward of the reference: scale * (success - w_crash crash +
-/// w_progress progress + w_forward (v - forward_baseline) - w_rotation w^2 -
-/// w_discomfort discomfort). The reference's baseline is 0, which makes the forward
-/// term a living reward: driving on forever at full speed out-earns arriving.
-/// A baseline of v_max (the "speed deficit") keeps the same preference for speed
-/// within a step but is never positive, so arriving sooner always pays.
+/// w_progress progress + w_forward v - w_rotation w^2 - w_discomfort discomfort).
+/// The forward term is a living reward: an agent that drives on forever earns more
+/// than one that arrives and ends its episode. `arrival_credit` (in metres per
+/// second times steps; 0 in the reference) pays that forgone term once on arrival:
+/// success adds scale * w_forward * arrival_credit, and v_max / (1 - gamma) makes
+/// arriving worth driving on at full speed forever.
 double skill_reward(const RewardTerms& terms, const SkillVector& skill, double scale = 15.0,
-                    double forward_baseline = 0.0);
+                    double arrival_credit = 0.0);
 
 }  // namespace hrlnav

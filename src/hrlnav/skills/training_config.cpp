@@ -76,16 +76,11 @@ TrainingConfig parse_training_config(const std::string& yaml_text, const std::st
     if (n["save_with_checkpoint"]) c.save_replay = r.boolean(n["save_with_checkpoint"], "replay.save_with_checkpoint");
   }
   if (const YAML::Node n = root["env"]) {
-    r.only_keys(n, "env", {"envs", "scenario", "reward_scale", "forward_term"});
+    r.only_keys(n, "env", {"envs", "scenario", "reward_scale", "arrival_credit"});
     if (n["envs"]) c.envs = positive(n["envs"], "env.envs");
     if (n["scenario"]) c.scenario = r.text(n["scenario"], "env.scenario");
     if (n["reward_scale"]) c.reward_scale = in_range(n["reward_scale"], "env.reward_scale", 1e-6, 1e6);
-    if (n["forward_term"]) {
-      c.forward_term = r.text(n["forward_term"], "env.forward_term");
-      if (c.forward_term != "speed" && c.forward_term != "speed_deficit") {
-        r.fail("env.forward_term", "expected speed or speed_deficit, got '" + c.forward_term + "'");
-      }
-    }
+    if (n["arrival_credit"]) c.arrival_credit = r.boolean(n["arrival_credit"], "env.arrival_credit");
   }
   if (const YAML::Node n = root["skills"]) {
     r.only_keys(n, "skills", {"low", "high"});

@@ -23,9 +23,9 @@ struct TrainingConfig {
   int envs = 8;                 ///< parallel environments
   std::string scenario = "training";
   double reward_scale = 15.0;
-  /// Phase 1's forward term: "speed" (the reference: w_forward * v, a living
-  /// reward) or "speed_deficit" (w_forward * (v - v_max), never positive).
-  std::string forward_term = "speed";
+  /// Phase 1: success also pays the forward term the episode forgoes by ending,
+  /// w_forward * v_max / (1 - gamma) (skill_reward). Off in the reference.
+  bool arrival_credit = false;
   int eval_every = 5;           ///< epochs between evaluations (0: never)
   int eval_episodes = 20;
   std::string eval_skill = "goal-oriented";  ///< phase 1: the skill evaluated during training

@@ -110,7 +110,7 @@ TrainSummary run_training(TrainingTask& task, const TrainingConfig& config, cons
   };
 
   ProgressLine progress("train " + task.phase(), config.epochs, "epochs", options.progress ? stderr : nullptr);
-  progress.advance(first_epoch);
+  progress.resume_from(first_epoch);
   const auto start = Clock::now();
   double update_seconds = 0, collect_seconds = 0;
   std::int64_t updates_timed = 0, steps_timed = 0;
