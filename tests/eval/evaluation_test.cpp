@@ -120,5 +120,47 @@ TEST(Evaluate, SocialMetricsOfDrivingAtAStandingPedestrian) {
   EXPECT_EQ(e.explanations.size(), static_cast<std::size_t>(e.result.steps));
 }
 
+TEST(Evaluate, EveryPoseRecordsItsSurroundings) {
+  // A 4 m wide, 20 m long free corridor with walls along y = 0 and y = 4, the
+  // robot driving along its centre line towards a goal 12 m ahead, a pedestrian
+  // standing beside the route.
+  Scenario s;
+  s.name = "hallway";
+  OccupancyGrid g(GridGeometry{400, 81, 0.05, {0, 0}});
+  g.fill_rect({0, 0}, {399, 0}, OccupancyGrid::kOccupied);
+  g.fill_rect({0, 80}, {399, 80}, OccupancyGrid::kOccupied);
+  s.env.world = WorldKind::kFixedMap;
+  s.env.fixed_map = std::make_shared<const OccupancyGrid>(g);
+  s.env.start = Pose2{2, 2, 0};
+  s.env.goal = Vec2{14, 2};
+  s.env.noise_std_max = 0.0;
+  s.has_humans = true;
+  s.humans.scripted = {{{8.0, 3.6}, {8.0, 3.6}, 0.0}};
+  const testing::ExplainingAgent agent;
+  EvalOptions o;
+  o.episodes = 1;
+  o.progress = false;
+  const EvalRun run = evaluate(s, agent, o);
+  const EpisodeRecord& e = run.episodes[0];
+  ASSERT_EQ(e.context.size(), e.trajectory.size());
+  const PoseContext& first = e.context.front();
+  EXPECT_NEAR(first.goal_distance_m, 12.0, 1e-9);
+  EXPECT_NEAR(first.passage_width_m, 4.0 - 0.05, 0.15) << "wall to wall, less the walls' cells";
+  EXPECT_LE(first.clearance_m, 2.0);
+  EXPECT_GT(first.pedestrian_gap_m, 4.0);
+  double closest_pedestrian = 1e9;
+  for (std::size_t i = 1; i < e.context.size(); ++i) {
+    EXPECT_LT(e.context[i].goal_distance_m, e.context[i - 1].goal_distance_m + 0.2) << "heads for the goal";
+    closest_pedestrian = std::min(closest_pedestrian, e.context[i].pedestrian_gap_m);
+  }
+  EXPECT_LT(closest_pedestrian, 1.5) << "passes the pedestrian";
+  const fs::path dir = fs::temp_directory_path() / "hrlnav_eval_context";
+  fs::remove_all(dir);
+  write_eval(run, summarize(run), dir);
+  const std::string csv = slurp(dir / "trajectories.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "episode,step,x,y,theta,clearance_m,passage_width_m,pedestrian_gap_m,goal_distance_m");
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace hrlnav

@@ -57,6 +57,42 @@ TEST(RenderPng, DrawsMapRobotAndGoalWhereTheyAre) {
   fs::remove(out);
 }
 
+TEST(RenderScene, LabelsAreDrawnWhereTheyArePinnedAndUpright) {
+  OccupancyGrid g(GridGeometry{200, 100, 0.1, {0, 0}});  // 20 m x 10 m, all free
+  Scene s;
+  s.map = &g;
+  s.labels = {{{5.0, 7.5}, "A"}};
+  const Image img = render_scene(s, {.pixels_per_metre = 10.0});
+  // (5, 7.5) m is pixel (50, 25): the disc's rim is dark, the text dark, the rest white.
+  int dark_near = 0, dark_far = 0;
+  for (int y = 0; y < img.height; ++y) {
+    for (int x = 0; x < img.width; ++x) {
+      const bool dark = (img.at(x, y) & 0xFFU) < 100;
+      const bool near = std::abs(x - 50) <= 12 && std::abs(y - 25) <= 12;
+      (near ? dark_near : dark_far) += dark ? 1 : 0;
+    }
+  }
+  EXPECT_GT(dark_near, 20) << "rim and letter";
+  EXPECT_EQ(dark_far, 0);
+  // Upright: the letter "A" has its apex on top, so its top rows are narrower than its bottom rows.
+  auto dark_in_row = [&](int y) {
+    int n = 0;
+    for (int x = 44; x <= 56; ++x) n += (img.at(x, y) & 0xFFU) < 100 ? 1 : 0;
+    return n;
+  };
+  int top = -1, bottom = -1;
+  for (int y = 19; y <= 31; ++y) {
+    if (dark_in_row(y) > 0 && dark_in_row(y) < 6) {
+      if (top < 0) top = y;
+      bottom = y;
+    }
+  }
+  ASSERT_GE(top, 0);
+  int widest = top;
+  for (int y = top; y <= bottom; ++y) widest = dark_in_row(y) >= dark_in_row(widest) ? y : widest;
+  EXPECT_GT(widest, top) << "the letter's widest row is below its top";
+}
+
 TEST(RenderPng, RejectsEmptySceneAndAbsurdScale) {
   Scene s;
   EXPECT_THROW(render_png(s, {}, "x.png"), std::invalid_argument);

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <numbers>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -21,6 +22,19 @@ double body_gap(const Pose2& robot, const Rect& body, const Circle& c) {
   return distance_to_rect(robot.inverse_transform(c.center), body) - c.radius;
 }
 
+/// Shortest range to the left plus shortest to the right (rays 45-135 degrees off
+/// the heading on either side): how wide the free space the robot is in.
+double passage_width(const Lidar& lidar, const std::vector<float>& scan) {
+  double left = std::numeric_limits<double>::infinity(), right = left;
+  for (int i = 0; i < static_cast<int>(scan.size()); ++i) {
+    const double a = lidar.angle(i);
+    const double side = std::abs(std::sin(a));
+    if (side < std::sin(std::numbers::pi / 4)) continue;
+    (a > 0 ? left : right) = std::min(a > 0 ? left : right, static_cast<double>(scan[static_cast<std::size_t>(i)]));
+  }
+  return left + right;
+}
+
 EpisodeRecord run_recorded(const NavEnv& prototype, const Agent& agent_prototype, int k, const EvalOptions& options) {
   EpisodeRecord rec;
   rec.episode = k;
@@ -34,7 +48,12 @@ EpisodeRecord run_recorded(const NavEnv& prototype, const Agent& agent_prototype
   double turn_sum = 0.0;
   const StepObserver observer = [&](const NavEnv& e, const StepResult* last) {
     rec.trajectory.push_back(e.pose());
-    for (const float r : e.observation().scan) min_range = std::min(min_range, static_cast<double>(r));
+    PoseContext ctx;
+    ctx.clearance_m = std::numeric_limits<double>::infinity();
+    for (const float r : e.observation().scan) ctx.clearance_m = std::min(ctx.clearance_m, static_cast<double>(r));
+    min_range = std::min(min_range, ctx.clearance_m);
+    ctx.passage_width_m = passage_width(e.lidar(), e.observation().scan);
+    ctx.goal_distance_m = distance(e.pose().position(), e.goal());
     if (last != nullptr) {
       turn_sum += std::abs(last->observation.velocity.w);
       if (last->info.discomfort) rec.discomfort_time_s += dt;
@@ -44,10 +63,12 @@ EpisodeRecord run_recorded(const NavEnv& prototype, const Agent& agent_prototype
       double gap = std::numeric_limits<double>::infinity();
       for (const Circle& b : pop->bodies()) gap = std::min(gap, body_gap(e.pose(), body, b));
       min_gap = std::min(min_gap, gap);
+      if (std::isfinite(gap)) ctx.pedestrian_gap_m = gap;
       const bool inside = gap < options.personal_space_m;
       if (inside && !inside_personal_space) ++rec.personal_space_intrusions;
       inside_personal_space = inside;
     }
+    rec.context.push_back(ctx);
   };
   rec.result = run_episode(env, *agent, derive_seed(options.seed, 0, static_cast<std::uint64_t>(k)), observer);
   rec.min_pedestrian_distance_m = std::isfinite(min_gap) ? min_gap : -1.0;
@@ -218,10 +239,12 @@ void write_eval(const EvalRun& run, const EvalSummary& summary, const std::files
 
   std::ostringstream tr;
   tr.precision(8);
-  tr << "episode,step,x,y,theta\n";
+  tr << "episode,step,x,y,theta,clearance_m,passage_width_m,pedestrian_gap_m,goal_distance_m\n";
   for (const EpisodeRecord& e : run.episodes) {
     for (std::size_t i = 0; i < e.trajectory.size(); ++i) {
-      tr << e.episode << ',' << i << ',' << e.trajectory[i].x << ',' << e.trajectory[i].y << ',' << e.trajectory[i].theta << '\n';
+      const PoseContext c = i < e.context.size() ? e.context[i] : PoseContext{};
+      tr << e.episode << ',' << i << ',' << e.trajectory[i].x << ',' << e.trajectory[i].y << ',' << e.trajectory[i].theta
+         << ',' << c.clearance_m << ',' << c.passage_width_m << ',' << c.pedestrian_gap_m << ',' << c.goal_distance_m << '\n';
     }
   }
   write_file_atomically(dir / "trajectories.csv", tr.str());

@@ -12,6 +12,15 @@
 
 namespace hrlnav {
 
+/// What surrounded the robot at one pose: the context in which an agent's
+/// explanation is read (open space, narrow passage, crowd, near the goal).
+struct PoseContext {
+  double clearance_m = 0.0;       ///< shortest LiDAR range (to anything)
+  double passage_width_m = 0.0;   ///< shortest range to the left + to the right (45-135 deg sectors)
+  double pedestrian_gap_m = -1.0; ///< robot body to the nearest pedestrian's; -1 without pedestrians
+  double goal_distance_m = 0.0;
+};
+
 struct EpisodeRecord {
   int episode = 0;
   EpisodeResult result;
@@ -21,6 +30,7 @@ struct EpisodeRecord {
   double min_clearance_m = -1.0;            ///< shortest LiDAR range seen (distance to anything)
   double mean_abs_turn_rad_s = 0.0;         ///< mean |w| commanded: how much the agent turns
   std::vector<Pose2> trajectory;            ///< pose after reset and after every step
+  std::vector<PoseContext> context;         ///< per trajectory pose
   std::vector<std::vector<double>> explanations;  ///< per step, if the agent explains
 };
 

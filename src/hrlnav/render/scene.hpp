@@ -1,6 +1,7 @@
 #pragma once
 // What a picture of the simulator shows, independent of how it is drawn.
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "hrlnav/geometry/shapes.hpp"
@@ -23,6 +24,13 @@ struct Overlay {
   double width_px = 2.0;
 };
 
+/// A short tag pinned to a world point (e.g. "A" for a notable moment), drawn
+/// last as a white disc with the text upright, whatever the scale.
+struct Label {
+  Vec2 at;
+  std::string text;
+};
+
 struct Scene {
   const OccupancyGrid* map = nullptr;
   std::optional<RobotView> robot;
@@ -34,6 +42,7 @@ struct Scene {
   std::vector<Circle> circles;     ///< dynamic obstacles
   std::vector<OrientedBox> boxes;
   std::vector<Overlay> overlays;   ///< drawn above the map, below everything else
+  std::vector<Label> labels;       ///< drawn above everything
 };
 
 /// The current state of an environment (after reset()).

@@ -169,6 +169,27 @@ Image render_scene(const Scene& scene, const RenderOptions& options) {
       cairo_fill(cr);
     }
   }
+  // Labels in pixel space, so that the text stays upright and legible.
+  for (const Label& label : scene.labels) {
+    double x = label.at.x, y = label.at.y;
+    cairo_user_to_device(cr, &x, &y);
+    cairo_save(cr);
+    cairo_identity_matrix(cr);
+    cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_BOLD);
+    cairo_set_font_size(cr, 13);
+    cairo_text_extents_t ext;
+    cairo_text_extents(cr, label.text.c_str(), &ext);
+    const double r = std::max(ext.width, ext.height) / 2 + 5;
+    cairo_arc(cr, x, y, r, 0, 2 * std::numbers::pi);
+    cairo_set_source_rgb(cr, 1, 1, 1);
+    cairo_fill_preserve(cr);
+    cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+    cairo_set_line_width(cr, 1.5);
+    cairo_stroke(cr);
+    cairo_move_to(cr, x - ext.width / 2 - ext.x_bearing, y - ext.height / 2 - ext.y_bearing);
+    cairo_show_text(cr, label.text.c_str());
+    cairo_restore(cr);
+  }
   return image_from_surface(surface.get());
 }
 
