@@ -31,7 +31,7 @@ hrlnav_test(crowd SOURCES crowd/orca_test.cpp crowd/pedestrians_test.cpp DEPS hr
 hrlnav_test(scenario SOURCES scenario/scenario_test.cpp DEPS hrlnav::scenario)
 hrlnav_test(agents SOURCES agents/agent_test.cpp agents/dwa_test.cpp DEPS hrlnav::agents hrlnav::eval)
 hrlnav_test(eval SOURCES eval/episode_test.cpp eval/evaluation_test.cpp DEPS hrlnav::eval hrlnav::crowd)
-hrlnav_test(report SOURCES report/report_test.cpp DEPS hrlnav::report hrlnav::eval)
+hrlnav_test(report SOURCES report/report_test.cpp report/notable_moments_test.cpp DEPS hrlnav::report hrlnav::eval)
 
 add_test(NAME cli.sim_corridor_random COMMAND hrlnav sim --scenario corridor --agent random --episodes 2 --seed 1
   --gif ${CMAKE_CURRENT_BINARY_DIR}/cli_corridor.gif --png ${CMAKE_CURRENT_BINARY_DIR}/cli_corridor.png)

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <numbers>
 
+#include "hrlnav/render/image.hpp"
+
 namespace hrlnav {
 
 namespace {
@@ -25,6 +27,18 @@ std::string tick_label(double v) {
   char buf[32];
   if (std::abs(v) >= 100 || v == std::floor(v)) std::snprintf(buf, sizeof buf, "%.0f", v);
   else std::snprintf(buf, sizeof buf, "%.2g", v);
+  return buf;
+}
+
+/// A tick on an axis stepping by `step`: as many decimals as the step needs, so
+/// that neighbouring ticks never print the same.
+std::string tick_label(double v, double step) {
+  int decimals = 0;
+  while (decimals < 6 && std::abs(step * std::pow(10.0, decimals) - std::round(step * std::pow(10.0, decimals))) > 1e-6) {
+    ++decimals;
+  }
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, std::abs(v) < 1e-12 ? 0.0 : v);
   return buf;
 }
 
@@ -53,7 +67,7 @@ ChartBox axes(cairo_t* cr, const ChartBox& box, const std::string& title, const 
     cairo_line_to(cr, plot.x + plot.width, y);
     cairo_stroke(cr);
     cairo_set_source_rgb(cr, 0.2, 0.2, 0.2);
-    text(cr, plot.x - 6, y + 4, tick_label(v), 11, 1.0);
+    text(cr, plot.x - 6, y + 4, tick_label(v, step), 11, 1.0);
   }
   cairo_save(cr);
   cairo_translate(cr, box.x + 14, plot.y + plot.height / 2);
@@ -69,9 +83,26 @@ ChartBox axes(cairo_t* cr, const ChartBox& box, const std::string& title, const 
 
 }  // namespace
 
-void series_colour(cairo_t* cr, std::size_t i, double alpha) {
+std::array<double, 3> series_rgb(std::size_t i) {
   const auto& c = kPalette[i % (sizeof kPalette / sizeof kPalette[0])];
+  return {c[0], c[1], c[2]};
+}
+
+void series_colour(cairo_t* cr, std::size_t i, double alpha) {
+  const auto c = series_rgb(i);
   cairo_set_source_rgba(cr, c[0], c[1], c[2], alpha);
+}
+
+void write_figure_png(const std::filesystem::path& path, int w, int h, const std::function<void(cairo_t*)>& draw) {
+  cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h);
+  cairo_t* cr = cairo_create(surface);
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_paint(cr);
+  draw(cr);
+  cairo_destroy(cr);
+  const Image img = image_from_surface(surface);
+  cairo_surface_destroy(surface);
+  write_png(img, path);
 }
 
 void draw_bar_chart(cairo_t* cr, const ChartBox& box, const std::string& title, const std::string& y_label,

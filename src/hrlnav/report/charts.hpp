@@ -3,6 +3,10 @@
 // line charts, each drawn into a rectangle of a larger figure.
 #include <cairo.h>
 
+#include <array>
+#include <filesystem>
+#include <functional>
+
 #include <string>
 #include <vector>
 
@@ -25,8 +29,13 @@ struct LineSeries {
   std::vector<double> y;
 };
 
-/// The colour of series i (a fixed, colour-blind friendly cycle).
+/// The colour of series i (a fixed, colour-blind friendly cycle), as RGB in [0, 1]
+/// and as a Cairo source.
+std::array<double, 3> series_rgb(std::size_t i);
 void series_colour(cairo_t* cr, std::size_t i, double alpha = 1.0);
+
+/// Runs `draw` on a white w x h canvas and writes it as a PNG (atomically).
+void write_figure_png(const std::filesystem::path& path, int w, int h, const std::function<void(cairo_t*)>& draw);
 
 /// Grouped bars: groups along x, one bar per series in each group, y from 0.
 void draw_bar_chart(cairo_t* cr, const ChartBox& box, const std::string& title, const std::string& y_label,

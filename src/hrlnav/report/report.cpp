@@ -17,6 +17,7 @@
 #include "hrlnav/core/error.hpp"
 #include "hrlnav/render/scene_renderer.hpp"
 #include "hrlnav/report/charts.hpp"
+#include "hrlnav/report/episode_explanation.hpp"
 #include "hrlnav/scenario/scenario.hpp"
 
 namespace hrlnav {
@@ -124,20 +125,6 @@ std::string slug(const std::string& s) {
   return out;
 }
 
-/// Draws `draw(cr, w, h)` on a white canvas and writes a PNG.
-template <typename Draw>
-void figure_png(const std::filesystem::path& path, int w, int h, const Draw& draw) {
-  cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h);
-  cairo_t* cr = cairo_create(surface);
-  cairo_set_source_rgb(cr, 1, 1, 1);
-  cairo_paint(cr);
-  draw(cr);
-  cairo_destroy(cr);
-  const Image img = image_from_surface(surface);
-  cairo_surface_destroy(surface);
-  write_png(img, path);
-}
-
 std::vector<std::string> unique_in_order(const std::vector<EvalData>& runs, bool scenarios) {
   std::vector<std::string> out;
   for (const EvalData& r : runs) {
@@ -165,6 +152,18 @@ std::optional<Scenario> scenario_of(const EvalData& run) {
 }
 
 }  // namespace
+
+void plot_series(const std::filesystem::path& path, const std::string& title, const std::string& x_label,
+                 const std::vector<double>& x, const std::vector<std::string>& names,
+                 const std::vector<std::vector<double>>& series) {
+  std::vector<LineSeries> lines;
+  for (std::size_t k = 0; k < names.size() && k < series.size(); ++k) lines.push_back({names[k], x, series[k]});
+  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
+  write_figure_png(path, 1000, 420, [&](cairo_t* cr) {
+    draw_line_chart(cr, {0, 40, 1000, 370}, title, x_label, lines);
+    draw_legend(cr, 20, 24, names);
+  });
+}
 
 std::string agent_label(const std::string& spec) {
   std::string label;
@@ -217,10 +216,17 @@ EvalData load_eval_dir(const std::filesystem::path& dir) {
     const std::size_t ec = tr.column("episode");
     const std::size_t xc = tr.column("x");
     const std::size_t yc = tr.column("y");
+    // Surroundings per pose: written since the report draws notable moments.
+    const bool has_context = std::find(tr.header.begin(), tr.header.end(), "goal_distance_m") != tr.header.end();
+    if (has_context) d.contexts.resize(d.outcomes.size());
     for (std::size_t i = 0; i < tr.rows.size(); ++i) {
       const auto e = static_cast<std::size_t>(tr.number(i, ec));
       if (e >= d.trajectories.size()) throw InputError(tr.source, "episode (line " + std::to_string(i + 2) + ")", "no such episode");
       d.trajectories[e].push_back({tr.number(i, xc), tr.number(i, yc)});
+      if (has_context) {
+        d.contexts[e].push_back({tr.number(i, tr.column("clearance_m")), tr.number(i, tr.column("passage_width_m")),
+                                 tr.number(i, tr.column("pedestrian_gap_m")), tr.number(i, tr.column("goal_distance_m"))});
+      }
     }
   }
   if (std::filesystem::exists(dir / "explanations.csv")) {
@@ -239,17 +245,6 @@ EvalData load_eval_dir(const std::filesystem::path& dir) {
   return d;
 }
 
-void plot_series(const std::filesystem::path& path, const std::string& title, const std::string& x_label,
-                 const std::vector<double>& x, const std::vector<std::string>& names,
-                 const std::vector<std::vector<double>>& series) {
-  std::vector<LineSeries> lines;
-  for (std::size_t k = 0; k < names.size() && k < series.size(); ++k) lines.push_back({names[k], x, series[k]});
-  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
-  figure_png(path, 1000, 420, [&](cairo_t* cr) {
-    draw_line_chart(cr, {0, 40, 1000, 370}, title, x_label, lines);
-    draw_legend(cr, 20, 24, names);
-  });
-}
 
 ReportFiles make_report(const std::vector<EvalData>& runs, const std::filesystem::path& out) {
   if (runs.empty()) throw std::invalid_argument("make_report: no evaluation folders");
@@ -279,7 +274,7 @@ ReportFiles make_report(const std::vector<EvalData>& runs, const std::filesystem
       return series;
     };
     const std::filesystem::path path = out / "fig7_metrics.png";
-    figure_png(path, 1200, 900, [&](cairo_t* cr) {
+    write_figure_png(path, 1200, 900, [&](cairo_t* cr) {
       draw_bar_chart(cr, {0, 40, 600, 420}, "Success rate", "%", scenarios, series_for(&EvalData::success, 100.0), 100.0);
       draw_bar_chart(cr, {600, 40, 600, 420}, "Collision rate", "%", scenarios, series_for(&EvalData::collision, 100.0), 100.0);
       draw_bar_chart(cr, {0, 470, 600, 420}, "Time to goal (successes)", "s", scenarios, series_for(&EvalData::time_s, 1.0));
@@ -382,7 +377,7 @@ ReportFiles make_report(const std::vector<EvalData>& runs, const std::filesystem
       series.push_back(std::move(s));
     }
     const std::filesystem::path fig8 = out / ("fig8_explanations_" + slug(a) + ".png");
-    figure_png(fig8, 1000, 480, [&](cairo_t* cr) {
+    write_figure_png(fig8, 1000, 480, [&](cairo_t* cr) {
       std::vector<std::string> legend;
       for (const auto& s : series) legend.push_back(s.name);
       draw_bar_chart(cr, {0, 40, 1000, 430}, "Explanation per scenario: mean ± std (" + a + ")", "value", names, series);
@@ -400,17 +395,21 @@ ReportFiles make_report(const std::vector<EvalData>& runs, const std::filesystem
         }
       }
       if (pick >= r->explanations.size() || r->explanations[pick].empty()) continue;
-      std::vector<double> t;
-      std::vector<std::vector<double>> values(names.size());
-      for (std::size_t step = 0; step < r->explanations[pick].size(); ++step) {
-        t.push_back(0.2 * static_cast<double>(step + 1));
-        for (std::size_t k = 0; k < names.size(); ++k) {
-          values[k].push_back(k < r->explanations[pick][step].size() ? r->explanations[pick][step][k] : kNaN);
-        }
+      EpisodeExplanation ep;
+      ep.title = "Episode " + std::to_string(pick) + " (" + r->outcomes[pick] + "), " + r->scenario + ", " + a;
+      const auto scenario = scenario_of(*r);
+      if (scenario && scenario->env.world == WorldKind::kFixedMap) {
+        ep.map = scenario->env.fixed_map.get();
+        ep.goal = scenario->env.goal;
+        ep.goal_tolerance = scenario->env.goal_tolerance;
+        ep.dt = scenario->env.robot.dt;
       }
+      ep.path = r->trajectories[pick];
+      if (pick < r->contexts.size()) ep.context = r->contexts[pick];
+      ep.names = names;
+      ep.explanations = r->explanations[pick];
       const std::filesystem::path fig9 = out / ("fig9_" + slug(r->scenario) + "_" + slug(a) + ".png");
-      plot_series(fig9, "Explanation along episode " + std::to_string(pick) + " (" + r->scenario + ", " + a + ")",
-                  "time (s)", t, names, values);
+      write_episode_explanation(ep, fig9);
       files.written.push_back(fig9);
     }
   }

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "hrlnav/eval/evaluation.hpp"
 #include "hrlnav/geometry/pose.hpp"
 
 namespace hrlnav {
@@ -30,6 +31,7 @@ struct EvalData {
   Metric success, collision, timeout, time_s, path_length_m, min_gap_m, intrusions;
   std::vector<std::string> outcomes;                 ///< per episode
   std::vector<std::vector<Vec2>> trajectories;       ///< per episode
+  std::vector<std::vector<PoseContext>> contexts;    ///< per episode, per pose (empty in older folders)
   std::vector<std::string> explanation_names;
   std::vector<std::vector<std::vector<double>>> explanations;  ///< per episode, per step
 };
