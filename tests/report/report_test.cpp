@@ -52,6 +52,18 @@ TEST(Report, FiguresTableOverlaysAndExplanations) {
   EXPECT_EQ(files.written.size(), 8U);
 }
 
+TEST(Report, AnExplanationThatNeverChangesGetsNoExplanationFigures) {
+  const testing::ExplainingAgent constant(true);
+  const std::vector<EvalData> runs = {load_eval_dir(eval_to("mall", constant, "mall_constant"))};
+  ASSERT_EQ(runs[0].explanation_names.size(), 5U);
+  const fs::path out = fs::temp_directory_path() / "hrlnav_report_test" / "report_constant";
+  fs::remove_all(out);
+  (void)make_report(runs, out);
+  EXPECT_TRUE(fs::exists(out / "fig7_metrics.png"));
+  EXPECT_FALSE(fs::exists(out / "fig8_explanations_constant.png"));
+  EXPECT_FALSE(fs::exists(out / "fig9_mall_constant.png"));
+}
+
 TEST(Report, AgentLabelsKeepTheSpecButShortenFiles) {
   EXPECT_EQ(agent_label("dwa"), "dwa");
   EXPECT_EQ(agent_label("dwa:horizon=2.5,samples=6"), "dwa:horizon=2.5,samples=6");

@@ -351,6 +351,18 @@ ReportFiles make_report(const std::vector<EvalData>& runs, const std::filesystem
       if (r != nullptr && !r->explanation_names.empty()) explained.push_back(r);
     }
     if (explained.empty()) continue;
+    // An explanation that never changes (a fixed skill) has nothing to show.
+    const std::vector<double>* first = nullptr;
+    bool varies = false;
+    for (const EvalData* r : explained) {
+      for (const auto& ep : r->explanations) {
+        for (const auto& step : ep) {
+          if (first == nullptr) first = &step;
+          varies = varies || step != *first;
+        }
+      }
+    }
+    if (!varies) continue;
     const std::vector<std::string>& names = explained.front()->explanation_names;
     std::vector<BarSeries> series;
     for (const EvalData* r : explained) {
