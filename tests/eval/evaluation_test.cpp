@@ -91,22 +91,25 @@ TEST(Evaluate, SameFilesForOneOrTwoJobs) {
   for (const auto& d : dirs) fs::remove_all(d);
 }
 
-TEST(Evaluate, SocialMetricsOfDrivingAtAStandingPedestrian) {
+/// One noise-free episode of the explaining agent on `map` with one pedestrian standing at `pedestrian`.
+EvalRun one_episode(const OccupancyGrid& map, Pose2 start, Vec2 goal, Vec2 pedestrian) {
   Scenario s;
-  s.name = "standing";
-  OccupancyGrid g(GridGeometry{400, 200, 0.05, {0, 0}});
+  s.name = "fixed";
   s.env.world = WorldKind::kFixedMap;
-  s.env.fixed_map = std::make_shared<const OccupancyGrid>(g);
-  s.env.start = Pose2{2, 5, 0};
-  s.env.goal = Vec2{18, 5};
+  s.env.fixed_map = std::make_shared<const OccupancyGrid>(map);
+  s.env.start = start;
+  s.env.goal = goal;
   s.env.noise_std_max = 0.0;
   s.has_humans = true;
-  s.humans.scripted = {{{8.0, 5.0}, {8.0, 5.0}, 0.0}};
-  const testing::ExplainingAgent agent;
+  s.humans.scripted = {{pedestrian, pedestrian, 0.0}};
   EvalOptions o;
   o.episodes = 1;
   o.progress = false;
-  const EvalRun run = evaluate(s, agent, o);
+  return evaluate(s, testing::ExplainingAgent{}, o);
+}
+
+TEST(Evaluate, SocialMetricsOfDrivingAtAStandingPedestrian) {
+  const EvalRun run = one_episode(OccupancyGrid(GridGeometry{400, 200, 0.05, {0, 0}}), {2, 5, 0}, {18, 5}, {8.0, 5.0});
   const EpisodeRecord& e = run.episodes[0];
   EXPECT_EQ(e.result.outcome, Outcome::kCollision);
   // The crash happens when the scan enters the collision footprint, 0.3 m beyond
@@ -124,23 +127,10 @@ TEST(Evaluate, EveryPoseRecordsItsSurroundings) {
   // A 4 m wide, 20 m long free corridor with walls along y = 0 and y = 4, the
   // robot driving along its centre line towards a goal 12 m ahead, a pedestrian
   // standing beside the route.
-  Scenario s;
-  s.name = "hallway";
   OccupancyGrid g(GridGeometry{400, 81, 0.05, {0, 0}});
   g.fill_rect({0, 0}, {399, 0}, OccupancyGrid::kOccupied);
   g.fill_rect({0, 80}, {399, 80}, OccupancyGrid::kOccupied);
-  s.env.world = WorldKind::kFixedMap;
-  s.env.fixed_map = std::make_shared<const OccupancyGrid>(g);
-  s.env.start = Pose2{2, 2, 0};
-  s.env.goal = Vec2{14, 2};
-  s.env.noise_std_max = 0.0;
-  s.has_humans = true;
-  s.humans.scripted = {{{8.0, 3.6}, {8.0, 3.6}, 0.0}};
-  const testing::ExplainingAgent agent;
-  EvalOptions o;
-  o.episodes = 1;
-  o.progress = false;
-  const EvalRun run = evaluate(s, agent, o);
+  const EvalRun run = one_episode(g, {2, 2, 0}, {14, 2}, {8.0, 3.6});
   const EpisodeRecord& e = run.episodes[0];
   ASSERT_EQ(e.context.size(), e.trajectory.size());
   const PoseContext& first = e.context.front();
