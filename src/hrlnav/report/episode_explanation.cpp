@@ -18,7 +18,7 @@ namespace {
 constexpr int kWidth = 1000;
 
 std::size_t dominant(const std::vector<double>& values) {
-  return static_cast<std::size_t>(std::max_element(values.begin(), values.end()) - values.begin());
+  return values.empty() ? 0 : static_cast<std::size_t>(std::max_element(values.begin(), values.end()) - values.begin());
 }
 
 /// The path on the map around it, one line per stretch with the same dominant value.
@@ -52,7 +52,7 @@ Image map_panel(const EpisodeExplanation& e, const std::vector<NotableMoment>& m
     scene.overlays.push_back(std::move(o));
     i = j;
   }
-  for (std::size_t m = 0; m < moments.size(); ++m) {
+  for (std::size_t m = 0; m < moments.size() && moments[m].pose < e.path.size(); ++m) {
     scene.labels.push_back({e.path[moments[m].pose], std::string(1, static_cast<char>('A' + m))});
   }
   RenderOptions options;
@@ -81,7 +81,9 @@ void write_episode_explanation(const EpisodeExplanation& e, const std::filesyste
   const std::vector<NotableMoment> moments = notable_moments(e.context);
   const std::optional<Image> map = e.map != nullptr && e.path.size() > 1 ? std::optional(map_panel(e, moments)) : std::nullopt;
   double value_max = 0.0;
-  for (const auto& step : e.explanations) value_max = std::max(value_max, *std::max_element(step.begin(), step.end()));
+  for (const auto& step : e.explanations) {
+    for (const double v : step) value_max = std::max(value_max, v);
+  }
 
   const int title_h = 40, legend_h = 30, bars_h = moments.empty() ? 0 : 250, series_h = 320;
   const int map_h = map ? map->height + 10 : 0;
@@ -104,7 +106,9 @@ void write_episode_explanation(const EpisodeExplanation& e, const std::filesyste
         const std::size_t pose = moments[m].pose;
         const std::vector<double>& values = e.explanations[std::min(pose, e.explanations.size() - 1)];
         std::vector<BarSeries> series;
-        for (std::size_t k = 0; k < e.names.size(); ++k) series.push_back({e.names[k], {values[k]}, {}, {}});
+        for (std::size_t k = 0; k < e.names.size(); ++k) {
+          series.push_back({e.names[k], {k < values.size() ? values[k] : std::numeric_limits<double>::quiet_NaN()}, {}, {}});
+        }
         char title[96];
         std::snprintf(title, sizeof title, "%c: %s, t = %.1f s", static_cast<char>('A' + m), moments[m].what.c_str(),
                       e.dt * static_cast<double>(pose));

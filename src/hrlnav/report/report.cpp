@@ -3,6 +3,7 @@
 #include <cairo.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <optional>
@@ -218,14 +219,17 @@ EvalData load_eval_dir(const std::filesystem::path& dir) {
     const std::size_t yc = tr.column("y");
     // Surroundings per pose: written since the report draws notable moments.
     const bool has_context = std::find(tr.header.begin(), tr.header.end(), "goal_distance_m") != tr.header.end();
-    if (has_context) d.contexts.resize(d.outcomes.size());
+    std::array<std::size_t, 4> cc{};
+    if (has_context) {
+      d.contexts.resize(d.outcomes.size());
+      cc = {tr.column("clearance_m"), tr.column("passage_width_m"), tr.column("pedestrian_gap_m"), tr.column("goal_distance_m")};
+    }
     for (std::size_t i = 0; i < tr.rows.size(); ++i) {
       const auto e = static_cast<std::size_t>(tr.number(i, ec));
       if (e >= d.trajectories.size()) throw InputError(tr.source, "episode (line " + std::to_string(i + 2) + ")", "no such episode");
       d.trajectories[e].push_back({tr.number(i, xc), tr.number(i, yc)});
       if (has_context) {
-        d.contexts[e].push_back({tr.number(i, tr.column("clearance_m")), tr.number(i, tr.column("passage_width_m")),
-                                 tr.number(i, tr.column("pedestrian_gap_m")), tr.number(i, tr.column("goal_distance_m"))});
+        d.contexts[e].push_back({tr.number(i, cc[0]), tr.number(i, cc[1]), tr.number(i, cc[2]), tr.number(i, cc[3])});
       }
     }
   }
