@@ -97,6 +97,20 @@ TEST(Report, BadEvaluationFoldersNameTheFile) {
     EXPECT_NE(e.source().find("episodes.csv"), std::string::npos);
     EXPECT_NE(e.field().find("line"), std::string::npos) << e.what();
   }
+  // A malformed surroundings column in trajectories.csv: named with its line.
+  const fs::path again = eval_to("mall", IdleAgent{}, "bad_context");
+  std::string tr = read_file(again / "trajectories.csv");
+  const std::size_t row2 = tr.find('\n') + 1;
+  const std::size_t last_comma = tr.rfind(',', tr.find('\n', row2));
+  tr = tr.substr(0, last_comma + 1) + "far" + tr.substr(tr.find('\n', row2));
+  write_file_atomically(again / "trajectories.csv", tr);
+  try {
+    load_eval_dir(again);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(e.source().find("trajectories.csv"), std::string::npos);
+    EXPECT_NE(e.field().find("goal_distance_m (line 2)"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
