@@ -43,11 +43,7 @@ class HighLevelTask : public TrainingTask {
                               const torch::Tensor& features) override {
     // The low level's skill input, min-max scaled as in phase 1: w/0.2 - 0.5 = a/2.
     const torch::Tensor low_features = torch::cat({features, actions.clamp(-1.0, 1.0) * 0.5}, 1);
-    const torch::Tensor a = low_->act(signal, low_features).contiguous();  // no gradients, deterministic
-    std::vector<Twist> twists(static_cast<std::size_t>(a.size(0)));
-    const float* p = a.data_ptr<float>();
-    for (std::size_t i = 0; i < twists.size(); ++i) twists[i] = encoding_.action_to_twist(p[2 * i], p[2 * i + 1]);
-    return twists;
+    return twists_from_actions(encoding_, low_->act(signal, low_features));  // no gradients, deterministic
   }
 
   double reward(int, const StepResult& step) const override { return step.info.success ? 0.0 : -1.0; }

@@ -10,10 +10,26 @@
 
 namespace hrlnav {
 
+namespace {
+
+/// A Cairo surface over the image's own pixels (ARGB32 rows are width * 4 bytes,
+/// always a valid stride); Cairo only reads it here.
+cairo_surface_t* surface_over(const Image& image) {
+  return cairo_image_surface_create_for_data(reinterpret_cast<unsigned char*>(const_cast<std::uint32_t*>(image.argb.data())),
+                                             CAIRO_FORMAT_ARGB32, image.width, image.height, image.width * 4);
+}
+
+}  // namespace
+
+void paint_image(cairo_t* cr, const Image& image, double x, double y) {
+  cairo_surface_t* surface = surface_over(image);
+  cairo_set_source_surface(cr, surface, x, y);
+  cairo_paint(cr);
+  cairo_surface_destroy(surface);
+}
+
 void write_png(const Image& image, const std::filesystem::path& path) {
-  cairo_surface_t* surface = cairo_image_surface_create_for_data(
-      reinterpret_cast<unsigned char*>(const_cast<std::uint32_t*>(image.argb.data())), CAIRO_FORMAT_ARGB32,
-      image.width, image.height, image.width * 4);
+  cairo_surface_t* surface = surface_over(image);
   try {
     write_atomically(path, [&](const std::filesystem::path& tmp) {
       const cairo_status_t st = cairo_surface_write_to_png(surface, tmp.c_str());

@@ -4,7 +4,8 @@
 #include <filesystem>
 #include <vector>
 
-typedef struct _cairo_surface cairo_surface_t;  // NOLINT: Cairo's own declaration
+typedef struct _cairo_surface cairo_surface_t;  // NOLINT: Cairo's own declarations
+typedef struct _cairo cairo_t;                  // NOLINT
 
 namespace hrlnav {
 
@@ -23,5 +24,9 @@ void write_png(const Image& image, const std::filesystem::path& path);
 
 /// A copy of an ARGB32 Cairo image surface's pixels (flushed first).
 Image image_from_surface(cairo_surface_t* surface);
+
+/// Draws `image` with its top-left corner at (x, y) of `cr`'s user space,
+/// composited over what is there.
+void paint_image(cairo_t* cr, const Image& image, double x, double y);
 
 }  // namespace hrlnav

@@ -3,7 +3,6 @@
 #include <cairo.h>
 
 #include <algorithm>
-#include <cstring>
 #include <memory>
 #include <stdexcept>
 
@@ -23,15 +22,7 @@ Image with_value_panel(const Image& frame, const std::string& title, const std::
   std::unique_ptr<cairo_t, decltype(&cairo_destroy)> cr(cairo_create(surface.get()), cairo_destroy);
   cairo_set_source_rgb(cr.get(), 1, 1, 1);
   cairo_paint(cr.get());
-  // The frame, copied row by row into the surface's stride.
-  cairo_surface_flush(surface.get());
-  unsigned char* data = cairo_image_surface_get_data(surface.get());
-  const int stride = cairo_image_surface_get_stride(surface.get());
-  for (int y = 0; y < frame.height; ++y) {
-    std::memcpy(data + static_cast<std::ptrdiff_t>(y) * stride, frame.argb.data() + static_cast<std::size_t>(y) * frame.width,
-                sizeof(std::uint32_t) * static_cast<std::size_t>(frame.width));
-  }
-  cairo_surface_mark_dirty(surface.get());
+  paint_image(cr.get(), frame, 0, 0);
 
   const double x0 = frame.width + 12.0, label_w = 92.0, bar_w = panel_px - label_w - 64.0;
   cairo_select_font_face(cr.get(), "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_BOLD);

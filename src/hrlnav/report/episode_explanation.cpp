@@ -61,19 +61,6 @@ Image map_panel(const EpisodeExplanation& e, const std::vector<NotableMoment>& m
   return render_scene(scene, options);
 }
 
-void paint_image(cairo_t* cr, const Image& img, double x, double y) {
-  const int stride = cairo_format_stride_for_width(CAIRO_FORMAT_ARGB32, img.width);
-  std::vector<unsigned char> bytes(static_cast<std::size_t>(stride) * static_cast<std::size_t>(img.height));
-  for (int row = 0; row < img.height; ++row) {
-    std::copy_n(reinterpret_cast<const unsigned char*>(&img.argb[static_cast<std::size_t>(row) * static_cast<std::size_t>(img.width)]),
-                static_cast<std::size_t>(img.width) * 4, bytes.data() + static_cast<std::ptrdiff_t>(row) * stride);
-  }
-  cairo_surface_t* s = cairo_image_surface_create_for_data(bytes.data(), CAIRO_FORMAT_ARGB32, img.width, img.height, stride);
-  cairo_set_source_surface(cr, s, x, y);
-  cairo_paint(cr);
-  cairo_surface_destroy(s);
-}
-
 }  // namespace
 
 void write_episode_explanation(const EpisodeExplanation& e, const std::filesystem::path& path) {

@@ -35,10 +35,7 @@ class SkillTask : public TrainingTask {
   }
 
   std::vector<Twist> commands(const torch::Tensor& actions, const torch::Tensor&, const torch::Tensor&) override {
-    std::vector<Twist> twists(static_cast<std::size_t>(actions.size(0)));
-    const float* a = actions.data_ptr<float>();
-    for (std::size_t i = 0; i < twists.size(); ++i) twists[i] = encoding_.action_to_twist(a[2 * i], a[2 * i + 1]);
-    return twists;
+    return twists_from_actions(encoding_, actions);
   }
 
   double reward(int env, const StepResult& step) const override {

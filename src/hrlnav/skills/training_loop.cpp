@@ -52,6 +52,14 @@ Rng rng_from_json(const nlohmann::json& j, const std::string& source) {
 
 }  // namespace
 
+std::vector<Twist> twists_from_actions(const ObservationEncoding& encoding, const torch::Tensor& actions) {
+  const torch::Tensor a = actions.contiguous();
+  std::vector<Twist> twists(static_cast<std::size_t>(a.size(0)));
+  const float* p = a.data_ptr<float>();
+  for (std::size_t i = 0; i < twists.size(); ++i) twists[i] = encoding.action_to_twist(p[2 * i], p[2 * i + 1]);
+  return twists;
+}
+
 TrainSummary run_training(TrainingTask& task, const TrainingConfig& config, const Scenario& scenario,
                           const TrainOptions& options) {
   learn::configure_runtime(config.threads);
@@ -94,6 +102,7 @@ TrainSummary run_training(TrainingTask& task, const TrainingConfig& config, cons
   summary.updates = sac.updates();
   summary.wall_time_s = wall_before;
 
+  const nlohmann::json policy_info = task.policy_info();
   const auto save_all = [&](int epochs_done) {
     nlohmann::json state = {{"phase", task.phase()},
                             {"epochs_done", epochs_done},
@@ -103,10 +112,10 @@ TrainSummary run_training(TrainingTask& task, const TrainingConfig& config, cons
                             {"rng", rng_to_json(rng)},
                             {"replay_saved", config.save_replay},
                             {"config", config.source},
-                            {"policy_info", task.policy_info()}};
+                            {"policy_info", policy_info}};
     if (config.save_replay) buffer.save(replay_file);
     sac.save(checkpoint, state);
-    sac.save_policy(policy_file, task.policy_info());
+    sac.save_policy(policy_file, policy_info);
   };
 
   ProgressLine progress("train " + task.phase(), config.epochs, "epochs", options.progress ? stderr : nullptr);

@@ -50,6 +50,10 @@ class TrainingTask {
   virtual std::unique_ptr<Agent> evaluation_agent(const std::filesystem::path& policy_file) const = 0;
 };
 
+/// The policy's low-level actions [N, 2] in [-1, 1] as robot commands, row by row
+/// through `encoding` (what both phases' commands() end with).
+std::vector<Twist> twists_from_actions(const ObservationEncoding& encoding, const torch::Tensor& actions);
+
 /// Trains or resumes; `scenario.env` must already be configured for the phase.
 TrainSummary run_training(TrainingTask& task, const TrainingConfig& config, const Scenario& scenario,
                           const TrainOptions& options);
