@@ -71,6 +71,30 @@ TEST(VecEnv, SlotsMatchASingleEnvWithDerivedSeeds) {
   EXPECT_EQ(vec.final_observations()[1].scan.size(), 512U);
 }
 
+TEST(VecEnv, GoalDistanceRangeAppliesToTheEpisodesSampledAfterIt) {
+  NavEnvConfig config;
+  config.max_steps = 5;  // an episode ends every 5 steps
+  const NavEnv prototype(config);
+  VecEnv vec(prototype, 3, {.threads = 2});
+  vec.set_goal_distance_range(2.0, 4.0);
+  const auto in_range = [](double d, double lo, double hi) { return d > lo && d < hi; };
+  for (const Observation& o : vec.reset(7)) EXPECT_PRED3(in_range, o.goal_distance, 2.0, 4.0);
+  vec.set_goal_distance_range(12.0, 14.0);
+  std::vector<Twist> stop(3);
+  int checked = 0;
+  for (int s = 0; s < 30; ++s) {
+    const auto results = vec.step(stop);
+    // The first episode after the change was prepared before it; from the next on, the new range.
+    if ((s + 1) % 5 == 0 && s >= 9) {
+      for (const StepResult& r : results) EXPECT_PRED3(in_range, r.observation.goal_distance, 12.0, 14.0);
+      checked += 3;
+    }
+  }
+  EXPECT_GT(checked, 0);
+  EXPECT_THROW(vec.set_goal_distance_range(5.0, 5.0), std::invalid_argument);
+  EXPECT_THROW(vec.set_goal_distance_range(-1.0, 5.0), std::invalid_argument);
+}
+
 TEST(VecEnv, BadArgumentsAreRejected) {
   const NavEnv prototype(NavEnvConfig{});
   EXPECT_THROW(VecEnv(prototype, 0), std::invalid_argument);

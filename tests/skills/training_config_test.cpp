@@ -26,6 +26,7 @@ TEST(TrainingConfig, PresetsLoadAndThePaperPresetIsTheReference) {
   const TrainingConfig defaults = parse_training_config("{}", "x");
   EXPECT_EQ(paper.epochs, defaults.epochs);
   EXPECT_FALSE(paper.arrival_credit);  // the reference reward, unchanged
+  EXPECT_EQ(paper.goal_curriculum.epochs, 0);  // and its goal distances from the start
   EXPECT_EQ(paper.replay_capacity, defaults.replay_capacity);
   EXPECT_DOUBLE_EQ(paper.sac.critic_lr, defaults.sac.critic_lr);
   const TrainingConfig cpu = load_training_config("low", "cpu");
@@ -38,7 +39,7 @@ TEST(TrainingConfig, ReadsEverySection) {
 sac: {actor_lr: 0.001, batch_size: 64, hidden: 32, auto_entropy: false}
 schedule: {epochs: 3, steps_per_epoch: 100, updates_per_epoch: 0, warmup_steps: 0}
 replay: {capacity: 5000, save_with_checkpoint: true}
-env: {envs: 2, scenario: mall, reward_scale: 10, arrival_credit: true}
+env: {envs: 2, scenario: mall, reward_scale: 10, arrival_credit: true, goal_curriculum: {epochs: 7, start: [1, 3]}}
 skills: {low: [0.1, 0.2, 0, 0, 0], high: [0.1, 0.2, 0, 0, 0.2]}
 eval: {every: 0, episodes: 3, skill: safe}
 threads: 1
@@ -51,9 +52,21 @@ threads: 1
   EXPECT_TRUE(c.save_replay);
   EXPECT_EQ(c.scenario, "mall");
   EXPECT_TRUE(c.arrival_credit);
+  EXPECT_EQ(c.goal_curriculum.epochs, 7);
+  EXPECT_DOUBLE_EQ(c.goal_curriculum.start_min, 1.0);
+  EXPECT_DOUBLE_EQ(c.goal_curriculum.start_max, 3.0);
   EXPECT_DOUBLE_EQ(c.skill_high[4], 0.2);
   EXPECT_EQ(c.eval_skill, "safe");
   EXPECT_EQ(c.threads, 1);
+}
+
+TEST(GoalCurriculum, WidensLinearlyToTheScenariosRangeAndStaysThere) {
+  const GoalCurriculum c{.epochs = 4, .start_min = 2.0, .start_max = 6.0};
+  EXPECT_EQ(goal_distance_range(c, 10.0, 20.0, 0), std::pair(2.0, 6.0));
+  EXPECT_EQ(goal_distance_range(c, 10.0, 20.0, 2), std::pair(6.0, 13.0));
+  EXPECT_EQ(goal_distance_range(c, 10.0, 20.0, 4), std::pair(10.0, 20.0));
+  EXPECT_EQ(goal_distance_range(c, 10.0, 20.0, 50), std::pair(10.0, 20.0));
+  EXPECT_EQ(goal_distance_range(GoalCurriculum{}, 10.0, 20.0, 0), std::pair(10.0, 20.0));  // off
 }
 
 TEST(TrainingConfig, BadValuesNameTheFileAndKey) {
@@ -68,6 +81,11 @@ TEST(TrainingConfig, BadValuesNameTheFileAndKey) {
       {"replay: {capacity: 10}", "replay.capacity"},
       {"env: {envs: 0}", "env.envs"},
       {"env: {arrival_credit: maybe}", "env.arrival_credit"},
+      {"env: {goal_curriculum: {epochs: -2}}", "env.goal_curriculum.epochs"},
+      {"env: {goal_curriculum: {start: [5, 2]}}", "env.goal_curriculum.start"},
+      {"env: {goal_curriculum: {start: [-1, 2]}}", "env.goal_curriculum.start"},
+      {"env: {goal_curriculum: {start: 3}}", "env.goal_curriculum.start"},
+      {"env: {goal_curriculum: {speed: 3}}", "env.goal_curriculum.speed"},
       {"skills: {low: [0, 0, 0]}", "skills.low"},
       {"skills: {high: [0.5, 0, 0, 0, 0]}", "skills.high"},
       {"skills: {low: [0.2, 0, 0, 0, 0], high: [0.1, 0.2, 0.2, 0.2, 0.2]}", "skills"},

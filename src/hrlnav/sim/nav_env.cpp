@@ -9,6 +9,12 @@
 
 namespace hrlnav {
 
+void check_goal_distance_range(double min_distance, double max_distance) {
+  if (!(min_distance >= 0.0) || !(max_distance > min_distance) || !std::isfinite(max_distance)) {
+    throw std::invalid_argument("NavEnvConfig: need 0 <= min_goal_distance < max_goal_distance");
+  }
+}
+
 namespace {
 
 constexpr int kMaxWorldRegenerations = 20;
@@ -17,9 +23,7 @@ void validate(const NavEnvConfig& c) {
   if (c.world == WorldKind::kFixedMap && !c.fixed_map) throw std::invalid_argument("NavEnvConfig: kFixedMap needs fixed_map");
   if (!(c.goal_tolerance > 0.0)) throw std::invalid_argument("NavEnvConfig: goal_tolerance must be positive");
   if (c.max_steps < 1) throw std::invalid_argument("NavEnvConfig: max_steps must be >= 1");
-  if (!(c.min_goal_distance >= 0.0) || c.max_goal_distance <= c.min_goal_distance) {
-    throw std::invalid_argument("NavEnvConfig: need 0 <= min_goal_distance < max_goal_distance");
-  }
+  check_goal_distance_range(c.min_goal_distance, c.max_goal_distance);
   if (c.noise_std_max < 0.0) throw std::invalid_argument("NavEnvConfig: noise_std_max must be >= 0");
   if (c.indoor_probability < 0.0 || c.indoor_probability > 1.0) {
     throw std::invalid_argument("NavEnvConfig: indoor_probability must be in [0, 1]");
@@ -124,6 +128,12 @@ bool NavEnv::sample_start_goal() {
     return true;
   }
   return false;
+}
+
+void NavEnv::set_goal_distance_range(double min_distance, double max_distance) {
+  check_goal_distance_range(min_distance, max_distance);
+  config_.min_goal_distance = min_distance;
+  config_.max_goal_distance = max_distance;
 }
 
 Observation NavEnv::reset(std::uint64_t seed) {

@@ -43,6 +43,9 @@ struct NavEnvConfig {
   bool restore_pose_on_crash = true;  ///< a crash puts the robot back where it was
 };
 
+/// Throws std::invalid_argument unless 0 <= min_distance < max_distance (finite).
+void check_goal_distance_range(double min_distance, double max_distance);
+
 /// A box-shaped space component, gym-style.
 struct BoxSpace {
   std::string name;
@@ -96,6 +99,9 @@ class NavEnv {
 
   /// Starts a new episode; everything random in it derives from `seed`.
   Observation reset(std::uint64_t seed);
+  /// Goal distances for the episodes sampled from now on (a training curriculum
+  /// narrows them); the same checks as the config's, std::invalid_argument if bad.
+  void set_goal_distance_range(double min_distance, double max_distance);
   /// Applies a velocity command for one control period. Out-of-range commands are
   /// clipped (and counted); NaN/inf throws std::invalid_argument.
   StepResult step(const Twist& action);

@@ -32,8 +32,17 @@ void VecEnv::prepare_next(std::size_t k) {
   Slot& s = slots_[k];
   NavEnv* next = s.next.get();
   const std::uint64_t seed = derive_seed(seed_, k, s.episode + 1);
-  s.prepare = std::make_shared<DeferredJob>([next, seed] { next->reset(seed); });
+  const auto range = goal_range_;
+  s.prepare = std::make_shared<DeferredJob>([next, seed, range] {
+    if (range) next->set_goal_distance_range(range->first, range->second);
+    next->reset(seed);
+  });
   pool_->submit_background(s.prepare);
+}
+
+void VecEnv::set_goal_distance_range(double min_distance, double max_distance) {
+  check_goal_distance_range(min_distance, max_distance);
+  goal_range_ = std::pair{min_distance, max_distance};
 }
 
 std::vector<Observation> VecEnv::reset(std::uint64_t seed) {
@@ -43,6 +52,7 @@ std::vector<Observation> VecEnv::reset(std::uint64_t seed) {
   pool_->parallel_for(size(), [&](int i) {
     const auto k = static_cast<std::size_t>(i);
     slots_[k].episode = 0;
+    if (goal_range_) slots_[k].active->set_goal_distance_range(goal_range_->first, goal_range_->second);
     obs[k] = slots_[k].active->reset(derive_seed(seed_, k, 0));
   });
   if (auto_reset_) {

@@ -8,7 +8,9 @@
 // whose episode ends swaps it in, so one long reset does not stall the others.
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "hrlnav/core/thread_pool.hpp"
@@ -44,6 +46,9 @@ class VecEnv {
   /// The robot's pose at those final observations (e.g. the achieved goal for relabelling).
   const std::vector<Pose2>& final_poses() const noexcept { return final_poses_; }
   const NavEnv& env(int i) const { return *slots_.at(static_cast<std::size_t>(i)).active; }
+  /// Goal distances for episodes prepared from now on; an episode already prepared
+  /// in the background keeps the range it was sampled with (a lag of one episode).
+  void set_goal_distance_range(double min_distance, double max_distance);
   /// Episodes started so far in slot i.
   std::uint64_t episodes_started(int i) const { return slots_.at(static_cast<std::size_t>(i)).episode + 1; }
 
@@ -59,6 +64,7 @@ class VecEnv {
 
   bool auto_reset_;
   std::uint64_t seed_ = 0;
+  std::optional<std::pair<double, double>> goal_range_;
   std::vector<Slot> slots_;
   std::vector<Observation> final_observations_;
   std::vector<Pose2> final_poses_;

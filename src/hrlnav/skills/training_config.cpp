@@ -76,11 +76,23 @@ TrainingConfig parse_training_config(const std::string& yaml_text, const std::st
     if (n["save_with_checkpoint"]) c.save_replay = r.boolean(n["save_with_checkpoint"], "replay.save_with_checkpoint");
   }
   if (const YAML::Node n = root["env"]) {
-    r.only_keys(n, "env", {"envs", "scenario", "reward_scale", "arrival_credit"});
+    r.only_keys(n, "env", {"envs", "scenario", "reward_scale", "arrival_credit", "goal_curriculum"});
     if (n["envs"]) c.envs = positive(n["envs"], "env.envs");
     if (n["scenario"]) c.scenario = r.text(n["scenario"], "env.scenario");
     if (n["reward_scale"]) c.reward_scale = in_range(n["reward_scale"], "env.reward_scale", 1e-6, 1e6);
     if (n["arrival_credit"]) c.arrival_credit = r.boolean(n["arrival_credit"], "env.arrival_credit");
+    if (const YAML::Node g = n["goal_curriculum"]) {
+      r.only_keys(g, "env.goal_curriculum", {"epochs", "start"});
+      GoalCurriculum& gc = c.goal_curriculum;
+      if (g["epochs"]) gc.epochs = r.integer(g["epochs"], "env.goal_curriculum.epochs");
+      if (gc.epochs < 0) r.fail("env.goal_curriculum.epochs", "must not be negative");
+      if (g["start"]) {
+        const std::vector<double> v = r.numbers(g["start"], "env.goal_curriculum.start", 2, 2);
+        if (!(v[0] >= 0.0) || !(v[1] > v[0])) r.fail("env.goal_curriculum.start", "need [min, max] with 0 <= min < max");
+        gc.start_min = v[0];
+        gc.start_max = v[1];
+      }
+    }
   }
   if (const YAML::Node n = root["skills"]) {
     r.only_keys(n, "skills", {"low", "high"});

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <string>
 
+#include "hrlnav/skills/goal_curriculum.hpp"
 #include "hrlnav/learn/sac.hpp"
 
 namespace hrlnav {
@@ -26,6 +27,8 @@ struct TrainingConfig {
   /// Phase 1: success also pays the forward term the episode forgoes by ending,
   /// w_forward * v_max / (1 - gamma) (skill_reward). Off in the reference.
   bool arrival_credit = false;
+  /// Near goals first, widening to the scenario's range (off in the reference).
+  GoalCurriculum goal_curriculum;
   int eval_every = 5;           ///< epochs between evaluations (0: never)
   int eval_episodes = 20;
   std::string eval_skill = "goal-oriented";  ///< phase 1: the skill evaluated during training

@@ -130,6 +130,14 @@ TrainSummary run_training(TrainingTask& task, const TrainingConfig& config, cons
   // Environments run on across epochs, as in the reference; a resumed run starts
   // fresh episodes from seeds of its resume point.
   VecEnv envs(prototype, config.envs, {std::max(1, torch::get_num_threads()), true});
+  const auto goal_range = [&](int epoch) {
+    return goal_distance_range(config.goal_curriculum, prototype.config().min_goal_distance,
+                               prototype.config().max_goal_distance, epoch);
+  };
+  if (config.goal_curriculum.epochs > 0) {
+    const auto [lo, hi] = goal_range(first_epoch);
+    envs.set_goal_distance_range(lo, hi);
+  }
   std::vector<EpisodeTrack> tracks(static_cast<std::size_t>(config.envs));
   const auto fn = static_cast<std::size_t>(features_n), an = static_cast<std::size_t>(achieved_n);
   const auto view = [&](std::size_t i) {
@@ -154,6 +162,10 @@ TrainSummary run_training(TrainingTask& task, const TrainingConfig& config, cons
       save_all(summary.epochs_done);
       summary.interrupted = true;
       break;
+    }
+    if (config.goal_curriculum.epochs > 0) {
+      const auto [lo, hi] = goal_range(epoch);
+      envs.set_goal_distance_range(lo, hi);
     }
     EpochStats stats;
     const auto collect_start = Clock::now();
@@ -230,10 +242,12 @@ TrainSummary run_training(TrainingTask& task, const TrainingConfig& config, cons
                    summary.env_steps_per_s, eval_success, eval_crash, summary.wall_time_s);
     metrics.plot(options.out);
     if (options.progress) {
-      fmt::print(stderr, "\nepoch {}: return {:.2f}, success {:.2f}, crash {:.2f}{}, alpha {:.3f}, {:.1f} updates/s\n",
+      const auto [goal_lo, goal_hi] = goal_range(epoch);
+      fmt::print(stderr, "\nepoch {}: return {:.2f}, success {:.2f}, crash {:.2f}{}, alpha {:.3f}, {:.1f} updates/s{}\n",
                  epoch + 1, stats.mean_return(), stats.success_rate(), stats.crash_rate(),
                  eval_success >= 0 ? fmt::format(", eval success {:.2f}", eval_success) : "", sac.alpha(),
-                 summary.updates_per_s);
+                 summary.updates_per_s,
+                 config.goal_curriculum.epochs > 0 ? fmt::format(", goals {:.1f}-{:.1f} m", goal_lo, goal_hi) : "");
     }
     progress.advance();
     if (interrupted) {
