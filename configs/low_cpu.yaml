@@ -6,8 +6,8 @@
 # arrival_credit: success also pays the forward bonus that ending the episode
 # forgoes; without it the first CPU run learned to circle instead of arriving
 # (docs/TRAINING.md). goal_curriculum: the first epochs get goals 2-6 m away,
-# widening linearly to the training distribution's 10-20 m by epoch 30, so the
-# value of arriving is learned from many arrivals instead of a few.
+# widening linearly to the training distribution's 10-20 m by epoch 30 (measured:
+# fewer collisions, as many arrivals as without it; docs/TRAINING.md).
 sac: {actor_lr: 3.0e-4, critic_lr: 3.0e-4, alpha_lr: 3.0e-4, tau: 5.0e-3, gamma: 0.99, batch_size: 128, initial_alpha: 0.2}
 schedule: {epochs: 80, steps_per_epoch: 5000, updates_per_epoch: 1000, warmup_steps: 5000}
 replay: {capacity: 1000000, save_with_checkpoint: false}

@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <string>
 
-#include "hrlnav/skills/goal_curriculum.hpp"
 #include "hrlnav/learn/sac.hpp"
+#include "hrlnav/skills/goal_curriculum.hpp"
 
 namespace hrlnav {
 
