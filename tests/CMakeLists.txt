@@ -42,6 +42,7 @@ hrlnav_test(ros_bridge SOURCES ros_bridge/controller_core_test.cpp DEPS hrlnav::
 hrlnav_test(learn SOURCES learn/tanh_gaussian_test.cpp learn/networks_test.cpp learn/replay_buffer_test.cpp
   learn/sac_test.cpp DEPS hrlnav::learn)
 hrlnav_test(skills SOURCES skills/skill_vector_test.cpp skills/training_config_test.cpp skills/skill_trainer_test.cpp
+  skills/skill_relabelling_test.cpp
   DEPS hrlnav::skills)
 # SAC must learn to reach a near goal (about a minute on 2 cores; skipped under sanitizers).
 hrlnav_test(learning SOURCES skills/learning_test.cpp DEPS hrlnav::skills)

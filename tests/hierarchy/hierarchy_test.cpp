@@ -28,26 +28,6 @@ std::filesystem::path train_low(const std::string& name, std::uint64_t seed) {
   return o.out / "policy.pt";
 }
 
-TEST(GoalRelabelling, FeaturesMatchWhatTheEnvironmentReports) {
-  // For a real observation, recomputing the goal features from the pose and the
-  // episode's own goal must give what NavEnv reported.
-  NavEnv env(room().env);
-  ObservationEncoding e;
-  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
-    const Observation obs = env.reset(seed);
-    std::vector<float> f(4);
-    e.encode_features(obs, std::nullopt, f);
-    const torch::Tensor features = torch::tensor(f).reshape({1, 4});
-    const torch::Tensor pose = torch::tensor({env.pose().x, env.pose().y, env.pose().theta}, torch::kFloat).reshape({1, 3});
-    const torch::Tensor goal = torch::tensor({env.goal().x, env.goal().y}, torch::kFloat).reshape({1, 2});
-    const torch::Tensor wiped = features.clone().index_fill_(1, torch::tensor({0, 1}), 7.0F);
-    const torch::Tensor out = relabel_goal_features(wiped, pose, goal, e);
-    EXPECT_NEAR(out[0][0].item<float>(), f[0], 1e-5);
-    EXPECT_NEAR(out[0][1].item<float>(), f[1], 1e-5);
-    EXPECT_EQ(out[0][2].item<float>(), f[2]) << "velocity features untouched";
-  }
-}
-
 TEST(GoalRelabelling, RewardIsZeroOnlyWithinTheTolerance) {
   const torch::Tensor pose = torch::tensor({{0.0F, 0.0F, 1.0F}, {3.0F, 4.0F, 0.0F}, {1.0F, 1.0F, -2.0F}});
   const torch::Tensor goal = torch::tensor({{0.3F, 0.3F}, {3.0F, 5.2F}, {1.0F, 1.0F}});

@@ -120,8 +120,9 @@ TEST(ReplayBuffer, HindsightGoalsComeFromLaterInTheSameEpisode) {
     out.select(1, 1).copy_(goal.select(1, 1));
     return out;
   };
-  her.reward = [](const torch::Tensor& next_achieved, const torch::Tensor& goal) {
-    const torch::Tensor reached = (next_achieved.select(1, 1) == goal.select(1, 1)).to(torch::kFloat);
+  her.reward = [](const RelabelledTransitions& t) {
+    EXPECT_TRUE(torch::equal(t.reward, t.features.select(1, 0))) << "the hook sees the stored rewards";
+    const torch::Tensor reached = (t.next_achieved.select(1, 1) == t.goal.select(1, 1)).to(torch::kFloat);
     return std::make_pair(reached - 1.0, reached);
   };
   Rng rng(4);
@@ -161,8 +162,9 @@ TEST(ReplayBuffer, HindsightUsesTheRunningEpisodeToo) {
     out.select(1, 1).copy_(g.select(1, 1));
     return out;
   };
-  her.reward = [](const torch::Tensor& na, const torch::Tensor&) {
-    return std::make_pair(torch::zeros({na.size(0)}), torch::zeros({na.size(0)}));
+  her.reward = [](const RelabelledTransitions& t) {
+    const auto n = t.next_achieved.size(0);
+    return std::make_pair(torch::zeros({n}), torch::zeros({n}));
   };
   Rng rng(5);
   const TransitionBatch b = buffer.sample(300, rng, &her);

@@ -27,11 +27,22 @@ TEST(TrainingConfig, PresetsLoadAndThePaperPresetIsTheReference) {
   EXPECT_EQ(paper.epochs, defaults.epochs);
   EXPECT_FALSE(paper.arrival_credit);  // the reference reward, unchanged
   EXPECT_EQ(paper.goal_curriculum.epochs, 0);  // and its goal distances from the start
+  EXPECT_EQ(her_ratio_for(paper, "low"), 0.0);  // no low-level relabelling
+  EXPECT_EQ(her_ratio_for(load_training_config("high", "paper"), "high"), 0.8);
   EXPECT_EQ(paper.replay_capacity, defaults.replay_capacity);
   EXPECT_DOUBLE_EQ(paper.sac.critic_lr, defaults.sac.critic_lr);
   const TrainingConfig cpu = load_training_config("low", "cpu");
   EXPECT_LT(cpu.epochs * cpu.updates_per_epoch, paper.epochs * paper.updates_per_epoch);
   testing::expect_input_error([] { (void)load_training_config("low", "turbo"); }, "turbo", "config", "turbo");
+}
+
+TEST(TrainingConfig, RelabellingDefaultsDependOnThePhase) {
+  const TrainingConfig unset = parse_training_config("{}", "x");
+  EXPECT_EQ(her_ratio_for(unset, "low"), 0.0);
+  EXPECT_EQ(her_ratio_for(unset, "high"), 0.8);
+  const TrainingConfig set = parse_training_config("her_ratio: 0.5", "x");
+  EXPECT_EQ(her_ratio_for(set, "low"), 0.5);
+  EXPECT_EQ(her_ratio_for(set, "high"), 0.5);
 }
 
 TEST(TrainingConfig, ReadsEverySection) {

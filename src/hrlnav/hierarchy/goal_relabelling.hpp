@@ -7,13 +7,9 @@
 
 #include "hrlnav/learn/replay_buffer.hpp"
 #include "hrlnav/skills/observation_encoding.hpp"
+#include "hrlnav/skills/skill_relabelling.hpp"  // relabel_goal_features
 
 namespace hrlnav {
-
-/// Rewrites the goal features (distance and heading, encoded as `encoding` does)
-/// of features [n, D] for robots at `pose` [n, 3] and goals [n, 2].
-torch::Tensor relabel_goal_features(const torch::Tensor& features, const torch::Tensor& pose, const torch::Tensor& goal,
-                                    const ObservationEncoding& encoding);
 
 /// (reward, terminal) [n] for robots at `pose` [n, 3] and goals [n, 2].
 std::pair<torch::Tensor, torch::Tensor> goal_reward(const torch::Tensor& pose, const torch::Tensor& goal, double tolerance);

@@ -21,7 +21,7 @@ class HighLevelTask : public TrainingTask {
       : low_(std::move(low)),
         low_file_(std::move(low_file)),
         encoding_(skill_encoding_of(*low_, env.lidar.rays)),
-        relabelling_(goal_relabelling(config.her_ratio, encoding_, env.goal_tolerance)),
+        relabelling_(goal_relabelling(her_ratio_for(config, "high"), encoding_, env.goal_tolerance)),
         rays_(env.lidar.rays) {}
 
   std::string phase() const override { return "high"; }
@@ -34,9 +34,7 @@ class HighLevelTask : public TrainingTask {
   void encode(int, const Observation& obs, const Pose2& pose, std::span<float> features,
               std::span<float> achieved) const override {
     encoding_.encode_features(obs, std::nullopt, features);
-    achieved[0] = static_cast<float>(pose.x);
-    achieved[1] = static_cast<float>(pose.y);
-    achieved[2] = static_cast<float>(pose.theta);
+    encode_achieved_pose(pose, achieved);
   }
 
   std::vector<Twist> commands(const torch::Tensor& actions, const torch::Tensor& signal,

@@ -189,9 +189,12 @@ TransitionBatch ReplayBuffer::sample(int batch_size, Rng& rng, const GoalRelabel
                   sizeof(float) * static_cast<std::size_t>(her->goal_dim));
     }
     const torch::Tensor slots = torch::from_blob(relabel_slots.data(), {n}, torch::kLong).clone();
-    out.features.index_copy_(0, slots, her->relabel_features(out.features.index_select(0, slots), achieved, goal));
-    out.next_features.index_copy_(0, slots, her->relabel_features(out.next_features.index_select(0, slots), next_achieved, goal));
-    auto [reward, terminal] = her->reward(next_achieved, goal);
+    const RelabelledTransitions stored{out.features.index_select(0, slots), out.next_features.index_select(0, slots),
+                                       achieved, next_achieved, out.reward.index_select(0, slots),
+                                       out.terminal.index_select(0, slots), goal};
+    auto [reward, terminal] = her->reward(stored);
+    out.features.index_copy_(0, slots, her->relabel_features(stored.features, achieved, goal));
+    out.next_features.index_copy_(0, slots, her->relabel_features(stored.next_features, next_achieved, goal));
     out.reward.index_copy_(0, slots, reward.to(torch::kFloat).reshape({n}));
     out.terminal.index_copy_(0, slots, terminal.to(torch::kFloat).reshape({n}));
     out.relabelled.index_fill_(0, slots, true);

@@ -42,6 +42,14 @@ struct TransitionBatch {
   TransitionBatch to(torch::Device device) const;
 };
 
+/// n transitions whose goal is being replaced, as the task's reward hook sees them.
+struct RelabelledTransitions {
+  torch::Tensor features, next_features;  ///< [n, D] as stored, i.e. for the original goal
+  torch::Tensor achieved, next_achieved;  ///< [n, A]
+  torch::Tensor reward, terminal;         ///< [n] as stored
+  torch::Tensor goal;                     ///< [n, G] the new goal
+};
+
 /// What goal relabelling needs from the task, vectorised over n transitions.
 struct GoalRelabelling {
   double ratio = 0.8;  ///< share of sampled transitions whose goal is relabelled
@@ -50,9 +58,9 @@ struct GoalRelabelling {
   /// new goal [n, G] (returns the new features).
   std::function<torch::Tensor(const torch::Tensor& features, const torch::Tensor& achieved, const torch::Tensor& goal)>
       relabel_features;
-  /// Reward [n] and terminal [n] of arriving at `next_achieved` [n, A] when the goal is `goal` [n, G].
-  std::function<std::pair<torch::Tensor, torch::Tensor>(const torch::Tensor& next_achieved, const torch::Tensor& goal)>
-      reward;
+  /// Reward [n] and terminal [n] of the transitions under their new goal (the
+  /// stored reward lets a task keep the terms that do not depend on the goal).
+  std::function<std::pair<torch::Tensor, torch::Tensor>(const RelabelledTransitions&)> reward;
 };
 
 class ReplayBuffer {

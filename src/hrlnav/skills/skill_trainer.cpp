@@ -1,9 +1,12 @@
 #include "hrlnav/skills/skill_trainer.hpp"
 
+#include <optional>
+
 #include <torch/torch.h>
 
 #include "hrlnav/skills/observation_encoding.hpp"
 #include "hrlnav/skills/skill_agent.hpp"
+#include "hrlnav/skills/skill_relabelling.hpp"
 #include "hrlnav/skills/training_loop.hpp"
 
 namespace hrlnav {
@@ -19,19 +22,25 @@ class SkillTask : public TrainingTask {
     encoding_.robot = env.robot;
     rays_ = env.lidar.rays;
     arrival_credit_ = config.arrival_credit ? env.robot.v_max / (1.0 - config.sac.gamma) : 0.0;
+    if (const double ratio = her_ratio_for(config, "low"); ratio > 0.0) {
+      relabelling_ = skill_relabelling(ratio, encoding_, {config.reward_scale, arrival_credit_, env.goal_tolerance});
+    }
   }
 
   std::string phase() const override { return "low"; }
   const ObservationEncoding& encoding() const override { return encoding_; }
   int feature_dim() const override { return ObservationEncoding::kBaseFeatures + 5; }
   int action_dim() const override { return 2; }
+  int achieved_dim() const override { return relabelling_ ? 3 : 0; }
 
   void begin_episode(int env, Rng& rng) override {
     skills_[static_cast<std::size_t>(env)] = random_skill(rng, config_.skill_low, config_.skill_high);
   }
 
-  void encode(int env, const Observation& obs, const Pose2&, std::span<float> features, std::span<float>) const override {
+  void encode(int env, const Observation& obs, const Pose2& pose, std::span<float> features,
+              std::span<float> achieved) const override {
     encoding_.encode_features(obs, skills_[static_cast<std::size_t>(env)], features);
+    if (!achieved.empty()) encode_achieved_pose(pose, achieved);
   }
 
   std::vector<Twist> commands(const torch::Tensor& actions, const torch::Tensor&, const torch::Tensor&) override {
@@ -41,6 +50,8 @@ class SkillTask : public TrainingTask {
   double reward(int env, const StepResult& step) const override {
     return skill_reward(step.terms, skills_[static_cast<std::size_t>(env)], config_.reward_scale, arrival_credit_);
   }
+
+  const learn::GoalRelabelling* relabelling() const override { return relabelling_ ? &*relabelling_ : nullptr; }
 
   nlohmann::json policy_info() const override { return skill_policy_info(encoding_); }
 
@@ -56,6 +67,7 @@ class SkillTask : public TrainingTask {
   double arrival_credit_ = 0.0;
   std::vector<SkillVector> skills_;
   SkillVector eval_skill_;
+  std::optional<learn::GoalRelabelling> relabelling_;
 };
 
 }  // namespace

@@ -16,6 +16,10 @@ std::filesystem::path configs_dir() {
   return HRLNAV_CONFIGS_DIR;
 }
 
+double her_ratio_for(const TrainingConfig& config, const std::string& phase) {
+  return config.her_ratio.value_or(phase == "high" ? 0.8 : 0.0);
+}
+
 TrainingConfig parse_training_config(const std::string& yaml_text, const std::string& source) {
   const YamlReader r(source);
   YAML::Node root;

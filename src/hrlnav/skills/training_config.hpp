@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include "hrlnav/learn/sac.hpp"
@@ -36,9 +37,15 @@ struct TrainingConfig {
   /// (the paper: U[0, 0.2] for all five; equal bounds train one fixed skill).
   std::array<double, 5> skill_low{0, 0, 0, 0, 0};
   std::array<double, 5> skill_high{0.2, 0.2, 0.2, 0.2, 0.2};
-  double her_ratio = 0.8;       ///< phase 2: share of relabelled goals
+  /// Share of sampled transitions whose goal is relabelled (HER, "future").
+  /// Unset: 0.8 in phase 2 (the paper), none in phase 1 (the paper relabels no
+  /// low-level goals); her_ratio_for() applies the default.
+  std::optional<double> her_ratio;
   int threads = 0;              ///< torch and environment threads (0: all cores)
 };
+
+/// The share of relabelled goals for `phase` ("low" or "high"), defaults applied.
+double her_ratio_for(const TrainingConfig& config, const std::string& phase);
 
 /// The preset directory: $HRLNAV_CONFIGS if set, else the source tree's configs/.
 std::filesystem::path configs_dir();

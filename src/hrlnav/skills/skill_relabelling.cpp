@@ -1,0 +1,77 @@
+#include "hrlnav/skills/skill_relabelling.hpp"
+
+#include <numbers>
+
+#include <torch/torch.h>
+
+namespace hrlnav {
+
+namespace {
+
+torch::Tensor distance_to(const torch::Tensor& pose, const torch::Tensor& goal) {
+  const torch::Tensor dx = goal.select(1, 0) - pose.select(1, 0);
+  const torch::Tensor dy = goal.select(1, 1) - pose.select(1, 1);
+  return torch::sqrt(dx * dx + dy * dy);
+}
+
+}  // namespace
+
+void encode_achieved_pose(const Pose2& pose, std::span<float> out) {
+  out[0] = static_cast<float>(pose.x);
+  out[1] = static_cast<float>(pose.y);
+  out[2] = static_cast<float>(pose.theta);
+}
+
+torch::Tensor relabel_goal_features(const torch::Tensor& features, const torch::Tensor& pose, const torch::Tensor& goal,
+                                    const ObservationEncoding& encoding) {
+  const torch::Tensor dx = goal.select(1, 0) - pose.select(1, 0);
+  const torch::Tensor dy = goal.select(1, 1) - pose.select(1, 1);
+  // Bearing in the robot frame, wrapped to [-pi, pi) as NavEnv reports it.
+  const double pi = std::numbers::pi;
+  torch::Tensor angle = torch::atan2(dy, dx) - pose.select(1, 2);
+  angle = torch::remainder(angle + pi, 2 * pi) - pi;
+  torch::Tensor out = features.clone();
+  out.select(1, 0).copy_(torch::sqrt(dx * dx + dy * dy) / encoding.goal_distance_scale - 0.5);
+  out.select(1, 1).copy_(angle);
+  return out;
+}
+
+std::pair<torch::Tensor, torch::Tensor> relabelled_skill_reward(const learn::RelabelledTransitions& t,
+                                                                const ObservationEncoding& encoding,
+                                                                const SkillRewardTerms& terms) {
+  const double scale = encoding.goal_distance_scale;
+  const auto k = ObservationEncoding::kBaseFeatures;
+  // Skill weights back from their [-0.5, 0.5] encoding.
+  const torch::Tensor w_progress = (t.features.select(1, k + 1) + 0.5) * kSkillWeightMax;
+  const torch::Tensor w_forward = (t.features.select(1, k + 2) + 0.5) * kSkillWeightMax;
+  const torch::Tensor arrival_value = 1.0 + w_forward * terms.arrival_credit;
+
+  // The stored step's goal terms, from its own goal features.
+  const torch::Tensor old_before = (t.features.select(1, 0) + 0.5) * scale;
+  const torch::Tensor old_after = (t.next_features.select(1, 0) + 0.5) * scale;
+  const torch::Tensor old_success = (t.terminal > 0.5).logical_and(old_after < terms.goal_tolerance);
+  const torch::Tensor crashed = (t.terminal > 0.5).logical_and(old_success.logical_not());
+  // The same terms towards the new goal, from the poses.
+  const torch::Tensor new_after = distance_to(t.next_achieved, t.goal);
+  const torch::Tensor new_success = new_after < terms.goal_tolerance;
+  const torch::Tensor new_progress = distance_to(t.achieved, t.goal) - new_after;
+
+  const torch::Tensor delta = w_progress * (new_progress - (old_before - old_after)) +
+                              arrival_value * (new_success.to(torch::kFloat) - old_success.to(torch::kFloat));
+  return {t.reward + terms.reward_scale * delta, new_success.logical_or(crashed).to(torch::kFloat)};
+}
+
+learn::GoalRelabelling skill_relabelling(double ratio, const ObservationEncoding& encoding, const SkillRewardTerms& terms) {
+  learn::GoalRelabelling her;
+  her.ratio = ratio;
+  her.goal_dim = 2;
+  her.relabel_features = [encoding](const torch::Tensor& f, const torch::Tensor& pose, const torch::Tensor& goal) {
+    return relabel_goal_features(f, pose, goal, encoding);
+  };
+  her.reward = [encoding, terms](const learn::RelabelledTransitions& t) {
+    return relabelled_skill_reward(t, encoding, terms);
+  };
+  return her;
+}
+
+}  // namespace hrlnav

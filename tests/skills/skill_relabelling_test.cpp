@@ -1,0 +1,125 @@
+#include "hrlnav/skills/skill_relabelling.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include <torch/torch.h>
+
+#include "../support/test_worlds.hpp"
+
+namespace hrlnav {
+namespace {
+
+constexpr double kScale = 15.0;
+constexpr double kCredit = 50.0;  // v_max / (1 - gamma) with the reference's 0.5 m/s and 0.99
+const SkillVector kSkill{0.05, 0.2, 0.1, 0.03, 0.02};
+constexpr float kGoal[2] = {5.5F, 4.5F};
+
+/// Steps of real episodes in an 8 m room, as the phase-1 trainer stores them.
+struct Recorded {
+  std::vector<float> features, next_features, achieved, next_achieved, reward, terminal;
+  std::vector<RewardTerms> terms;
+  int n = 0;
+
+  torch::Tensor t(const std::vector<float>& v, int cols) const {
+    return torch::tensor(v).reshape({n, cols});
+  }
+  learn::RelabelledTransitions with_goal(const torch::Tensor& goal) const {
+    const int d = ObservationEncoding::kBaseFeatures + 5;
+    return {t(features, d), t(next_features, d), t(achieved, 3), t(next_achieved, 3),
+            torch::tensor(reward), torch::tensor(terminal), goal};
+  }
+};
+
+/// Three episodes from the same start: steering to the goal (arrives), straight
+/// into the wall (crashes), and weaving until the time limit.
+Recorded record() {
+  const ObservationEncoding enc;
+  Recorded rec;
+  const auto features = [&](const Observation& o, std::vector<float>& out) {
+    std::vector<float> f(ObservationEncoding::kBaseFeatures + 5);
+    enc.encode_features(o, kSkill, f);
+    out.insert(out.end(), f.begin(), f.end());
+  };
+  const auto pose = [](const Pose2& p, std::vector<float>& out) {
+    std::vector<float> a(3);
+    encode_achieved_pose(p, a);
+    out.insert(out.end(), a.begin(), a.end());
+  };
+  for (int mode = 0; mode < 3; ++mode) {
+    NavEnv env(testing::fixed_episode(testing::walled_room(160, 160), {2.0, 2.0, mode == 1 ? std::numbers::pi : 0.3},
+                                      {kGoal[0], kGoal[1]}, 80));
+    Observation obs = env.reset(static_cast<std::uint64_t>(mode + 1));
+    for (int k = 0;; ++k) {
+      const Twist cmd = mode == 0   ? Twist{0.5, std::clamp(2.0 * obs.goal_angle, -0.64, 0.64)}
+                        : mode == 1 ? Twist{0.5, 0.0}
+                                    : Twist{0.3, 0.6 * std::sin(0.2 * k)};
+      features(obs, rec.features);
+      pose(env.pose(), rec.achieved);
+      const StepResult r = env.step(cmd);
+      features(r.observation, rec.next_features);
+      pose(env.pose(), rec.next_achieved);
+      rec.reward.push_back(static_cast<float>(skill_reward(r.terms, kSkill, kScale, kCredit)));
+      rec.terminal.push_back(r.terminated ? 1.0F : 0.0F);
+      rec.terms.push_back(r.terms);
+      ++rec.n;
+      if (r.terminated || r.truncated) {
+        EXPECT_EQ(r.info.success, mode == 0) << "mode " << mode;
+        EXPECT_EQ(r.info.crash, mode == 1) << "mode " << mode;
+        break;
+      }
+      obs = r.observation;
+    }
+  }
+  return rec;
+}
+
+TEST(SkillRelabelling, TheEpisodesOwnGoalGivesBackTheStoredRewards) {
+  const Recorded rec = record();
+  const torch::Tensor goal = torch::tensor({kGoal[0], kGoal[1]}).repeat({rec.n, 1});
+  const auto [reward, terminal] = relabelled_skill_reward(rec.with_goal(goal), ObservationEncoding{}, {kScale, kCredit, 0.5});
+  EXPECT_TRUE(torch::allclose(reward, torch::tensor(rec.reward), 1e-4, 2e-3)) << reward - torch::tensor(rec.reward);
+  EXPECT_TRUE(torch::equal(terminal, torch::tensor(rec.terminal)));
+}
+
+TEST(SkillRelabelling, NewGoalsGetTheRewardTheEnvironmentWouldGive) {
+  // Goal: each step's own next position (an arrival), or one point of the weaving
+  // episode (reached there, not elsewhere).
+  const Recorded rec = record();
+  const ObservationEncoding enc;
+  for (const bool arrive : {true, false}) {
+    const torch::Tensor next = torch::tensor(rec.next_achieved).reshape({rec.n, 3});
+    const torch::Tensor goal = arrive ? next.slice(1, 0, 2).clone() : next[rec.n - 20].slice(0, 0, 2).repeat({rec.n, 1});
+    const auto [reward, terminal] = relabelled_skill_reward(rec.with_goal(goal), enc, {kScale, kCredit, 0.5});
+    int arrivals = 0;
+    for (int i = 0; i < rec.n; ++i) {
+      RewardTerms terms = rec.terms[static_cast<std::size_t>(i)];
+      const auto at = [&](const std::vector<float>& p) {
+        return std::hypot(p[3 * i] - goal[i][0].item<double>(), p[3 * i + 1] - goal[i][1].item<double>());
+      };
+      terms.progress = at(rec.achieved) - at(rec.next_achieved);
+      terms.success = at(rec.next_achieved) < 0.5 ? 1.0 : 0.0;
+      arrivals += static_cast<int>(terms.success);
+      EXPECT_NEAR(reward[i].item<double>(), skill_reward(terms, kSkill, kScale, kCredit), 2e-3) << "step " << i;
+      EXPECT_EQ(terminal[i].item<float>(), terms.success > 0 || terms.crash > 0 ? 1.0F : 0.0F) << "step " << i;
+    }
+    if (arrive) EXPECT_EQ(arrivals, rec.n);
+    else EXPECT_GT(arrivals, 0);
+  }
+}
+
+TEST(SkillRelabelling, FeaturesMatchWhatTheEnvironmentReports) {
+  const Recorded rec = record();
+  const int d = ObservationEncoding::kBaseFeatures + 5;
+  const torch::Tensor f = rec.t(rec.features, d);
+  const torch::Tensor wiped = f.clone().index_fill_(1, torch::tensor({0, 1}), 7.0F);
+  const torch::Tensor out = relabel_goal_features(wiped, rec.t(rec.achieved, 3), torch::tensor({kGoal[0], kGoal[1]}).repeat({rec.n, 1}),
+                                                  ObservationEncoding{});
+  EXPECT_TRUE(torch::allclose(out, f, 1e-5, 1e-5)) << "goal features recomputed, the rest untouched";
+}
+
+}  // namespace
+}  // namespace hrlnav
