@@ -134,10 +134,13 @@ TrainSummary run_training(TrainingTask& task, const TrainingConfig& config, cons
     return goal_distance_range(config.goal_curriculum, prototype.config().min_goal_distance,
                                prototype.config().max_goal_distance, epoch);
   };
-  if (config.goal_curriculum.epochs > 0) {
-    const auto [lo, hi] = goal_range(first_epoch);
+  // The curriculum's range for an epoch's new episodes (off: the scenario's own).
+  const auto apply_goal_range = [&](int epoch) {
+    if (config.goal_curriculum.epochs == 0) return;
+    const auto [lo, hi] = goal_range(epoch);
     envs.set_goal_distance_range(lo, hi);
-  }
+  };
+  apply_goal_range(first_epoch);  // before the first episodes are sampled
   std::vector<EpisodeTrack> tracks(static_cast<std::size_t>(config.envs));
   const auto fn = static_cast<std::size_t>(features_n), an = static_cast<std::size_t>(achieved_n);
   const auto view = [&](std::size_t i) {
@@ -163,10 +166,7 @@ TrainSummary run_training(TrainingTask& task, const TrainingConfig& config, cons
       summary.interrupted = true;
       break;
     }
-    if (config.goal_curriculum.epochs > 0) {
-      const auto [lo, hi] = goal_range(epoch);
-      envs.set_goal_distance_range(lo, hi);
-    }
+    if (epoch > first_epoch) apply_goal_range(epoch);
     EpochStats stats;
     const auto collect_start = Clock::now();
     const int rounds = (config.steps_per_epoch + config.envs - 1) / config.envs;
