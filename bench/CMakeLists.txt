@@ -16,3 +16,9 @@ target_include_directories(hrlnav_bench_learn PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(hrlnav_bench_learn PUBLIC benchmark::benchmark hrlnav::learn)
 hrlnav_warnings(hrlnav_bench_learn)
 target_link_libraries(hrlnav_benchmarks PRIVATE hrlnav_bench_learn)
+
+add_library(hrlnav_bench_skills STATIC skills_benchmarks.cpp)
+target_include_directories(hrlnav_bench_skills PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hrlnav_bench_skills PUBLIC benchmark::benchmark PRIVATE hrlnav_bench_learn hrlnav::skills)
+hrlnav_warnings(hrlnav_bench_skills)
+target_link_libraries(hrlnav_benchmarks PRIVATE hrlnav_bench_skills)

@@ -16,15 +16,18 @@ using learn::ObservationShape;
 constexpr ObservationShape kShape{512, 9};
 constexpr int kActions = 2;
 
-/// A buffer of 20k random transitions in 8 streams, episodes of 200 steps.
-learn::ReplayBuffer filled_buffer() {
-  learn::ReplayBuffer buffer({kShape.signal_length, kShape.feature_dim, kActions, 0}, 20000, 8);
+}  // namespace
+
+learn::ReplayBuffer random_replay_buffer(int achieved_dim) {
+  learn::ReplayBuffer buffer({kShape.signal_length, kShape.feature_dim, kActions, achieved_dim}, 20000, 8);
   Rng rng(1);
-  std::vector<float> signal(kShape.signal_length), features(kShape.feature_dim), action(kActions);
+  std::vector<float> signal(kShape.signal_length), features(kShape.feature_dim), action(kActions),
+      achieved(static_cast<std::size_t>(achieved_dim));
   const auto draw = [&] {
     for (float& v : signal) v = static_cast<float>(rng.uniform(-0.5, 0.5));
     for (float& v : features) v = static_cast<float>(rng.uniform(-0.5, 0.5));
-    return learn::ObservationView{signal, features, {}};
+    for (float& v : achieved) v = static_cast<float>(rng.uniform(0, 20));
+    return learn::ObservationView{signal, features, achieved};
   };
   for (int s = 0; s < 8; ++s) {
     for (int t = 0; t < 2400; ++t) {
@@ -36,9 +39,11 @@ learn::ReplayBuffer filled_buffer() {
   return buffer;
 }
 
+namespace {
+
 void sac_update(benchmark::State& state) {
   learn::configure_runtime();
-  const learn::ReplayBuffer buffer = filled_buffer();
+  const learn::ReplayBuffer buffer = random_replay_buffer(0);
   learn::Sac sac(kShape, kActions, {}, 1);
   Rng rng(2);
   for (int i = 0; i < 3; ++i) sac.update(buffer.sample(256, rng), rng);  // warm-up: allocator, oneDNN kernels
@@ -58,7 +63,7 @@ void actor_forward_batch1(benchmark::State& state) {
 }
 
 void replay_sample_batch256(benchmark::State& state) {
-  const learn::ReplayBuffer buffer = filled_buffer();
+  const learn::ReplayBuffer buffer = random_replay_buffer(0);
   Rng rng(4);
   for (auto _ : state) benchmark::DoNotOptimize(buffer.sample(256, rng));
   state.SetItemsProcessed(state.iterations());

@@ -11,6 +11,7 @@
 #include "commands.hpp"
 #include "learn_benchmarks.hpp"
 #include "sim_benchmarks.hpp"
+#include "skills_benchmarks.hpp"
 
 namespace hrlnav::cli {
 
@@ -93,12 +94,14 @@ void add_bench_command(CLI::App& app) {
   learn->add_option("--min-time", *min_time, "seconds per benchmark")->capture_default_str();
   learn->callback([json, min_time] {
     hrlnav::bench::register_learn_benchmarks();
+    hrlnav::bench::register_skills_benchmarks();
     const CollectingReporter reporter = run_benchmarks(*min_time, ".*");
     const auto& spi = reporter.seconds_per_iter;
     print_figures({
         {"sac_updates_per_s", reporter.items_per_s.at("learn/sac_update/real_time")},
         {"actor_forward_us_batch1", spi.at("learn/actor_forward_batch1/real_time") * 1e6},
         {"replay_sample_us_batch256", spi.at("learn/replay_sample_batch256/real_time") * 1e6},
+        {"replay_sample_her_us_batch256", spi.at("skills/replay_sample_her_batch256/real_time") * 1e6},
         {"torch_threads", reporter.threads},
     }, *json);
   });
