@@ -144,6 +144,8 @@ TEST(Evaluate, EveryPoseRecordsItsSurroundings) {
     closest_pedestrian = std::min(closest_pedestrian, e.context[i].pedestrian_gap_m);
   }
   EXPECT_LT(closest_pedestrian, 1.5) << "passes the pedestrian";
+  EXPECT_GT(e.goal_alignment, 0.95) << "faces the goal all the way";
+  EXPECT_NEAR(summarize(run).goal_alignment.mean, e.goal_alignment, 1e-12);
   const fs::path dir = fs::temp_directory_path() / "hrlnav_eval_context";
   fs::remove_all(dir);
   write_eval(run, summarize(run), dir);

@@ -45,7 +45,7 @@ EpisodeRecord run_recorded(const NavEnv& prototype, const Agent& agent_prototype
   const Rect& body = env.config().robot.body;
   const double dt = env.config().robot.dt;
   double min_range = std::numeric_limits<double>::infinity();
-  double turn_sum = 0.0;
+  double turn_sum = 0.0, alignment_sum = 0.0;
   const StepObserver observer = [&](const NavEnv& e, const StepResult* last) {
     rec.trajectory.push_back(e.pose());
     PoseContext ctx;
@@ -56,6 +56,7 @@ EpisodeRecord run_recorded(const NavEnv& prototype, const Agent& agent_prototype
     ctx.goal_distance_m = distance(e.pose().position(), e.goal());
     if (last != nullptr) {
       turn_sum += std::abs(last->observation.velocity.w);
+      alignment_sum += std::cos(last->observation.goal_angle);
       if (last->info.discomfort) rec.discomfort_time_s += dt;
       if (auto ex = agent->explanation()) rec.explanations.push_back(ex->values);
     }
@@ -74,6 +75,7 @@ EpisodeRecord run_recorded(const NavEnv& prototype, const Agent& agent_prototype
   rec.min_pedestrian_distance_m = std::isfinite(min_gap) ? min_gap : -1.0;
   rec.min_clearance_m = std::isfinite(min_range) ? min_range : -1.0;
   rec.mean_abs_turn_rad_s = rec.result.steps > 0 ? turn_sum / rec.result.steps : 0.0;
+  rec.goal_alignment = rec.result.steps > 0 ? alignment_sum / rec.result.steps : 0.0;
   return rec;
 }
 
@@ -162,7 +164,7 @@ EvalSummary summarize(const EvalRun& run) {
   std::vector<double> intrusions;
   std::vector<double> discomfort;
   std::vector<double> clearance;
-  std::vector<double> turning;
+  std::vector<double> turning, alignment;
   std::vector<std::vector<double>> expl(run.explanation_names.size());
   for (const EpisodeRecord& e : run.episodes) {
     ++counts[static_cast<int>(e.result.outcome)];
@@ -175,6 +177,7 @@ EvalSummary summarize(const EvalRun& run) {
     discomfort.push_back(e.discomfort_time_s);
     if (e.min_clearance_m >= 0) clearance.push_back(e.min_clearance_m);
     turning.push_back(e.mean_abs_turn_rad_s);
+    alignment.push_back(e.goal_alignment);
     for (const auto& step : e.explanations) {
       for (std::size_t i = 0; i < expl.size() && i < step.size(); ++i) expl[i].push_back(step[i]);
     }
@@ -189,6 +192,7 @@ EvalSummary summarize(const EvalRun& run) {
   s.discomfort_time_s = describe(discomfort);
   s.min_clearance_m = describe(clearance);
   s.mean_abs_turn_rad_s = describe(turning);
+  s.goal_alignment = describe(alignment);
   for (const auto& v : expl) s.explanation.push_back(describe(v));
   return s;
 }
@@ -213,6 +217,7 @@ std::string summary_json(const EvalRun& run, const EvalSummary& s) {
   j["discomfort_time_s"] = to_json(s.discomfort_time_s);
   j["min_clearance_m"] = to_json(s.min_clearance_m);
   j["mean_abs_turn_rad_s"] = to_json(s.mean_abs_turn_rad_s);
+  j["goal_alignment"] = to_json(s.goal_alignment);
   if (!run.explanation_names.empty()) {
     nlohmann::json e = nlohmann::json::object();
     for (std::size_t i = 0; i < run.explanation_names.size() && i < s.explanation.size(); ++i) {
@@ -228,12 +233,12 @@ void write_eval(const EvalRun& run, const EvalSummary& summary, const std::files
   std::ostringstream ep;
   ep.precision(10);
   ep << "episode,seed,outcome,steps,time_s,path_length_m,collisions,min_pedestrian_distance_m,"
-        "personal_space_intrusions,discomfort_time_s,min_clearance_m,mean_abs_turn_rad_s\n";
+        "personal_space_intrusions,discomfort_time_s,min_clearance_m,mean_abs_turn_rad_s,goal_alignment\n";
   for (const EpisodeRecord& e : run.episodes) {
     ep << e.episode << ',' << e.result.seed << ',' << to_string(e.result.outcome) << ',' << e.result.steps << ','
        << e.result.time_s << ',' << e.result.path_length_m << ',' << e.result.collisions << ','
        << e.min_pedestrian_distance_m << ',' << e.personal_space_intrusions << ',' << e.discomfort_time_s << ','
-       << e.min_clearance_m << ',' << e.mean_abs_turn_rad_s << '\n';
+       << e.min_clearance_m << ',' << e.mean_abs_turn_rad_s << ',' << e.goal_alignment << '\n';
   }
   write_file_atomically(dir / "episodes.csv", ep.str());
 

@@ -29,6 +29,9 @@ struct EpisodeRecord {
   double discomfort_time_s = 0.0;           ///< time with the scan inside the discomfort footprint
   double min_clearance_m = -1.0;            ///< shortest LiDAR range seen (distance to anything)
   double mean_abs_turn_rad_s = 0.0;         ///< mean |w| commanded: how much the agent turns
+  /// Mean cosine of the goal's bearing over the steps: 1 when always facing the
+  /// goal, about 0 for an agent that ignores it, -1 driving away.
+  double goal_alignment = 0.0;
   std::vector<Pose2> trajectory;            ///< pose after reset and after every step
   std::vector<PoseContext> context;         ///< per trajectory pose
   std::vector<std::vector<double>> explanations;  ///< per step, if the agent explains
@@ -84,6 +87,7 @@ struct EvalSummary {
   Stat discomfort_time_s;
   Stat min_clearance_m;
   Stat mean_abs_turn_rad_s;
+  Stat goal_alignment;
   std::vector<Stat> explanation;  ///< per explanation value, over all steps
 };
 EvalSummary summarize(const EvalRun& run);
