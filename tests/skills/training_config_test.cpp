@@ -32,7 +32,10 @@ TEST(TrainingConfig, PresetsLoadAndThePaperPresetIsTheReference) {
   EXPECT_EQ(paper.replay_capacity, defaults.replay_capacity);
   EXPECT_DOUBLE_EQ(paper.sac.critic_lr, defaults.sac.critic_lr);
   const TrainingConfig cpu = load_training_config("low", "cpu");
-  EXPECT_LT(cpu.epochs * cpu.updates_per_epoch, paper.epochs * paper.updates_per_epoch);
+  // Less gradient work than the reference (updates x batch), tuned for a CPU.
+  EXPECT_LT(cpu.epochs * cpu.updates_per_epoch * cpu.sac.batch_size,
+            paper.epochs * paper.updates_per_epoch * paper.sac.batch_size);
+  EXPECT_EQ(her_ratio_for(cpu, "low"), 0.5);
   testing::expect_input_error([] { (void)load_training_config("low", "turbo"); }, "turbo", "config", "turbo");
 }
 
