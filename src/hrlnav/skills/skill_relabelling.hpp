@@ -9,7 +9,6 @@
 #include <torch/types.h>
 
 #include "hrlnav/geometry/pose.hpp"
-
 #include "hrlnav/learn/replay_buffer.hpp"
 #include "hrlnav/skills/observation_encoding.hpp"
 
