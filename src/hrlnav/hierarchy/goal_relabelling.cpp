@@ -5,9 +5,7 @@
 namespace hrlnav {
 
 std::pair<torch::Tensor, torch::Tensor> goal_reward(const torch::Tensor& pose, const torch::Tensor& goal, double tolerance) {
-  const torch::Tensor dx = goal.select(1, 0) - pose.select(1, 0);
-  const torch::Tensor dy = goal.select(1, 1) - pose.select(1, 1);
-  const torch::Tensor reached = ((dx * dx + dy * dy) < tolerance * tolerance).to(torch::kFloat);
+  const torch::Tensor reached = (goal_distance(pose, goal) < tolerance).to(torch::kFloat);
   return {reached - 1.0, reached};
 }
 

@@ -7,7 +7,7 @@
 
 #include "hrlnav/learn/replay_buffer.hpp"
 #include "hrlnav/skills/observation_encoding.hpp"
-#include "hrlnav/skills/skill_relabelling.hpp"  // relabel_goal_features
+#include "hrlnav/skills/skill_relabelling.hpp"  // goal_distance, relabel_goal_features
 
 namespace hrlnav {
 

@@ -6,15 +6,11 @@
 
 namespace hrlnav {
 
-namespace {
-
-torch::Tensor distance_to(const torch::Tensor& pose, const torch::Tensor& goal) {
+torch::Tensor goal_distance(const torch::Tensor& pose, const torch::Tensor& goal) {
   const torch::Tensor dx = goal.select(1, 0) - pose.select(1, 0);
   const torch::Tensor dy = goal.select(1, 1) - pose.select(1, 1);
   return torch::sqrt(dx * dx + dy * dy);
 }
-
-}  // namespace
 
 void encode_achieved_pose(const Pose2& pose, std::span<float> out) {
   out[0] = static_cast<float>(pose.x);
@@ -31,7 +27,7 @@ torch::Tensor relabel_goal_features(const torch::Tensor& features, const torch::
   torch::Tensor angle = torch::atan2(dy, dx) - pose.select(1, 2);
   angle = torch::remainder(angle + pi, 2 * pi) - pi;
   torch::Tensor out = features.clone();
-  out.select(1, 0).copy_(torch::sqrt(dx * dx + dy * dy) / encoding.goal_distance_scale - 0.5);
+  out.select(1, 0).copy_(goal_distance(pose, goal) / encoding.goal_distance_scale - 0.5);
   out.select(1, 1).copy_(angle);
   return out;
 }
@@ -52,9 +48,9 @@ std::pair<torch::Tensor, torch::Tensor> relabelled_skill_reward(const learn::Rel
   const torch::Tensor old_success = (t.terminal > 0.5).logical_and(old_after < terms.goal_tolerance);
   const torch::Tensor crashed = (t.terminal > 0.5).logical_and(old_success.logical_not());
   // The same terms towards the new goal, from the poses.
-  const torch::Tensor new_after = distance_to(t.next_achieved, t.goal);
+  const torch::Tensor new_after = goal_distance(t.next_achieved, t.goal);
   const torch::Tensor new_success = new_after < terms.goal_tolerance;
-  const torch::Tensor new_progress = distance_to(t.achieved, t.goal) - new_after;
+  const torch::Tensor new_progress = goal_distance(t.achieved, t.goal) - new_after;
 
   const torch::Tensor delta = w_progress * (new_progress - (old_before - old_after)) +
                               arrival_value * (new_success.to(torch::kFloat) - old_success.to(torch::kFloat));

@@ -18,6 +18,9 @@ namespace hrlnav {
 /// (x, y, heading) into `out` [3].
 void encode_achieved_pose(const Pose2& pose, std::span<float> out);
 
+/// Distance [n] from robots at `pose` [n, >= 2] (x, y first) to goals [n, 2].
+torch::Tensor goal_distance(const torch::Tensor& pose, const torch::Tensor& goal);
+
 /// Rewrites the goal features (distance and heading, encoded as `encoding` does)
 /// of features [n, D] for robots at `pose` [n, 3] (x, y, heading) and goals [n, 2].
 torch::Tensor relabel_goal_features(const torch::Tensor& features, const torch::Tensor& pose, const torch::Tensor& goal,
