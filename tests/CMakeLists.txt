@@ -60,9 +60,12 @@ set_tests_properties(cli.sim_skill_agent PROPERTIES FIXTURES_REQUIRED tiny_skill
 add_test(NAME cli.shipped_models_drive COMMAND hrlnav sim --scenario mall --episodes 1 --seed 1 --max-steps 40
   --agent hrl:${PROJECT_SOURCE_DIR}/models/high.pt:${PROJECT_SOURCE_DIR}/models/skills.pt)
 set_tests_properties(cli.shipped_models_drive PROPERTIES PASS_REGULAR_EXPRESSION "mall: 1 episodes of 'hrl:")
-add_test(NAME cli.shipped_hindsight_skills_drive COMMAND hrlnav sim --scenario mall --episodes 1 --seed 1 --max-steps 40
-  --agent skill:${PROJECT_SOURCE_DIR}/models/skills_hindsight.pt:safe)
-set_tests_properties(cli.shipped_hindsight_skills_drive PROPERTIES PASS_REGULAR_EXPRESSION "mall: 1 episodes of 'skill:")
+# ... and navigate: the shipped pair reaches 81 % of mall goals (docs/RESULTS.md), so at
+# least one arrival in four episodes (all four fail with ~0.1 % chance at that rate).
+add_test(NAME cli.shipped_models_reach_mall_goals COMMAND hrlnav eval --scenario mall --episodes 4 --seed 1 --jobs 2
+  --quiet --agent hrl:${PROJECT_SOURCE_DIR}/models/high.pt:${PROJECT_SOURCE_DIR}/models/skills.pt
+  --out ${CMAKE_CURRENT_BINARY_DIR}/cli_shipped_mall)
+set_tests_properties(cli.shipped_models_reach_mall_goals PROPERTIES PASS_REGULAR_EXPRESSION "success +[1-9][0-9.]* %")
 add_test(NAME cli.train_low_bad_config COMMAND hrlnav train low --config ${CMAKE_CURRENT_SOURCE_DIR}/data/train_low_bad.yaml
   --out ${CMAKE_CURRENT_BINARY_DIR}/cli_train_bad)
 set_tests_properties(cli.train_low_bad_config PROPERTIES PASS_REGULAR_EXPRESSION "train_low_bad.yaml: schedule.updates_per_epoch: must not be negative")
