@@ -10,7 +10,7 @@
 # fewer collisions, as many arrivals as without it; docs/TRAINING.md).
 # her_ratio: half the sampled transitions get a goal the robot reached later in
 # the episode (hindsight), with the progress and arrival terms recomputed: 4-10x
-# more arrivals than without it (docs/TRAINING.md, models/skills_hindsight.pt).
+# more arrivals than without it (docs/TRAINING.md; models/skills.pt is that run).
 sac: {actor_lr: 3.0e-4, critic_lr: 3.0e-4, alpha_lr: 3.0e-4, tau: 5.0e-3, gamma: 0.99, batch_size: 128, initial_alpha: 0.2}
 schedule: {epochs: 130, steps_per_epoch: 5000, updates_per_epoch: 1000, warmup_steps: 5000}
 replay: {capacity: 1000000, save_with_checkpoint: false}
