@@ -66,6 +66,12 @@ add_test(NAME cli.shipped_models_reach_mall_goals COMMAND hrlnav eval --scenario
   --quiet --agent hrl:${PROJECT_SOURCE_DIR}/models/high.pt:${PROJECT_SOURCE_DIR}/models/skills.pt
   --out ${CMAKE_CURRENT_BINARY_DIR}/cli_shipped_mall)
 set_tests_properties(cli.shipped_models_reach_mall_goals PROPERTIES PASS_REGULAR_EXPRESSION "success +[1-9][0-9.]* %")
+# The best skill family (docs/TRAINING.md: goal-oriented 80 % on random worlds) reaches
+# goals: at least one in four episodes (all four fail with ~0.2 % chance at that rate).
+add_test(NAME cli.shipped_long_skills_reach_goals COMMAND hrlnav eval --scenario training --episodes 4 --seed 1
+  --jobs 2 --quiet --agent skill:${PROJECT_SOURCE_DIR}/models/skills_long.pt:goal-oriented
+  --out ${CMAKE_CURRENT_BINARY_DIR}/cli_shipped_long)
+set_tests_properties(cli.shipped_long_skills_reach_goals PROPERTIES PASS_REGULAR_EXPRESSION "success +[1-9][0-9.]* %")
 add_test(NAME cli.train_low_bad_config COMMAND hrlnav train low --config ${CMAKE_CURRENT_SOURCE_DIR}/data/train_low_bad.yaml
   --out ${CMAKE_CURRENT_BINARY_DIR}/cli_train_bad)
 set_tests_properties(cli.train_low_bad_config PROPERTIES PASS_REGULAR_EXPRESSION "train_low_bad.yaml: schedule.updates_per_epoch: must not be negative")
