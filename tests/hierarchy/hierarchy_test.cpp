@@ -65,6 +65,21 @@ TEST(GoalRelabelling, RelabelledTransitionsGetTheRightRewards) {
   EXPECT_GT(reached, 20);  // goals one step ahead are common enough to test both cases
 }
 
+TEST(GoalRelabelling, RelabelledRewardsKeepTheCrashCost) {
+  // Stored: a crash step (cost 5) and a plain step, both short of their goal, and an
+  // arrival. Under new goals the crash keeps its cost and arrival is rescored.
+  EXPECT_EQ(step_reward(false, true, 5.0), -6.0);
+  EXPECT_EQ(step_reward(true, false, 5.0), 0.0);
+  learn::RelabelledTransitions t;
+  t.next_achieved = torch::tensor({{0.0F, 0.0F, 0.0F}, {0.0F, 0.0F, 0.0F}, {2.0F, 0.0F, 0.0F}, {2.0F, 0.0F, 0.0F}});
+  t.reward = torch::tensor({-6.0F, -6.0F, -1.0F, 0.0F});
+  t.terminal = torch::tensor({0.0F, 0.0F, 0.0F, 1.0F});
+  t.goal = torch::tensor({{0.1F, 0.0F}, {5.0F, 0.0F}, {2.0F, 0.2F}, {9.0F, 9.0F}});
+  const auto [reward, terminal] = relabelled_goal_reward(t, 0.5);
+  EXPECT_TRUE(torch::equal(reward, torch::tensor({-5.0F, -6.0F, 0.0F, -1.0F})));
+  EXPECT_TRUE(torch::equal(terminal, torch::tensor({1.0F, 0.0F, 1.0F, 0.0F})));
+}
+
 TEST(Hierarchy, SkillFromActionMapsOntoTheSkillRange) {
   const float lo[5] = {-1, -1, -1, -1, -1}, hi[5] = {1, 1, 1, 1, 1}, mid[5] = {0, 0.5F, -0.5F, 2, -3};
   EXPECT_EQ(skill_from_action(lo), (SkillVector{0, 0, 0, 0, 0}));

@@ -26,6 +26,7 @@ TEST(TrainingConfig, PresetsLoadAndThePaperPresetIsTheReference) {
   const TrainingConfig defaults = parse_training_config("{}", "x");
   EXPECT_EQ(paper.epochs, defaults.epochs);
   EXPECT_FALSE(paper.arrival_credit);  // the reference reward, unchanged
+  EXPECT_EQ(paper.crash_cost, 0.0);
   EXPECT_EQ(paper.goal_curriculum.epochs, 0);  // and its goal distances from the start
   EXPECT_EQ(her_ratio_for(paper, "low"), 0.0);  // no low-level relabelling
   EXPECT_EQ(her_ratio_for(load_training_config("high", "paper"), "high"), 0.8);
@@ -53,7 +54,7 @@ TEST(TrainingConfig, ReadsEverySection) {
 sac: {actor_lr: 0.001, batch_size: 64, hidden: 32, auto_entropy: false}
 schedule: {epochs: 3, steps_per_epoch: 100, updates_per_epoch: 0, warmup_steps: 0}
 replay: {capacity: 5000, save_with_checkpoint: true}
-env: {envs: 2, scenario: mall, reward_scale: 10, arrival_credit: true, goal_curriculum: {epochs: 7, start: [1, 3]}}
+env: {envs: 2, scenario: mall, reward_scale: 10, arrival_credit: true, crash_cost: 5, goal_curriculum: {epochs: 7, start: [1, 3]}}
 skills: {low: [0.1, 0.2, 0, 0, 0], high: [0.1, 0.2, 0, 0, 0.2]}
 eval: {every: 0, episodes: 3, skill: safe}
 threads: 1
@@ -66,6 +67,7 @@ threads: 1
   EXPECT_TRUE(c.save_replay);
   EXPECT_EQ(c.scenario, "mall");
   EXPECT_TRUE(c.arrival_credit);
+  EXPECT_DOUBLE_EQ(c.crash_cost, 5.0);
   EXPECT_EQ(c.goal_curriculum.epochs, 7);
   EXPECT_DOUBLE_EQ(c.goal_curriculum.start_min, 1.0);
   EXPECT_DOUBLE_EQ(c.goal_curriculum.start_max, 3.0);
@@ -95,6 +97,7 @@ TEST(TrainingConfig, BadValuesNameTheFileAndKey) {
       {"replay: {capacity: 10}", "replay.capacity"},
       {"env: {envs: 0}", "env.envs"},
       {"env: {arrival_credit: maybe}", "env.arrival_credit"},
+      {"env: {crash_cost: -1}", "env.crash_cost"},
       {"env: {goal_curriculum: {epochs: -2}}", "env.goal_curriculum.epochs"},
       {"env: {goal_curriculum: {start: [5, 2]}}", "env.goal_curriculum.start"},
       {"env: {goal_curriculum: {start: [-1, 2]}}", "env.goal_curriculum.start"},

@@ -1,8 +1,8 @@
 #pragma once
 // Phase 2's goal task for hindsight relabelling (PAPER.md §5): the achieved goal
 // of an observation is the robot's pose (x, y, heading); a goal is a position.
-// Reward 0 on arrival (within the goal tolerance), -1 otherwise; only arrival
-// ends the task.
+// Reward 0 on arrival (within the goal tolerance), -1 otherwise, minus an
+// optional crash cost (an extension; 0 in the reference); only arrival ends the task.
 #include <torch/types.h>
 
 #include "hrlnav/learn/replay_buffer.hpp"
@@ -11,8 +11,16 @@
 
 namespace hrlnav {
 
-/// (reward, terminal) [n] for robots at `pose` [n, 3] and goals [n, 2].
+/// The reward of one high-level step.
+double step_reward(bool arrived, bool crashed, double crash_cost);
+
+/// (reward, terminal) [n] for robots at `pose` [n, 3] and goals [n, 2], crash cost aside.
 std::pair<torch::Tensor, torch::Tensor> goal_reward(const torch::Tensor& pose, const torch::Tensor& goal, double tolerance);
+
+/// (reward, terminal) [n] of stored transitions under their new goals: goal_reward()
+/// plus the part of the stored reward that does not depend on the goal (the crash
+/// cost: stored reward minus its arrival term).
+std::pair<torch::Tensor, torch::Tensor> relabelled_goal_reward(const learn::RelabelledTransitions& t, double tolerance);
 
 /// The relabelling setup for the learning core's replay buffer.
 learn::GoalRelabelling goal_relabelling(double ratio, const ObservationEncoding& encoding, double tolerance);

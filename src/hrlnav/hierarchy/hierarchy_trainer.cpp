@@ -22,7 +22,8 @@ class HighLevelTask : public TrainingTask {
         low_file_(std::move(low_file)),
         encoding_(skill_encoding_of(*low_, env.lidar.rays)),
         relabelling_(goal_relabelling(her_ratio_for(config, "high"), encoding_, env.goal_tolerance)),
-        rays_(env.lidar.rays) {}
+        rays_(env.lidar.rays),
+        crash_cost_(config.crash_cost) {}
 
   std::string phase() const override { return "high"; }
   const ObservationEncoding& encoding() const override { return encoding_; }
@@ -44,7 +45,9 @@ class HighLevelTask : public TrainingTask {
     return twists_from_actions(encoding_, low_->act(signal, low_features));  // no gradients, deterministic
   }
 
-  double reward(int, const StepResult& step) const override { return step.info.success ? 0.0 : -1.0; }
+  double reward(int, const StepResult& step) const override {
+    return step_reward(step.info.success, step.info.crash, crash_cost_);
+  }
   bool terminal(const StepResult& step) const override { return step.info.success; }
   const learn::GoalRelabelling* relabelling() const override { return &relabelling_; }
   nlohmann::json policy_info() const override { return high_policy_info(*low_, low_file_, encoding_); }
@@ -60,6 +63,7 @@ class HighLevelTask : public TrainingTask {
   ObservationEncoding encoding_;
   learn::GoalRelabelling relabelling_;
   int rays_;
+  double crash_cost_;
 };
 
 }  // namespace

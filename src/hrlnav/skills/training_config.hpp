@@ -28,6 +28,10 @@ struct TrainingConfig {
   /// Phase 1: success also pays the forward term the episode forgoes by ending,
   /// w_forward * v_max / (1 - gamma) (skill_reward). Off in the reference.
   bool arrival_credit = false;
+  /// Phase 2: a crash step costs this much on top of its -1, so that the high level
+  /// learns that a crash (forgiven in training, a failure in evaluation) is worse
+  /// than a slow step. 0 in the reference, which prices a crash only by lost time.
+  double crash_cost = 0.0;
   /// Near goals first, widening to the scenario's range (off in the reference).
   GoalCurriculum goal_curriculum;
   int eval_every = 5;           ///< epochs between evaluations (0: never)
