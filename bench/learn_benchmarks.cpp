@@ -41,10 +41,12 @@ learn::ReplayBuffer random_replay_buffer(int achieved_dim) {
 
 namespace {
 
-void sac_update(benchmark::State& state) {
+void sac_update(benchmark::State& state, learn::Precision precision) {
   learn::configure_runtime();
   const learn::ReplayBuffer buffer = random_replay_buffer(0);
-  learn::Sac sac(kShape, kActions, {}, 1);
+  learn::SacConfig config;
+  config.encoder_precision = precision;
+  learn::Sac sac(kShape, kActions, config, 1);
   Rng rng(2);
   for (int i = 0; i < 3; ++i) sac.update(buffer.sample(256, rng), rng);  // warm-up: allocator, oneDNN kernels
   for (auto _ : state) benchmark::DoNotOptimize(sac.update(buffer.sample(256, rng), rng));
@@ -72,7 +74,12 @@ void replay_sample_batch256(benchmark::State& state) {
 }  // namespace
 
 void register_learn_benchmarks() {
-  benchmark::RegisterBenchmark("learn/sac_update", sac_update)->Unit(benchmark::kMillisecond)->UseRealTime();
+  benchmark::RegisterBenchmark("learn/sac_update", sac_update, learn::Precision::float32)
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime();
+  benchmark::RegisterBenchmark("learn/sac_update_bf16", sac_update, learn::Precision::bfloat16)
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime();
   benchmark::RegisterBenchmark("learn/actor_forward_batch1", actor_forward_batch1)->Unit(benchmark::kMicrosecond)->UseRealTime();
   benchmark::RegisterBenchmark("learn/replay_sample_batch256", replay_sample_batch256)->Unit(benchmark::kMicrosecond)->UseRealTime();
 }

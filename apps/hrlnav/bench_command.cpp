@@ -99,6 +99,7 @@ void add_bench_command(CLI::App& app) {
     const auto& spi = reporter.seconds_per_iter;
     print_figures({
         {"sac_updates_per_s", reporter.items_per_s.at("learn/sac_update/real_time")},
+        {"sac_updates_per_s_bf16", reporter.items_per_s.at("learn/sac_update_bf16/real_time")},
         {"actor_forward_us_batch1", spi.at("learn/actor_forward_batch1/real_time") * 1e6},
         {"replay_sample_us_batch256", spi.at("learn/replay_sample_batch256/real_time") * 1e6},
         {"replay_sample_her_us_batch256", spi.at("skills/replay_sample_her_batch256/real_time") * 1e6},

@@ -49,6 +49,30 @@ TEST(Networks, EnsembleMembersAreIndependentNetworks) {
   EXPECT_FALSE(torch::equal(before[1], after[1]));
 }
 
+TEST(Networks, Bfloat16EncoderFollowsFloat32AndTrainsFloat32Weights) {
+  // The paper network's encoder at both precisions, same weights: outputs and
+  // gradients agree to bfloat16's ~3 significant digits, and stay float32.
+  EnsembleNet net(1, ObservationShape{512, 3}, 3, 2, NetworkShape{});
+  const torch::Tensor signal = torch::rand({8, 512}), extra = torch::rand({8, 3});
+  std::vector<torch::Tensor> outputs, grads;
+  for (Precision p : {Precision::float32, Precision::bfloat16}) {
+    net->set_encoder_precision(p);
+    net->zero_grad();
+    const torch::Tensor out = net->forward(signal, extra);
+    EXPECT_EQ(out.scalar_type(), torch::kFloat);
+    out.square().sum().backward();
+    outputs.push_back(out.detach());
+    grads.push_back(net->named_parameters()["m0_enc_w"].grad().clone());
+  }
+  EXPECT_EQ(grads[1].scalar_type(), torch::kFloat);
+  EXPECT_FALSE(torch::equal(outputs[0], outputs[1]));  // it did run in bfloat16
+  EXPECT_TRUE(torch::allclose(outputs[1], outputs[0], 2e-2, 2e-3));
+  const double grad_error = (grads[1] - grads[0]).norm().item<double>() / grads[0].norm().item<double>();
+  EXPECT_LT(grad_error, 2e-2);
+  EXPECT_EQ(parse_precision(to_string(Precision::bfloat16)), Precision::bfloat16);
+  EXPECT_THROW(parse_precision("float16"), std::invalid_argument);
+}
+
 TEST(Networks, FrozenHeadPassesGradientsOnlyToItsInput) {
   EnsembleNet net(2, kObs, 3, 1, kShape);
   const torch::Tensor signal = torch::rand({4, kObs.signal_length});

@@ -47,15 +47,17 @@ TrainingConfig fast_config() {
   return c;
 }
 
-TEST(Learning, SacLearnsToReachANearGoal) {
-  const auto out = std::filesystem::temp_directory_path() / "hrlnav_learning_test";
+void expect_learning_to_reach_a_near_goal(learn::Precision precision) {
+  const auto out = std::filesystem::temp_directory_path() / ("hrlnav_learning_test_" + learn::to_string(precision));
   std::filesystem::remove_all(out);
   const Scenario room = near_goal_room();
   TrainOptions options;
   options.out = out;
   options.seed = 3;
   options.progress = false;
-  const TrainSummary summary = train_skills(fast_config(), room, options);
+  TrainingConfig config = fast_config();
+  config.sac.encoder_precision = precision;
+  const TrainSummary summary = train_skills(config, room, options);
   EXPECT_EQ(summary.epochs_done, 14);
   std::printf("trained in %.0f s: %.1f updates/s, %.0f env steps/s\n", summary.wall_time_s, summary.updates_per_s,
               summary.env_steps_per_s);
@@ -71,6 +73,13 @@ TEST(Learning, SacLearnsToReachANearGoal) {
   EXPECT_GE(result.success.value, 0.9) << "collisions " << result.collision.value << ", timeouts " << result.timeout.value;
   std::printf("evaluation: success %.2f, collisions %.2f\n", result.success.value, result.collision.value);
   std::filesystem::remove_all(out);
+}
+
+TEST(Learning, SacLearnsToReachANearGoal) { expect_learning_to_reach_a_near_goal(learn::Precision::float32); }
+
+// Trained with the bfloat16 encoder, evaluated in float32 as deployed.
+TEST(Learning, SacLearnsToReachANearGoalWithABfloat16Encoder) {
+  expect_learning_to_reach_a_near_goal(learn::Precision::bfloat16);
 }
 
 }  // namespace

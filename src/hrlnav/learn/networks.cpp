@@ -24,6 +24,14 @@ void fill_uniform(torch::Tensor& t, double bound, Rng& rng) {
 
 }  // namespace
 
+std::string to_string(Precision p) { return p == Precision::bfloat16 ? "bfloat16" : "float32"; }
+
+Precision parse_precision(const std::string& text) {
+  if (text == "float32") return Precision::float32;
+  if (text == "bfloat16") return Precision::bfloat16;
+  throw std::invalid_argument("unknown precision '" + text + "' (float32 or bfloat16)");
+}
+
 int encoder_output_size(int signal_length, int channels) {
   const int l1 = conv_length(signal_length, 5, 2, 1);
   const int l2 = conv_length(l1, 3, 2, 1);
@@ -85,14 +93,18 @@ torch::Tensor EnsembleNetImpl::encode(const torch::Tensor& signal) const {
   const auto options = [](const torch::Tensor& bias) {
     return F::Conv1dFuncOptions().bias(bias).stride(2).padding(1);
   };
-  const torch::Tensor input = signal.view({batch, 1, -1});
+  const bool bf16 = precision_ == Precision::bfloat16;
+  // Casts are differentiable: the float32 weights get their gradients through them.
+  const auto in = [bf16](const torch::Tensor& t) { return bf16 ? t.to(torch::kBFloat16) : t; };
+  const torch::Tensor input = in(signal.view({batch, 1, -1}));
   std::vector<torch::Tensor> encoded;
   for (const Member& p : members_params_) {
-    const torch::Tensor x1 = F::conv1d(input, p.conv1_w, options(p.conv1_b)).relu_();
-    const torch::Tensor x2 = F::conv1d(x1, p.conv2_w, options(p.conv2_b)).relu_();
-    encoded.push_back(torch::addmm(p.enc_b, x2.reshape({batch, -1}), p.enc_w).relu_());
+    const torch::Tensor x1 = F::conv1d(input, in(p.conv1_w), options(in(p.conv1_b))).relu_();
+    const torch::Tensor x2 = F::conv1d(x1, in(p.conv2_w), options(in(p.conv2_b))).relu_();
+    encoded.push_back(torch::addmm(in(p.enc_b), x2.reshape({batch, -1}), in(p.enc_w)).relu_());
   }
-  return torch::stack(encoded);
+  const torch::Tensor out = torch::stack(encoded);
+  return bf16 ? out.to(torch::kFloat) : out;
 }
 
 torch::Tensor EnsembleNetImpl::head(const torch::Tensor& encoded, const torch::Tensor& extra, bool frozen) const {

@@ -26,6 +26,17 @@ struct NetworkShape {
   int hidden = 128;          ///< dense layer after the features join
 };
 
+/// Arithmetic of the encoder (convolutions and dense layer), the bulk of the
+/// network's cost. bfloat16: the products take bfloat16 inputs (float32 weights,
+/// outputs and everything after the encoder stay float32; gradients reach the
+/// float32 weights), which oneDNN runs on AVX512-BF16 / AMX units several times
+/// faster than float32 GEMM. An extension; the paper trains in float32.
+enum class Precision { float32, bfloat16 };
+
+/// "float32" / "bfloat16"; parse_precision throws std::invalid_argument on other text.
+std::string to_string(Precision p);
+Precision parse_precision(const std::string& text);
+
 /// Length of the flattened convolution output for a signal length (4096 for 512).
 int encoder_output_size(int signal_length, int channels);
 
@@ -49,6 +60,9 @@ class EnsembleNetImpl : public torch::nn::Module {
   /// output layer U(-3e-3, 3e-3) as in the SAC reference), independent of torch's RNG.
   void initialise(Rng& rng);
 
+  void set_encoder_precision(Precision p) noexcept { precision_ = p; }
+  Precision encoder_precision() const noexcept { return precision_; }
+
   int members() const noexcept { return members_; }
   ObservationShape observation() const noexcept { return obs_; }
   NetworkShape shape() const noexcept { return shape_; }
@@ -57,6 +71,7 @@ class EnsembleNetImpl : public torch::nn::Module {
   int members_;
   ObservationShape obs_;
   NetworkShape shape_;
+  Precision precision_ = Precision::float32;
   struct Member {
     torch::Tensor conv1_w, conv1_b;  // [C, 1, 1, 5]
     torch::Tensor conv2_w, conv2_b;  // [C, C, 1, 3]

@@ -43,6 +43,7 @@ Sac::Sac(ObservationShape obs, int action_dim, SacConfig config, std::uint64_t s
   Rng rng(seed);
   actor_->initialise(rng);
   critic_->initialise(rng);
+  for (EnsembleNet* net : {&actor_, &critic_, &target_critic_}) (*net)->set_encoder_precision(config.encoder_precision);
   actor_->to(device);
   critic_->to(device);
   target_critic_->to(device);

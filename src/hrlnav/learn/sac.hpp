@@ -31,6 +31,7 @@ struct SacConfig {
   double log_std_min = -20.0;
   double log_std_max = 2.0;
   NetworkShape network;
+  Precision encoder_precision = Precision::float32;  ///< of all networks in updates and actions
 };
 
 struct UpdateMetrics {

@@ -44,7 +44,8 @@ TrainingConfig parse_training_config(const std::string& yaml_text, const std::st
   };
   if (const YAML::Node n = root["sac"]) {
     r.only_keys(n, "sac", {"actor_lr", "critic_lr", "alpha_lr", "tau", "gamma", "batch_size", "initial_alpha",
-                           "auto_entropy", "target_entropy", "channels", "encoder_hidden", "hidden"});
+                           "auto_entropy", "target_entropy", "channels", "encoder_hidden", "hidden",
+                           "encoder_precision"});
     learn::SacConfig& s = c.sac;
     if (n["actor_lr"]) s.actor_lr = in_range(n["actor_lr"], "sac.actor_lr", 1e-8, 1.0);
     if (n["critic_lr"]) s.critic_lr = in_range(n["critic_lr"], "sac.critic_lr", 1e-8, 1.0);
@@ -58,6 +59,14 @@ TrainingConfig parse_training_config(const std::string& yaml_text, const std::st
     if (n["channels"]) s.network.channels = positive(n["channels"], "sac.channels");
     if (n["encoder_hidden"]) s.network.encoder_hidden = positive(n["encoder_hidden"], "sac.encoder_hidden");
     if (n["hidden"]) s.network.hidden = positive(n["hidden"], "sac.hidden");
+    if (n["encoder_precision"]) {
+      const std::string text = r.text(n["encoder_precision"], "sac.encoder_precision");
+      try {
+        s.encoder_precision = learn::parse_precision(text);
+      } catch (const std::invalid_argument& e) {
+        r.fail("sac.encoder_precision", e.what());
+      }
+    }
   }
   if (const YAML::Node n = root["schedule"]) {
     r.only_keys(n, "schedule", {"epochs", "steps_per_epoch", "updates_per_epoch", "warmup_steps"});
