@@ -1,13 +1,19 @@
 # hrlnav_test(NAME SOURCES ... DEPS ...): one GoogleTest binary per library.
 function(hrlnav_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  # SERIAL: tests that use every core (training with all threads) run alone: two of
+  # them side by side oversubscribe OpenMP and each runs many times slower.
+  cmake_parse_arguments(ARG "SERIAL" "" "SOURCES;DEPS" ${ARGN})
   add_executable(test_${name} ${ARG_SOURCES})
   target_link_libraries(test_${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
   target_include_directories(test_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(test_${name} PRIVATE
     HRLNAV_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
     HRLNAV_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
-  gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${name})
+  set(serial FALSE)
+  if(ARG_SERIAL)
+    set(serial TRUE)
+  endif()
+  gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${name} RUN_SERIAL ${serial})
 endfunction()
 
 hrlnav_test(core SOURCES core/random_test.cpp core/atomic_file_test.cpp core/thread_pool_test.cpp core/progress_test.cpp DEPS hrlnav::core)
@@ -45,7 +51,7 @@ hrlnav_test(skills SOURCES skills/skill_vector_test.cpp skills/training_config_t
   skills/skill_relabelling_test.cpp
   DEPS hrlnav::skills)
 # SAC must learn to reach a near goal (about a minute on 2 cores; skipped under sanitizers).
-hrlnav_test(learning SOURCES skills/learning_test.cpp DEPS hrlnav::skills)
+hrlnav_test(learning SERIAL SOURCES skills/learning_test.cpp DEPS hrlnav::skills)
 
 # Phase-1 training and a trained skill driving, end to end.
 add_test(NAME cli.train_low_tiny COMMAND hrlnav train low --config ${CMAKE_CURRENT_SOURCE_DIR}/data/train_low_tiny.yaml
