@@ -9,11 +9,7 @@ function(hrlnav_test name)
   target_compile_definitions(test_${name} PRIVATE
     HRLNAV_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
     HRLNAV_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
-  set(serial FALSE)
-  if(ARG_SERIAL)
-    set(serial TRUE)
-  endif()
-  gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${name} RUN_SERIAL ${serial})
+  gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${name} RUN_SERIAL ${ARG_SERIAL})
 endfunction()
 
 hrlnav_test(core SOURCES core/random_test.cpp core/atomic_file_test.cpp core/thread_pool_test.cpp core/progress_test.cpp DEPS hrlnav::core)

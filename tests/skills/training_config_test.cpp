@@ -26,7 +26,7 @@ TEST(TrainingConfig, PresetsLoadAndThePaperPresetIsTheReference) {
   const TrainingConfig defaults = parse_training_config("{}", "x");
   EXPECT_EQ(paper.epochs, defaults.epochs);
   EXPECT_FALSE(paper.arrival_credit);  // the reference reward, unchanged
-  EXPECT_EQ(paper.crash_cost, 0.0);
+  EXPECT_EQ(load_training_config("high", "paper").crash_cost, 0.0);  // phase 2: the paper's reward
   EXPECT_EQ(paper.goal_curriculum.epochs, 0);  // and its goal distances from the start
   EXPECT_EQ(her_ratio_for(paper, "low"), 0.0);  // no low-level relabelling
   EXPECT_EQ(her_ratio_for(load_training_config("high", "paper"), "high"), 0.8);
