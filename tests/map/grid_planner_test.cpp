@@ -81,6 +81,26 @@ TEST(GridPlanner, EightConnectedTakesDiagonalsWithoutCuttingCorners) {
   EXPECT_NEAR(around->length_m, 2.0, 1e-9);  // up, then right: no diagonal past the corner
 }
 
+TEST(GridPlanner, EightConnectedFindsLongRoutesWheneverOneExists) {
+  // Long diagonal-rich routes: with float path costs the sums of sqrt(2) steps
+  // drifted past the stale-entry tolerance and the search gave up on reachable goals.
+  OccupancyGrid grid(GridGeometry{80, 80, 0.25, {0, 0}});
+  for (int x = 0; x < 60; ++x) {
+    for (int y = 38; y < 42; ++y) grid.set({x, y}, OccupancyGrid::kOccupied);
+  }
+  const CostMap cost = as_cost_map(grid);
+  GridPlanner planner(cost, Connectivity::kEight);
+  Rng rng(11);
+  for (int q = 0; q < 50; ++q) {
+    const CellIndex s{static_cast<int>(rng.uniform_int(0, 79)), static_cast<int>(rng.uniform_int(0, 37))};
+    const CellIndex t{static_cast<int>(rng.uniform_int(0, 79)), static_cast<int>(rng.uniform_int(42, 79))};
+    ASSERT_GE(bfs_length(cost, s, t), 0);
+    const auto path = planner.plan(s, t);
+    ASSERT_TRUE(path.has_value()) << "query " << q;
+    EXPECT_EQ(path->cells.back(), t);
+  }
+}
+
 TEST(GridPlanner, BlockedEndsOrNoRouteGiveNothing) {
   OccupancyGrid grid(GridGeometry{10, 10, 1.0, {0, 0}});
   grid.fill_rect({5, 0}, {5, 9}, OccupancyGrid::kOccupied);

@@ -46,7 +46,7 @@ std::optional<GridPath> GridPlanner::plan(CellIndex start, CellIndex goal) {
   std::priority_queue<Entry> open;
   const auto s = static_cast<std::uint32_t>(geo.index(start));
   const auto target = static_cast<std::uint32_t>(geo.index(goal));
-  g_[s] = 0.0F;
+  g_[s] = 0.0;
   parent_[s] = s;
   visit_[s] = generation_;
   open.push({heuristic(start), s});
@@ -70,9 +70,9 @@ std::optional<GridPath> GridPlanner::plan(CellIndex start, CellIndex goal) {
       const auto ni = static_cast<std::uint32_t>(geo.index(nb));
       const double step = k < 4 ? 1.0 : std::numbers::sqrt2;
       const double gn = gc + step;
-      if (visit_[ni] == generation_ && static_cast<double>(g_[ni]) <= gn + 1e-9) continue;
+      if (visit_[ni] == generation_ && g_[ni] <= gn + 1e-9) continue;
       visit_[ni] = generation_;
-      g_[ni] = static_cast<float>(gn);
+      g_[ni] = gn;
       parent_[ni] = e.index;
       open.push({gn + heuristic(nb), ni});
     }

@@ -35,7 +35,7 @@ class GridPlanner {
  private:
   const CostMap* map_;
   Connectivity connectivity_;
-  std::vector<float> g_;
+  std::vector<double> g_;  ///< double: float sums of sqrt(2) steps drift past the stale-entry tolerance
   std::vector<std::uint32_t> parent_;
   std::vector<std::uint32_t> visit_;  ///< generation stamp: avoids clearing g_ per query
   std::uint32_t generation_ = 0;
