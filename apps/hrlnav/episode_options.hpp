@@ -5,9 +5,11 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "hrlnav/hierarchy/hrl_agent.hpp"
+#include "hrlnav/planning/route_guide.hpp"
 #include "hrlnav/scenario/scenario.hpp"
 
 namespace hrlnav::cli {
@@ -17,6 +19,12 @@ struct EpisodeOptions {
   std::string agent;
   int episodes = 1;
   std::uint64_t seed = 0;
+  bool route_guide = false;
+  RouteGuideConfig route;
+
+  std::optional<RouteGuideConfig> route_or_none() const {
+    return route_guide ? std::optional<RouteGuideConfig>(route) : std::nullopt;
+  }
 
   /// The agent, made for the scenario's robot and sensor.
   std::unique_ptr<Agent> make_agent_for(const Scenario& s) const { return make_navigation_agent(agent, {s.env.robot, s.env.lidar}); }
@@ -27,6 +35,11 @@ inline void add_episode_options(CLI::App* cmd, EpisodeOptions& o) {
   cmd->add_option("--agent", o.agent, "agent spec: idle, random, straight, dwa[:key=value,...], skill:POLICY.pt:SKILL, hrl:HIGH.pt[:LOW.pt]")->capture_default_str();
   cmd->add_option("--episodes", o.episodes, "number of episodes")->check(CLI::PositiveNumber)->capture_default_str();
   cmd->add_option("--seed", o.seed, "run seed; episode k uses derive_seed(seed, 0, k)")->capture_default_str();
+  cmd->add_flag("--route-guide", o.route_guide,
+                "guide the agent along an A* route on the scenario's map: it sees a waypoint --lookahead "
+                "metres ahead as its goal (off: the paper's protocol, no global planner)");
+  cmd->add_option("--lookahead", o.route.lookahead_m, "route guide: metres of route between the robot and its waypoint")
+      ->check(CLI::PositiveNumber)->capture_default_str();
 }
 
 }  // namespace hrlnav::cli

@@ -13,7 +13,7 @@ namespace hrlnav::cli {
 void add_eval_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("eval", "Evaluate an agent: many episodes in parallel, metrics to CSV/JSON");
   struct Args : EpisodeOptions {
-    Args() : EpisodeOptions{"mall", "dwa", 100, 0} {}
+    Args() : EpisodeOptions{"mall", "dwa", 100, 0, false, {}} {}
     int jobs = 0;
     std::string out;
     bool json = false;
@@ -33,6 +33,7 @@ void add_eval_command(CLI::App& app) {
     options.seed = args->seed;
     options.jobs = args->jobs > 0 ? args->jobs : static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
     options.progress = !args->quiet;
+    options.route = args->route_or_none();
     const EvalRun run = evaluate(scenario, *agent, options);
     const EvalSummary s = summarize(run);
     if (!args->out.empty()) write_eval(run, s, args->out);

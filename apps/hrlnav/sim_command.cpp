@@ -19,7 +19,7 @@ namespace hrlnav::cli {
 void add_sim_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("sim", "Run episodes of an agent in a scenario");
   struct Args : EpisodeOptions {
-    Args() : EpisodeOptions{"training", "straight", 1, 0} {}
+    Args() : EpisodeOptions{"training", "straight", 1, 0, false, {}} {}
     std::string gif;
     std::string png;
     int gif_every = 2;
@@ -63,7 +63,7 @@ void add_sim_command(CLI::App& app) {
           gif->add_frame(frame);
         };
       }
-      const EpisodeResult r = run_episode(env, *agent, seed, observer);
+      const EpisodeResult r = run_episode(env, *agent, seed, observer, args->route_or_none());
       if (gif) {
         gif->finish();
         fmt::print("wrote {} ({} frames)\n", args->gif, gif->frames());

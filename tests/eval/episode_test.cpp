@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <memory>
+#include <numbers>
 
 #include "hrlnav/crowd/pedestrians.hpp"
 #include "support/test_worlds.hpp"
@@ -43,6 +45,40 @@ TEST(RunEpisode, DrivingIntoAStandingPedestrianIsACollision) {
   EXPECT_EQ(r.outcome, Outcome::kCollision);
   EXPECT_LT(env.pose().x, 8.0);
   EXPECT_STREQ(to_string(r.outcome), "collision");
+}
+
+/// The 20 m room with a wall across it from the left side to x = 14 m (y = 9.8-10.2):
+/// the goal straight above the start is reached only round the wall's right end.
+NavEnvConfig room_with_long_wall() {
+  OccupancyGrid map = testing::walled_room(400, 400);
+  map.fill_rect({0, 196}, {279, 204}, OccupancyGrid::kOccupied);
+  NavEnvConfig config = testing::fixed_episode(std::move(map), {3, 5, 0}, {3, 15}, 600);
+  config.cost_map.inflation_radius = 1.2;  // room for the 1.2 m wide footprint to turn
+  return config;
+}
+
+TEST(RunEpisode, ARouteGuideLeadsRoundAWallThatStopsTheBareAgent) {
+  NavEnv bare(room_with_long_wall());
+  StraightAgent agent{RobotConfig{}};
+  EXPECT_EQ(run_episode(bare, agent, 3).outcome, Outcome::kCollision);
+
+  NavEnv guided(room_with_long_wall());
+  const EpisodeResult r = run_episode(guided, agent, 3, {}, RouteGuideConfig{});
+  EXPECT_EQ(r.outcome, Outcome::kSuccess);
+  EXPECT_GT(r.path_length_m, 2 * 11.0);  // up to the wall's end (x = 14 m) and back
+  double max_x = 0.0;
+  for (const Vec2 p : guided.trail()) max_x = std::max(max_x, p.x);
+  EXPECT_GT(max_x, 14.0);
+}
+
+TEST(AimAt, GivesTheTargetsDistanceAndBearingInTheRobotFrame) {
+  Observation obs;
+  aim_at(obs, {1.0, 1.0, std::numbers::pi / 2}, {1.0, 4.0});  // straight ahead, 3 m
+  EXPECT_NEAR(obs.goal_distance, 3.0, 1e-12);
+  EXPECT_NEAR(obs.goal_angle, 0.0, 1e-12);
+  aim_at(obs, {1.0, 1.0, std::numbers::pi / 2}, {3.0, 1.0});  // to the right
+  EXPECT_NEAR(obs.goal_distance, 2.0, 1e-12);
+  EXPECT_NEAR(obs.goal_angle, -std::numbers::pi / 2, 1e-12);
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 #include "hrlnav/eval/episode.hpp"
 
+#include <cmath>
+
 #include "hrlnav/map/grid_planner.hpp"
 
 namespace hrlnav {
@@ -13,13 +15,27 @@ const char* to_string(Outcome o) noexcept {
   return "?";
 }
 
-EpisodeResult run_episode(NavEnv& env, Agent& agent, std::uint64_t seed, const StepObserver& observer) {
+void aim_at(Observation& observation, const Pose2& pose, Vec2 target) {
+  const Vec2 rel = target - pose.position();
+  observation.goal_distance = rel.norm();
+  observation.goal_angle = wrap_angle(std::atan2(rel.y, rel.x) - pose.theta);
+}
+
+EpisodeResult run_episode(NavEnv& env, Agent& agent, std::uint64_t seed, const StepObserver& observer,
+                          const std::optional<RouteGuideConfig>& route) {
   EpisodeResult result;
   result.seed = seed;
   Observation obs = env.reset(seed);
   agent.reset(seed);
+  // Made after reset: generated scenarios build a new world (and cost map) per episode.
+  std::optional<RouteGuide> guide;
+  if (route) {
+    guide.emplace(env.world().cost_map, *route);
+    guide->reset(env.pose().position(), env.goal());
+  }
   if (observer) observer(env, nullptr);
   for (;;) {
+    if (guide) aim_at(obs, env.pose(), guide->target(env.pose().position()));
     const StepResult r = env.step(agent.act(obs));
     result.collisions += r.info.crash ? 1 : 0;
     if (observer) observer(env, &r);
@@ -30,6 +46,7 @@ EpisodeResult run_episode(NavEnv& env, Agent& agent, std::uint64_t seed, const S
     }
   }
   result.steps = env.steps();
+  if (guide) result.route_replans = guide->replans();
   result.time_s = env.steps() * env.config().robot.dt;
   result.path_length_m = polyline_length(env.trail());
   return result;

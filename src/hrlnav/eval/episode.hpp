@@ -3,9 +3,11 @@
 // reports about it.
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "hrlnav/agents/agent.hpp"
+#include "hrlnav/planning/route_guide.hpp"
 
 namespace hrlnav {
 
@@ -19,12 +21,19 @@ struct EpisodeResult {
   double time_s = 0.0;
   double path_length_m = 0.0;
   int collisions = 0;  ///< crash steps (more than one only when crashes do not end episodes)
+  int route_replans = 0;  ///< with a route guide: times the robot left its route
 };
 
 /// Called after reset (step 0) and after every step, e.g. to record frames.
 using StepObserver = std::function<void(const NavEnv& env, const StepResult* last)>;
 
-/// Resets `env` and `agent` with `seed` and runs until the episode ends.
-EpisodeResult run_episode(NavEnv& env, Agent& agent, std::uint64_t seed, const StepObserver& observer = {});
+/// Resets `env` and `agent` with `seed` and runs until the episode ends. With a
+/// `route`, the agent sees the carrot of a RouteGuide on the world's cost map as
+/// its goal (the episode still ends at the real goal).
+EpisodeResult run_episode(NavEnv& env, Agent& agent, std::uint64_t seed, const StepObserver& observer = {},
+                          const std::optional<RouteGuideConfig>& route = std::nullopt);
+
+/// Replaces the observation's goal (distance, bearing) by `target`, seen from `pose`.
+void aim_at(Observation& observation, const Pose2& pose, Vec2 target);
 
 }  // namespace hrlnav

@@ -71,7 +71,7 @@ EpisodeRecord run_recorded(const NavEnv& prototype, const Agent& agent_prototype
     }
     rec.context.push_back(ctx);
   };
-  rec.result = run_episode(env, *agent, derive_seed(options.seed, 0, static_cast<std::uint64_t>(k)), observer);
+  rec.result = run_episode(env, *agent, derive_seed(options.seed, 0, static_cast<std::uint64_t>(k)), observer, options.route);
   rec.min_pedestrian_distance_m = std::isfinite(min_gap) ? min_gap : -1.0;
   rec.min_clearance_m = std::isfinite(min_range) ? min_range : -1.0;
   rec.mean_abs_turn_rad_s = rec.result.steps > 0 ? turn_sum / rec.result.steps : 0.0;
@@ -205,6 +205,12 @@ std::string summary_json(const EvalRun& run, const EvalSummary& s) {
   j["episodes"] = s.episodes;
   j["seed"] = run.options.seed;
   j["jobs"] = run.options.jobs;
+  if (run.options.route) {
+    j["route_guide"] = {{"lookahead_m", run.options.route->lookahead_m},
+                        {"replan_distance_m", run.options.route->replan_distance_m}};
+  } else {
+    j["route_guide"] = nullptr;
+  }
   j["wall_time_s"] = run.wall_time_s;
   j["success_rate"] = to_json(s.success);
   j["collision_rate"] = to_json(s.collision);
@@ -233,12 +239,13 @@ void write_eval(const EvalRun& run, const EvalSummary& summary, const std::files
   std::ostringstream ep;
   ep.precision(10);
   ep << "episode,seed,outcome,steps,time_s,path_length_m,collisions,min_pedestrian_distance_m,"
-        "personal_space_intrusions,discomfort_time_s,min_clearance_m,mean_abs_turn_rad_s,goal_alignment\n";
+        "personal_space_intrusions,discomfort_time_s,min_clearance_m,mean_abs_turn_rad_s,goal_alignment,route_replans\n";
   for (const EpisodeRecord& e : run.episodes) {
     ep << e.episode << ',' << e.result.seed << ',' << to_string(e.result.outcome) << ',' << e.result.steps << ','
        << e.result.time_s << ',' << e.result.path_length_m << ',' << e.result.collisions << ','
        << e.min_pedestrian_distance_m << ',' << e.personal_space_intrusions << ',' << e.discomfort_time_s << ','
-       << e.min_clearance_m << ',' << e.mean_abs_turn_rad_s << ',' << e.goal_alignment << '\n';
+       << e.min_clearance_m << ',' << e.mean_abs_turn_rad_s << ',' << e.goal_alignment << ','
+       << e.result.route_replans << '\n';
   }
   write_file_atomically(dir / "episodes.csv", ep.str());
 

@@ -4,6 +4,7 @@
 // and social ones, and the trajectories and explanations for the report.
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,9 @@ struct EvalOptions {
   int jobs = 1;
   double personal_space_m = 0.5;
   bool progress = true;  ///< progress line on stderr
+  /// A global route on the scenario's map guides the agent (see RouteGuide); off:
+  /// the paper's protocol, the agent sees only the goal.
+  std::optional<RouteGuideConfig> route;
 };
 
 struct EvalRun {

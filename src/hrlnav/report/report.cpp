@@ -193,6 +193,8 @@ EvalData load_eval_dir(const std::filesystem::path& dir) {
   }
   try {
     d.agent = agent_label(j.at("agent").get<std::string>());
+    // Route-guided runs are a different setting from the paper's: label them apart.
+    if (j.contains("route_guide") && !j.at("route_guide").is_null()) d.agent += "+route";
     d.scenario = j.at("scenario").get<std::string>();
     d.scenario_source = j.value("scenario_source", std::string());
     d.episodes = j.at("episodes").get<int>();

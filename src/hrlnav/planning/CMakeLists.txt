@@ -1,0 +1,1 @@
+hrlnav_library(planning SOURCES route_guide.cpp DEPS hrlnav::map)

@@ -1,0 +1,126 @@
+#include "hrlnav/planning/route_guide.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace hrlnav {
+
+void validate(const RouteGuideConfig& config) {
+  const auto positive = [](double v, const char* field) {
+    if (!(v > 0.0) || !std::isfinite(v)) {
+      throw std::invalid_argument(std::string("route guide: ") + field + " must be a positive number of metres");
+    }
+  };
+  positive(config.lookahead_m, "lookahead_m");
+  positive(config.replan_distance_m, "replan_distance_m");
+  if (!(config.snap_radius_m >= 0.0) || !std::isfinite(config.snap_radius_m)) {
+    throw std::invalid_argument("route guide: snap_radius_m must be >= 0 m");
+  }
+  if (!(config.clearance_m >= 0.0) || !std::isfinite(config.clearance_m)) {
+    throw std::invalid_argument("route guide: clearance_m must be >= 0 m");
+  }
+}
+
+RouteGuide::RouteGuide(const CostMap& cost_map, const RouteGuideConfig& config)
+    : map_(&cost_map), config_(config), planner_(cost_map, Connectivity::kEight) {
+  validate(config_);
+}
+
+bool RouteGuide::reset(Vec2 start, Vec2 goal) {
+  goal_ = goal;
+  replans_ = 0;
+  return plan_from(start);
+}
+
+Vec2 RouteGuide::snap_to_free(Vec2 p) const {
+  const GridGeometry& g = map_->geometry();
+  const CellIndex c = g.world_to_cell(p);
+  if (!map_->is_blocked(c)) return p;
+  // Rings of growing radius; within a ring the nearest free cell centre wins.
+  const int max_r = static_cast<int>(std::ceil(config_.snap_radius_m / g.resolution));
+  for (int r = 1; r <= max_r; ++r) {
+    double best = std::numeric_limits<double>::infinity();
+    Vec2 best_p = p;
+    for (int dy = -r; dy <= r; ++dy) {
+      for (int dx = -r; dx <= r; ++dx) {
+        if (std::abs(dx) != r && std::abs(dy) != r) continue;
+        const CellIndex n{c.x + dx, c.y + dy};
+        if (map_->is_blocked(n)) continue;
+        const Vec2 q = g.cell_center(n);
+        const double d = distance(p, q);
+        if (d < best && d <= config_.snap_radius_m) {
+          best = d;
+          best_p = q;
+        }
+      }
+    }
+    if (std::isfinite(best)) return best_p;
+  }
+  return p;
+}
+
+bool RouteGuide::clear_line(Vec2 a, Vec2 b, double clearance) const {
+  const GridGeometry& g = map_->geometry();
+  const double step = 0.5 * g.resolution;
+  const int n = std::max(1, static_cast<int>(std::ceil(distance(a, b) / step)));
+  for (int k = 0; k <= n; ++k) {
+    const CellIndex c = g.world_to_cell(a + (b - a) * (static_cast<double>(k) / n));
+    if (!g.contains(c) || map_->clearance(c) < clearance) return false;
+  }
+  return true;
+}
+
+bool RouteGuide::plan_from(Vec2 start) {
+  route_.clear();
+  arc_.clear();
+  progress_ = 0;
+  const auto path = planner_.plan(snap_to_free(start), snap_to_free(goal_));
+  if (!path) return false;
+  route_ = planner_.to_world(*path);
+  // The route ends at the goal itself, not at the centre of its (possibly snapped) cell.
+  route_.back() = goal_;
+  arc_.resize(route_.size());
+  arc_[0] = 0.0;
+  for (std::size_t i = 1; i < route_.size(); ++i) arc_[i] = arc_[i - 1] + distance(route_[i - 1], route_[i]);
+  return true;
+}
+
+Vec2 RouteGuide::target(Vec2 position) {
+  if (route_.empty()) return goal_;
+  // Advance the route point nearest the robot, searching a window ahead: the
+  // robot moves < 1 m per step, and a monotone index never snaps back to an
+  // earlier leg of a route that doubles back past it.
+  const double window_m = config_.lookahead_m + 2.0 * config_.replan_distance_m;
+  std::size_t best = progress_;
+  double best_d = distance(position, route_[progress_]);
+  for (std::size_t i = progress_ + 1; i < route_.size() && arc_[i] - arc_[progress_] <= window_m; ++i) {
+    const double d = distance(position, route_[i]);
+    if (d < best_d) {
+      best_d = d;
+      best = i;
+    }
+  }
+  progress_ = best;
+  if (best_d > config_.replan_distance_m) {
+    ++replans_;
+    if (!plan_from(position)) return goal_;
+  }
+  // The farthest route point within the lookahead that the robot sees along a
+  // clear line; near walls the clearance asked for is the robot's own.
+  const GridGeometry& g = map_->geometry();
+  const CellIndex here = g.world_to_cell(position);
+  const double here_clearance = g.contains(here) ? map_->clearance(here) : 0.0;
+  const double clearance = std::min(config_.clearance_m, here_clearance);
+  const double limit = arc_[progress_] + config_.lookahead_m;
+  std::size_t carrot = std::min(progress_ + 1, route_.size() - 1);
+  for (std::size_t i = progress_ + 1; i < route_.size() && arc_[i] <= limit; ++i) {
+    if (!clear_line(position, route_[i], clearance)) break;
+    carrot = i;
+  }
+  return route_[carrot];
+}
+
+}  // namespace hrlnav

@@ -1,0 +1,62 @@
+#pragma once
+// A global route for a local policy: A* on the static cost map from the robot to
+// the goal, and a "carrot" — the route point a fixed arc length ahead of the
+// robot — that stands in for the goal the policy sees. This is how a local planner
+// is deployed with a map (a global planner feeding it waypoints); the paper
+// evaluates without one (PAPER.md §7), so it is an option, off by default.
+#include <cstddef>
+#include <vector>
+
+#include "hrlnav/geometry/pose.hpp"
+#include "hrlnav/map/cost_map.hpp"
+#include "hrlnav/map/grid_planner.hpp"
+
+namespace hrlnav {
+
+struct RouteGuideConfig {
+  double lookahead_m = 3.0;        ///< arc length from the robot's route point to the carrot
+  double replan_distance_m = 1.5;  ///< replan when the robot is farther than this from the route
+  double snap_radius_m = 2.0;      ///< how far to look for a free cell when an end lies in the inflation
+  /// The straight line to the carrot must keep this far from obstacles (or as far as
+  /// the robot is now, if less): the carrot never lies round a corner.
+  double clearance_m = 1.0;
+};
+
+/// Throws std::invalid_argument naming the field if a value is out of range.
+void validate(const RouteGuideConfig& config);
+
+class RouteGuide {
+ public:
+  /// `cost_map` must outlive the guide.
+  RouteGuide(const CostMap& cost_map, const RouteGuideConfig& config = {});
+
+  /// Plans a new route from `start` to `goal`. False if there is none (the carrot is then the goal).
+  bool reset(Vec2 start, Vec2 goal);
+  /// The point the local policy should head for from `position`: the farthest
+  /// route point within the lookahead that is in clear line of sight (the goal
+  /// itself near the end). Replans from `position` when the robot has left the route.
+  Vec2 target(Vec2 position);
+
+  bool has_route() const noexcept { return !route_.empty(); }
+  const std::vector<Vec2>& route() const noexcept { return route_; }
+  int replans() const noexcept { return replans_; }
+
+ private:
+  bool plan_from(Vec2 start);
+  /// The nearest unblocked cost-map cell centre within the snap radius, or `p` if
+  /// `p` is free or none is.
+  Vec2 snap_to_free(Vec2 p) const;
+  /// True if the segment keeps at least `clearance` from obstacles.
+  bool clear_line(Vec2 a, Vec2 b, double clearance) const;
+
+  const CostMap* map_;
+  RouteGuideConfig config_;
+  GridPlanner planner_;
+  Vec2 goal_;
+  std::vector<Vec2> route_;
+  std::vector<double> arc_;  ///< cumulative arc length along route_
+  std::size_t progress_ = 0;  ///< index of the route point nearest the robot (never moves back)
+  int replans_ = 0;
+};
+
+}  // namespace hrlnav
