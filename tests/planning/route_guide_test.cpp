@@ -24,10 +24,15 @@ OccupancyGrid u_turn_room() {
 
 CostMap cost_map_of(const OccupancyGrid& grid, double inflation) { return CostMap(grid, {0.25, inflation}); }
 
-TEST(RouteGuide, LeadsRoundTheWallInsteadOfStraightAtTheGoal) {
+/// The U-turn room, its cost map (0.5 m inflation) and a guide with a 3 m lookahead.
+class URoom : public ::testing::Test {
+ protected:
   const OccupancyGrid grid = u_turn_room();
   const CostMap cost = cost_map_of(grid, 0.5);
-  RouteGuide guide(cost, {3.0, 1.5, 2.0, 0.6});
+  RouteGuide guide{cost, {3.0, 1.5, 2.0, 0.6}};
+};
+
+TEST_F(URoom, LeadsRoundTheWallInsteadOfStraightAtTheGoal) {
   const Vec2 start{2.0, 2.5}, goal{2.0, 7.5};
   ASSERT_TRUE(guide.reset(start, goal));
   // The route goes round the wall's end: it reaches x > 15 m.
@@ -55,20 +60,14 @@ TEST(RouteGuide, LeadsRoundTheWallInsteadOfStraightAtTheGoal) {
   EXPECT_GT(hops, 100);  // the route is ~30 m long: the straight 5 m was never taken
 }
 
-TEST(RouteGuide, TheLastLookaheadAimsAtTheGoalItself) {
-  const OccupancyGrid grid = u_turn_room();
-  const CostMap cost = cost_map_of(grid, 0.5);
-  RouteGuide guide(cost, {3.0, 1.5, 2.0, 0.6});
+TEST_F(URoom, TheLastLookaheadAimsAtTheGoalItself) {
   const Vec2 start{2.0, 2.5}, goal{6.0, 2.5};
   ASSERT_TRUE(guide.reset(start, goal));
   const Vec2 near_goal{4.5, 2.5};
   EXPECT_EQ(guide.target(near_goal), goal);
 }
 
-TEST(RouteGuide, ReplansWhenTheRobotLeavesTheRoute) {
-  const OccupancyGrid grid = u_turn_room();
-  const CostMap cost = cost_map_of(grid, 0.5);
-  RouteGuide guide(cost, {3.0, 1.5, 2.0, 0.6});
+TEST_F(URoom, ReplansWhenTheRobotLeavesTheRoute) {
   ASSERT_TRUE(guide.reset({2.0, 2.5}, {2.0, 7.5}));
   (void)guide.target({2.0, 2.5});
   // Pushed (say, by a crowd) 1.7 m sideways to (5, 1): off the route.
