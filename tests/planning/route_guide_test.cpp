@@ -22,14 +22,11 @@ OccupancyGrid u_turn_room() {
   return grid;
 }
 
-CostMap cost_map_of(const OccupancyGrid& grid, double inflation) { return CostMap(grid, {0.25, inflation}); }
-
-/// The U-turn room, its cost map (0.5 m inflation) and a guide with a 3 m lookahead.
+/// The U-turn room and a guide with 0.5 m inflation and a 3 m lookahead.
 class URoom : public ::testing::Test {
  protected:
   const OccupancyGrid grid = u_turn_room();
-  const CostMap cost = cost_map_of(grid, 0.5);
-  RouteGuide guide{cost, {3.0, 1.5, 2.0, 0.6}};
+  RouteGuide guide{grid, {.inflation_m = 0.5, .lookahead_m = 3.0, .clearance_m = 0.6}};
 };
 
 TEST_F(URoom, LeadsRoundTheWallInsteadOfStraightAtTheGoal) {
@@ -80,10 +77,10 @@ TEST_F(URoom, ReplansWhenTheRobotLeavesTheRoute) {
 
 TEST(RouteGuide, StartsInsideTheInflationAreSnappedToFreeCells) {
   const OccupancyGrid grid = u_turn_room();
-  const CostMap cost = cost_map_of(grid, 1.0);
-  RouteGuide guide(cost, {3.0, 1.5, 2.0, 0.6});
-  const Vec2 start{2.0, 0.5};  // 0.4 m from the outer wall: inside the 1 m inflation
-  ASSERT_TRUE(cost.is_blocked(cost.geometry().world_to_cell(start)));
+  RouteGuide guide(grid, {.inflation_m = 1.0});
+  const Vec2 start{2.0, 0.3};  // 0.2 m from the outer wall: inside even the halved inflation
+  const CostMap narrow(grid, {0.25, 0.5});
+  ASSERT_TRUE(narrow.is_blocked(narrow.geometry().world_to_cell(start)));
   EXPECT_TRUE(guide.reset(start, {2.0, 7.5}));
   EXPECT_TRUE(guide.has_route());
 }
@@ -94,26 +91,48 @@ TEST(RouteGuide, WithoutARouteTheCarrotIsTheGoal) {
   for (int y = 48; y <= 52; ++y) {
     for (int x = 150; x < 200; ++x) grid.set({x, y}, OccupancyGrid::kOccupied);
   }
-  const CostMap cost = cost_map_of(grid, 0.5);
-  RouteGuide guide(cost);
+  RouteGuide guide(grid);
   const Vec2 goal{2.0, 7.5};
   EXPECT_FALSE(guide.reset({2.0, 2.5}, goal));
   EXPECT_FALSE(guide.has_route());
   EXPECT_EQ(guide.target({2.0, 2.5}), goal);
 }
 
+TEST(RouteGuide, SqueezesThroughANarrowGapOnlyWhenThereIsNoOtherWay) {
+  OccupancyGrid grid = u_turn_room();
+  // Narrow the way round the wall's end to a 1.4 m gap (x = 18.5-19.9 m): too narrow
+  // for the 1 m inflation on both sides, wide enough for half of it.
+  for (int y = 48; y <= 52; ++y) {
+    for (int x = 150; x < 185; ++x) grid.set({x, y}, OccupancyGrid::kOccupied);
+  }
+  RouteGuide guide(grid, {.inflation_m = 1.0});
+  ASSERT_TRUE(guide.reset({2.0, 2.5}, {2.0, 7.5}));
+  double max_x = 0.0;
+  for (const Vec2 p : guide.route()) max_x = std::max(max_x, p.x);
+  EXPECT_GT(max_x, 18.5);
+  // In the open the route keeps the full inflation from the walls.
+  RouteGuide open(u_turn_room(), {.inflation_m = 1.0});
+  ASSERT_TRUE(open.reset({2.0, 2.5}, {2.0, 7.5}));
+  const CostMap wide(u_turn_room(), {0.25, 0.99});
+  for (const Vec2 p : open.route()) {
+    if (distance(p, open.route().front()) > 1.0 && distance(p, open.route().back()) > 1.0) {
+      EXPECT_FALSE(wide.is_blocked(wide.geometry().world_to_cell(p))) << p.x << ", " << p.y;
+    }
+  }
+}
+
 TEST(RouteGuide, RejectsBadConfigurationsNamingTheField) {
   const OccupancyGrid grid = u_turn_room();
-  const CostMap cost = cost_map_of(grid, 0.5);
   try {
-    RouteGuide guide(cost, {-1.0, 1.5, 2.0, 0.6});
+    RouteGuide guide(grid, {.lookahead_m = -1.0});
     FAIL() << "a negative lookahead was accepted";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("lookahead_m"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(validate({3.0, 0.0, 2.0}), std::invalid_argument);
-  EXPECT_THROW(validate({3.0, 1.5, -1.0}), std::invalid_argument);
-  EXPECT_THROW(validate({3.0, 1.5, 2.0, -0.1}), std::invalid_argument);
+  EXPECT_THROW(validate({.inflation_m = 0.0}), std::invalid_argument);
+  EXPECT_THROW(validate({.replan_distance_m = 0.0}), std::invalid_argument);
+  EXPECT_THROW(validate({.snap_radius_m = -1.0}), std::invalid_argument);
+  EXPECT_THROW(validate({.clearance_m = -0.1}), std::invalid_argument);
   EXPECT_NO_THROW(validate({}));
 }
 

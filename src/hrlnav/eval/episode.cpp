@@ -30,7 +30,7 @@ EpisodeResult run_episode(NavEnv& env, Agent& agent, std::uint64_t seed, const S
   // Made after reset: generated scenarios build a new world (and cost map) per episode.
   std::optional<RouteGuide> guide;
   if (route) {
-    guide.emplace(env.world().cost_map, *route);
+    guide.emplace(*env.world().map, *route);
     guide->reset(env.pose().position(), env.goal());
   }
   if (observer) observer(env, nullptr);

@@ -14,6 +14,7 @@ void validate(const RouteGuideConfig& config) {
       throw std::invalid_argument(std::string("route guide: ") + field + " must be a positive number of metres");
     }
   };
+  positive(config.inflation_m, "inflation_m");
   positive(config.lookahead_m, "lookahead_m");
   positive(config.replan_distance_m, "replan_distance_m");
   if (!(config.snap_radius_m >= 0.0) || !std::isfinite(config.snap_radius_m)) {
@@ -24,10 +25,21 @@ void validate(const RouteGuideConfig& config) {
   }
 }
 
-RouteGuide::RouteGuide(const CostMap& cost_map, const RouteGuideConfig& config)
-    : map_(&cost_map), config_(config), planner_(cost_map, Connectivity::kEight) {
-  validate(config_);
+namespace {
+
+CostMapConfig inflated(const RouteGuideConfig& config, double factor) {
+  validate(config);
+  return {0.25, factor * config.inflation_m};
 }
+
+}  // namespace
+
+RouteGuide::RouteGuide(const OccupancyGrid& map, const RouteGuideConfig& config)
+    : config_(config),
+      wide_(map, inflated(config, 1.0)),
+      narrow_(map, inflated(config, 0.5)),
+      wide_planner_(wide_, Connectivity::kEight),
+      narrow_planner_(narrow_, Connectivity::kEight) {}
 
 bool RouteGuide::reset(Vec2 start, Vec2 goal) {
   goal_ = goal;
@@ -35,10 +47,10 @@ bool RouteGuide::reset(Vec2 start, Vec2 goal) {
   return plan_from(start);
 }
 
-Vec2 RouteGuide::snap_to_free(Vec2 p) const {
-  const GridGeometry& g = map_->geometry();
+Vec2 RouteGuide::snap_to_free(const CostMap& map, Vec2 p) const {
+  const GridGeometry& g = map.geometry();
   const CellIndex c = g.world_to_cell(p);
-  if (!map_->is_blocked(c)) return p;
+  if (!map.is_blocked(c)) return p;
   // Rings of growing radius; within a ring the nearest free cell centre wins.
   const int max_r = static_cast<int>(std::ceil(config_.snap_radius_m / g.resolution));
   for (int r = 1; r <= max_r; ++r) {
@@ -48,7 +60,7 @@ Vec2 RouteGuide::snap_to_free(Vec2 p) const {
       for (int dx = -r; dx <= r; ++dx) {
         if (std::abs(dx) != r && std::abs(dy) != r) continue;
         const CellIndex n{c.x + dx, c.y + dy};
-        if (map_->is_blocked(n)) continue;
+        if (map.is_blocked(n)) continue;
         const Vec2 q = g.cell_center(n);
         const double d = distance(p, q);
         if (d < best && d <= config_.snap_radius_m) {
@@ -62,13 +74,18 @@ Vec2 RouteGuide::snap_to_free(Vec2 p) const {
   return p;
 }
 
+double RouteGuide::clearance_at(Vec2 p) const {
+  const CellIndex c = wide_.geometry().world_to_cell(p);
+  return wide_.geometry().contains(c) ? wide_.clearance(c) : 0.0;
+}
+
 bool RouteGuide::clear_line(Vec2 a, Vec2 b, double clearance) const {
-  const GridGeometry& g = map_->geometry();
+  const GridGeometry& g = wide_.geometry();
   const double step = 0.5 * g.resolution;
   const int n = std::max(1, static_cast<int>(std::ceil(distance(a, b) / step)));
   for (int k = 0; k <= n; ++k) {
     const CellIndex c = g.world_to_cell(a + (b - a) * (static_cast<double>(k) / n));
-    if (!g.contains(c) || map_->clearance(c) < clearance) return false;
+    if (!g.contains(c) || wide_.clearance(c) < clearance) return false;
   }
   return true;
 }
@@ -77,9 +94,15 @@ bool RouteGuide::plan_from(Vec2 start) {
   route_.clear();
   arc_.clear();
   progress_ = 0;
-  const auto path = planner_.plan(snap_to_free(start), snap_to_free(goal_));
+  // Clear of walls if possible; through narrow doors if that is the only way.
+  auto path = wide_planner_.plan(snap_to_free(wide_, start), snap_to_free(wide_, goal_));
+  GridPlanner* planner = &wide_planner_;
+  if (!path) {
+    path = narrow_planner_.plan(snap_to_free(narrow_, start), snap_to_free(narrow_, goal_));
+    planner = &narrow_planner_;
+  }
   if (!path) return false;
-  route_ = planner_.to_world(*path);
+  route_ = planner->to_world(*path);
   // The route ends at the goal itself, not at the centre of its (possibly snapped) cell.
   route_.back() = goal_;
   arc_.resize(route_.size());
@@ -110,13 +133,11 @@ Vec2 RouteGuide::target(Vec2 position) {
   }
   // The farthest route point within the lookahead that the robot sees along a
   // clear line; near walls the clearance asked for is the robot's own.
-  const GridGeometry& g = map_->geometry();
-  const CellIndex here = g.world_to_cell(position);
-  const double here_clearance = g.contains(here) ? map_->clearance(here) : 0.0;
-  const double clearance = std::min(config_.clearance_m, here_clearance);
+  const double here = clearance_at(position);
   const double limit = arc_[progress_] + config_.lookahead_m;
   std::size_t carrot = std::min(progress_ + 1, route_.size() - 1);
   for (std::size_t i = progress_ + 1; i < route_.size() && arc_[i] <= limit; ++i) {
+    const double clearance = std::min({config_.clearance_m, here, clearance_at(route_[i])});
     if (!clear_line(position, route_[i], clearance)) break;
     carrot = i;
   }

@@ -1,7 +1,7 @@
 #pragma once
-// A global route for a local policy: A* on the static cost map from the robot to
-// the goal, and a "carrot" — the route point a fixed arc length ahead of the
-// robot — that stands in for the goal the policy sees. This is how a local planner
+// A global route for a local policy: A* on a cost map of the static map from the
+// robot to the goal, and a "carrot" — a route point up to a fixed arc length ahead
+// of the robot — that stands in for the goal the policy sees. This is how a local planner
 // is deployed with a map (a global planner feeding it waypoints); the paper
 // evaluates without one (PAPER.md §7), so it is an option, off by default.
 #include <cstddef>
@@ -14,11 +14,15 @@
 namespace hrlnav {
 
 struct RouteGuideConfig {
+  /// Obstacles are inflated by this for planning (about the footprint's corner
+  /// radius: routes keep the robot clear of walls); where that closes every way
+  /// (a narrow door), by half of it.
+  double inflation_m = 1.0;
   double lookahead_m = 3.0;        ///< arc length from the robot's route point to the carrot
   double replan_distance_m = 1.5;  ///< replan when the robot is farther than this from the route
   double snap_radius_m = 2.0;      ///< how far to look for a free cell when an end lies in the inflation
   /// The straight line to the carrot must keep this far from obstacles (or as far as
-  /// the robot is now, if less): the carrot never lies round a corner.
+  /// the robot and the carrot are, if less): the carrot never lies round a corner.
   double clearance_m = 1.0;
 };
 
@@ -27,8 +31,10 @@ void validate(const RouteGuideConfig& config);
 
 class RouteGuide {
  public:
-  /// `cost_map` must outlive the guide.
-  RouteGuide(const CostMap& cost_map, const RouteGuideConfig& config = {});
+  /// Plans on `map` (its cost maps are built here, at 0.25 m).
+  explicit RouteGuide(const OccupancyGrid& map, const RouteGuideConfig& config = {});
+  RouteGuide(const RouteGuide&) = delete;  // the planners point into this object
+  RouteGuide& operator=(const RouteGuide&) = delete;
 
   /// Plans a new route from `start` to `goal`. False if there is none (the carrot is then the goal).
   bool reset(Vec2 start, Vec2 goal);
@@ -45,13 +51,16 @@ class RouteGuide {
   bool plan_from(Vec2 start);
   /// The nearest unblocked cost-map cell centre within the snap radius, or `p` if
   /// `p` is free or none is.
-  Vec2 snap_to_free(Vec2 p) const;
+  Vec2 snap_to_free(const CostMap& map, Vec2 p) const;
+  double clearance_at(Vec2 p) const;
   /// True if the segment keeps at least `clearance` from obstacles.
   bool clear_line(Vec2 a, Vec2 b, double clearance) const;
 
-  const CostMap* map_;
   RouteGuideConfig config_;
-  GridPlanner planner_;
+  CostMap wide_;    ///< inflated by inflation_m
+  CostMap narrow_;  ///< by half of it
+  GridPlanner wide_planner_;
+  GridPlanner narrow_planner_;
   Vec2 goal_;
   std::vector<Vec2> route_;
   std::vector<double> arc_;  ///< cumulative arc length along route_
