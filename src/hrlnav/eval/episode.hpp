@@ -28,7 +28,7 @@ struct EpisodeResult {
 using StepObserver = std::function<void(const NavEnv& env, const StepResult* last)>;
 
 /// Resets `env` and `agent` with `seed` and runs until the episode ends. With a
-/// `route`, the agent sees the carrot of a RouteGuide on the world's cost map as
+/// `route`, the agent sees the carrot of a RouteGuide on the world's map as
 /// its goal (the episode still ends at the real goal).
 EpisodeResult run_episode(NavEnv& env, Agent& agent, std::uint64_t seed, const StepObserver& observer = {},
                           const std::optional<RouteGuideConfig>& route = std::nullopt);
