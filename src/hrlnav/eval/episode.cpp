@@ -1,7 +1,5 @@
 #include "hrlnav/eval/episode.hpp"
 
-#include <cmath>
-
 #include "hrlnav/map/grid_planner.hpp"
 
 namespace hrlnav {
@@ -13,12 +11,6 @@ const char* to_string(Outcome o) noexcept {
     case Outcome::kTimeout: return "timeout";
   }
   return "?";
-}
-
-void aim_at(Observation& observation, const Pose2& pose, Vec2 target) {
-  const Vec2 rel = target - pose.position();
-  observation.goal_distance = rel.norm();
-  observation.goal_angle = wrap_angle(std::atan2(rel.y, rel.x) - pose.theta);
 }
 
 EpisodeResult run_episode(NavEnv& env, Agent& agent, std::uint64_t seed, const StepObserver& observer,

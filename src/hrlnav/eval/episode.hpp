@@ -33,7 +33,4 @@ using StepObserver = std::function<void(const NavEnv& env, const StepResult* las
 EpisodeResult run_episode(NavEnv& env, Agent& agent, std::uint64_t seed, const StepObserver& observer = {},
                           const std::optional<RouteGuideConfig>& route = std::nullopt);
 
-/// Replaces the observation's goal (distance, bearing) by `target`, seen from `pose`.
-void aim_at(Observation& observation, const Pose2& pose, Vec2 target);
-
 }  // namespace hrlnav

@@ -27,17 +27,19 @@ void validate(const RouteGuideConfig& config) {
 
 namespace {
 
-CostMapConfig inflated(const RouteGuideConfig& config, double factor) {
+CostMapConfig inflated(const RouteGuideConfig& config, double factor) { return {0.25, factor * config.inflation_m}; }
+
+const RouteGuideConfig& validated(const RouteGuideConfig& config) {
   validate(config);
-  return {0.25, factor * config.inflation_m};
+  return config;
 }
 
 }  // namespace
 
 RouteGuide::RouteGuide(const OccupancyGrid& map, const RouteGuideConfig& config)
-    : config_(config),
-      wide_(map, inflated(config, 1.0)),
-      narrow_(map, inflated(config, 0.5)),
+    : config_(validated(config)),
+      wide_(map, inflated(config_, 1.0)),
+      narrow_(map, inflated(config_, 0.5)),
       wide_planner_(wide_, Connectivity::kEight),
       narrow_planner_(narrow_, Connectivity::kEight) {}
 

@@ -100,8 +100,7 @@ ControlOutput ControllerCore::update(double now) {
   Observation obs;
   obs.scan = resample_scan(*s.scan, s.context.lidar.rays, s.context.lidar.max_range);
   obs.velocity = s.last_command;
-  obs.goal_distance = rel.norm();
-  obs.goal_angle = wrap_angle(std::atan2(rel.y, rel.x) - pose.theta);
+  aim_at(obs, pose, *s.goal);
   Twist cmd;
   try {
     cmd = s.agent->act(obs);

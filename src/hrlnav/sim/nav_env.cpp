@@ -158,10 +158,14 @@ Observation NavEnv::reset(std::uint64_t seed) {
   return observation_;
 }
 
+void aim_at(Observation& observation, const Pose2& pose, Vec2 target) {
+  const Vec2 rel = target - pose.position();
+  observation.goal_distance = rel.norm();
+  observation.goal_angle = wrap_angle(std::atan2(rel.y, rel.x) - pose.theta);
+}
+
 void NavEnv::fill_goal(Observation& obs) const {
-  const Vec2 rel = goal_ - pose_.position();
-  obs.goal_distance = rel.norm();
-  obs.goal_angle = wrap_angle(std::atan2(rel.y, rel.x) - pose_.theta);
+  aim_at(obs, pose_, goal_);
   obs.velocity = last_action_;
 }
 

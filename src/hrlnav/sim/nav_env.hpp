@@ -61,6 +61,9 @@ struct Observation {
   double goal_angle = 0;     ///< rad, goal bearing in the robot frame, [-pi, pi)
 };
 
+/// Sets the observation's goal (distance, bearing) to `target` as seen from `pose`.
+void aim_at(Observation& observation, const Pose2& pose, Vec2 target);
+
 /// The per-step reward terms of the paper, unweighted.
 struct RewardTerms {
   double success = 0;     ///< 1 when the goal is reached
