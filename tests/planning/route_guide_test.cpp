@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <stdexcept>
+#include <vector>
 
 namespace hrlnav {
 namespace {
@@ -73,6 +75,38 @@ TEST_F(URoom, ReplansWhenTheRobotLeavesTheRoute) {
   EXPECT_EQ(guide.replans(), 1);
   EXPECT_NEAR(distance(carrot, pushed), 3.0, 0.6);  // measured from where the robot is now
   EXPECT_LT(distance(guide.route().front(), pushed), 0.8);
+}
+
+TEST(RouteGuide, KeepsTheOldRouteWhenNoneLeadsOnFromWhereTheRobotWasPushed) {
+  // A walled 20 m x 10 m room with a closed 4 m x 3 m box in its upper right.
+  OccupancyGrid grid(GridGeometry{200, 100, 0.1, {0, 0}});
+  for (int y = 0; y < 100; ++y) {
+    for (int x = 0; x < 200; ++x) {
+      const bool border = x == 0 || y == 0 || x == 199 || y == 99;
+      const bool box = x >= 120 && x <= 160 && y >= 60 && y <= 90 && (x <= 121 || x >= 159 || y <= 61 || y >= 89);
+      if (border || box) grid.set({x, y}, OccupancyGrid::kOccupied);
+    }
+  }
+  RouteGuide guide(grid, {.inflation_m = 0.5});
+  const Vec2 goal{18.0, 2.0};
+  ASSERT_TRUE(guide.reset({2.0, 2.0}, goal));
+  const std::vector<Vec2> route = guide.route();
+  (void)guide.target({2.0, 2.0});
+  // Inside the box no route leads out: the guide keeps the old route, and its
+  // carrot is a point of it, not the goal straight through the box's wall.
+  const Vec2 carrot = guide.target({14.0, 7.5});
+  EXPECT_EQ(guide.failed_replans(), 1);
+  EXPECT_EQ(guide.replans(), 0);
+  EXPECT_EQ(guide.route(), route);
+  EXPECT_NE(carrot, goal);
+  EXPECT_NE(std::find(route.begin(), route.end(), carrot), route.end());
+  // Every later call off the route tries again; back on it, following goes on.
+  (void)guide.target({14.0, 7.5});
+  EXPECT_EQ(guide.failed_replans(), 2);
+  const Vec2 on_route = guide.target({3.0, 2.0});
+  EXPECT_GT(on_route.x, 3.0 + 2.0);
+  EXPECT_EQ(guide.failed_replans(), 2);
+  EXPECT_EQ(guide.replans(), 0);
 }
 
 TEST(RouteGuide, StartsInsideTheInflationAreSnappedToFreeCells) {

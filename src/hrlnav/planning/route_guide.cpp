@@ -46,6 +46,10 @@ RouteGuide::RouteGuide(const OccupancyGrid& map, const RouteGuideConfig& config)
 bool RouteGuide::reset(Vec2 start, Vec2 goal) {
   goal_ = goal;
   replans_ = 0;
+  failed_replans_ = 0;
+  route_.clear();
+  arc_.clear();
+  progress_ = 0;
   return plan_from(start);
 }
 
@@ -93,9 +97,6 @@ bool RouteGuide::clear_line(Vec2 a, Vec2 b, double clearance) const {
 }
 
 bool RouteGuide::plan_from(Vec2 start) {
-  route_.clear();
-  arc_.clear();
-  progress_ = 0;
   // Clear of walls if possible; through narrow doors if that is the only way.
   auto path = wide_planner_.plan(snap_to_free(wide_, start), snap_to_free(wide_, goal_));
   GridPlanner* planner = &wide_planner_;
@@ -103,13 +104,14 @@ bool RouteGuide::plan_from(Vec2 start) {
     path = narrow_planner_.plan(snap_to_free(narrow_, start), snap_to_free(narrow_, goal_));
     planner = &narrow_planner_;
   }
-  if (!path) return false;
+  if (!path) return false;  // the previous route (if any) stays
   route_ = planner->to_world(*path);
   // The route ends at the goal itself, not at the centre of its (possibly snapped) cell.
   route_.back() = goal_;
   arc_.resize(route_.size());
   arc_[0] = 0.0;
   for (std::size_t i = 1; i < route_.size(); ++i) arc_[i] = arc_[i - 1] + distance(route_[i - 1], route_[i]);
+  progress_ = 0;
   return true;
 }
 
@@ -128,10 +130,15 @@ Vec2 RouteGuide::target(Vec2 position) {
       best = i;
     }
   }
-  progress_ = best;
-  if (best_d > config_.replan_distance_m) {
+  if (best_d <= config_.replan_distance_m) {
+    progress_ = best;
+  } else if (plan_from(position)) {  // pushed off the route: a new one from here
     ++replans_;
-    if (!plan_from(position)) return goal_;
+  } else {
+    // No route leads on from here (say, a crowd pushed the robot into a spot the
+    // inflated map closes off): head back to the old route where the robot left
+    // it, and try again on the next call.
+    ++failed_replans_;
   }
   // The farthest route point within the lookahead that the robot sees along a
   // clear line; near walls the clearance asked for is the robot's own.

@@ -40,12 +40,15 @@ class RouteGuide {
   bool reset(Vec2 start, Vec2 goal);
   /// The point the local policy should head for from `position`: the farthest
   /// route point within the lookahead that is in clear line of sight (the goal
-  /// itself near the end). Replans from `position` when the robot has left the route.
+  /// itself near the end; the goal if reset() found no route). Replans from
+  /// `position` when the robot has left the route; while that fails, it keeps
+  /// the old route and tries again on every call.
   Vec2 target(Vec2 position);
 
   bool has_route() const noexcept { return !route_.empty(); }
   const std::vector<Vec2>& route() const noexcept { return route_; }
-  int replans() const noexcept { return replans_; }
+  int replans() const noexcept { return replans_; }  ///< successful replans since reset()
+  int failed_replans() const noexcept { return failed_replans_; }
 
  private:
   bool plan_from(Vec2 start);
@@ -66,6 +69,7 @@ class RouteGuide {
   std::vector<double> arc_;  ///< cumulative arc length along route_
   std::size_t progress_ = 0;  ///< index of the route point nearest the robot (never moves back)
   int replans_ = 0;
+  int failed_replans_ = 0;
 };
 
 }  // namespace hrlnav
