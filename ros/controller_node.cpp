@@ -1,11 +1,17 @@
 // hrlnav_controller: the deployment node. Subscribes scan (sensor_msgs/LaserScan),
 // odom (nav_msgs/Odometry) and move_base_simple/goal (geometry_msgs/PoseStamped,
 // transformed into the odometry frame); publishes cmd_vel (geometry_msgs/Twist) at
-// a fixed rate and the agent's explanation on ~skill. All decisions live in
-// hrlnav::ros_bridge::ControllerCore; this file converts messages.
+// a fixed rate and the agent's explanation on ~skill. With ~route_guide it also
+// subscribes map (nav_msgs/OccupancyGrid), keeps the goal in the map frame, follows
+// a route planned on the map (map -> odom from tf) and publishes it on ~route
+// (nav_msgs/Path) and its waypoint on ~waypoint (geometry_msgs/PointStamped).
+// All decisions live in hrlnav::ros_bridge::ControllerCore; this file converts messages.
+#include <geometry_msgs/PointStamped.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/Twist.h>
+#include <nav_msgs/OccupancyGrid.h>
 #include <nav_msgs/Odometry.h>
+#include <nav_msgs/Path.h>
 #include <ros/ros.h>
 #include <sensor_msgs/LaserScan.h>
 #include <std_msgs/Float32MultiArray.h>
@@ -16,6 +22,7 @@
 #include <tf2_ros/transform_listener.h>
 #include <visualization_msgs/Marker.h>
 
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <memory>
@@ -47,6 +54,11 @@ int main(int argc, char** argv) {
   pnh.param("goal_tolerance", settings.goal_tolerance, 0.5);
   pnh.param("rate", rate_hz, 5.0);
   pnh.param<std::string>("odom_frame", odom_frame, "odom");
+  std::string map_frame = "map";
+  pnh.param("route_guide", settings.route_guide, false);
+  pnh.param("lookahead", settings.lookahead_m, 3.0);
+  pnh.param("occupied_threshold", settings.occupied_threshold, 65);
+  pnh.param<std::string>("map_frame", map_frame, "map");
   if (!(rate_hz > 0.0)) {
     ROS_FATAL("~rate must be positive, got %f", rate_hz);
     return 1;
@@ -84,25 +96,93 @@ int main(int argc, char** argv) {
   });
   ros::Subscriber goal_sub =
       nh.subscribe<geometry_msgs::PoseStamped>("move_base_simple/goal", 1, [&](const geometry_msgs::PoseStampedConstPtr& m) {
-        geometry_msgs::PoseStamped in_odom = *m;
-        if (!m->header.frame_id.empty() && m->header.frame_id != frame_of_odom) {
+        // With a map the goal stays put on the map; otherwise it is held in odom.
+        const std::string& frame = settings.route_guide ? map_frame : frame_of_odom;
+        geometry_msgs::PoseStamped in_frame = *m;
+        if (!m->header.frame_id.empty() && m->header.frame_id != frame) {
           try {
-            in_odom = tf_buffer.transform(*m, frame_of_odom, ros::Duration(0.5));
+            in_frame = tf_buffer.transform(*m, frame, ros::Duration(0.5));
           } catch (const tf2::TransformException& e) {
             ROS_WARN("hrlnav_controller: goal in frame '%s' cannot be transformed into '%s': %s", m->header.frame_id.c_str(),
-                     frame_of_odom.c_str(), e.what());
+                     frame.c_str(), e.what());
             return;
           }
         }
-        core->set_goal(in_odom.pose.position.x, in_odom.pose.position.y);
-        ROS_INFO("hrlnav_controller: new goal (%.2f, %.2f) in %s", in_odom.pose.position.x, in_odom.pose.position.y,
-                 frame_of_odom.c_str());
+        if (settings.route_guide) {
+          core->set_map_goal(in_frame.pose.position.x, in_frame.pose.position.y);
+        } else {
+          core->set_goal(in_frame.pose.position.x, in_frame.pose.position.y);
+        }
+        ROS_INFO("hrlnav_controller: new goal (%.2f, %.2f) in %s", in_frame.pose.position.x, in_frame.pose.position.y,
+                 frame.c_str());
       });
+  ros::Subscriber map_sub;
+  ros::Publisher route_pub;
+  ros::Publisher waypoint_pub;
+  if (settings.route_guide) {
+    route_pub = pnh.advertise<nav_msgs::Path>("route", 1, true);
+    waypoint_pub = pnh.advertise<geometry_msgs::PointStamped>("waypoint", 1);
+    map_sub = nh.subscribe<nav_msgs::OccupancyGrid>("map", 1, [&](const nav_msgs::OccupancyGridConstPtr& m) {
+      if (std::abs(tf2::getYaw(m->info.origin.orientation)) > 1e-6) {
+        ROS_ERROR("hrlnav_controller: map ignored: its origin is rotated (yaw %.3f); only axis-aligned maps are supported",
+                  tf2::getYaw(m->info.origin.orientation));
+        return;
+      }
+      if (!m->header.frame_id.empty() && m->header.frame_id != map_frame) {
+        ROS_ERROR("hrlnav_controller: map ignored: it is in frame '%s', ~map_frame is '%s'", m->header.frame_id.c_str(),
+                  map_frame.c_str());
+        return;
+      }
+      hrlnav::ros_bridge::MapData map;
+      map.width = static_cast<int>(m->info.width);
+      map.height = static_cast<int>(m->info.height);
+      map.resolution = m->info.resolution;
+      map.origin_x = m->info.origin.position.x;
+      map.origin_y = m->info.origin.position.y;
+      map.cells = m->data;
+      try {
+        core->set_map(map);
+        ROS_INFO("hrlnav_controller: map %ux%u at %.3f m", m->info.width, m->info.height, m->info.resolution);
+      } catch (const std::exception& e) {
+        ROS_ERROR("hrlnav_controller: map ignored: %s", e.what());
+      }
+    });
+  }
 
   const auto publish_zero = [&] { cmd_pub.publish(geometry_msgs::Twist()); };
   std::string last_reason;
   ros::Timer timer = nh.createTimer(ros::Duration(1.0 / rate_hz), [&](const ros::TimerEvent&) {
+    if (settings.route_guide) {
+      try {
+        const auto t = tf_buffer.lookupTransform(map_frame, frame_of_odom, ros::Time(0));
+        core->set_map_to_odom(t.transform.translation.x, t.transform.translation.y, tf2::getYaw(t.transform.rotation));
+      } catch (const tf2::TransformException&) {
+        core->clear_map_to_odom();  // no localisation: the core stops ("no map pose")
+      }
+    }
     const auto out = core->update(ros::Time::now().toSec());
+    if (out.route_changed) {
+      nav_msgs::Path path;
+      path.header.frame_id = map_frame;
+      path.header.stamp = ros::Time::now();
+      for (const auto& [x, y] : out.route) {
+        geometry_msgs::PoseStamped p;
+        p.header = path.header;
+        p.pose.position.x = x;
+        p.pose.position.y = y;
+        p.pose.orientation.w = 1.0;
+        path.poses.push_back(p);
+      }
+      route_pub.publish(path);
+    }
+    if (out.has_waypoint) {
+      geometry_msgs::PointStamped p;
+      p.header.frame_id = map_frame;
+      p.header.stamp = ros::Time::now();
+      p.point.x = out.waypoint_x;
+      p.point.y = out.waypoint_y;
+      waypoint_pub.publish(p);
+    }
     geometry_msgs::Twist cmd;
     cmd.linear.x = out.v;
     cmd.angular.z = out.w;

@@ -1,20 +1,29 @@
 <!-- The deployment node on a robot: remap the topics to the robot's.
-     ROS_PACKAGE_PATH=$PWD/build/ros roslaunch hrlnav controller.launch agent:=dwa scan:=/front/scan -->
+     ROS_PACKAGE_PATH=$PWD/build/ros roslaunch hrlnav controller.launch agent:=dwa scan:=/front/scan
+     With a map server and localisation (amcl): ... route_guide:=true -->
 <launch>
   <arg name="agent" default="dwa"/>
   <arg name="scan" default="scan"/>
   <arg name="odom" default="odom"/>
   <arg name="goal" default="move_base_simple/goal"/>
   <arg name="cmd_vel" default="cmd_vel"/>
+  <!-- route_guide: follow a route planned on the map topic (needs map -> odom in tf) -->
+  <arg name="route_guide" default="false"/>
+  <arg name="lookahead" default="3.0"/>
+  <arg name="map" default="map"/>
   <node pkg="hrlnav" type="hrlnav_controller" name="hrlnav_controller" output="screen">
     <param name="agent" value="$(arg agent)"/>
     <param name="rate" value="5.0"/>
     <param name="timeout" value="0.5"/>
     <param name="goal_tolerance" value="0.5"/>
     <param name="odom_frame" value="odom"/>
+    <param name="route_guide" value="$(arg route_guide)"/>
+    <param name="lookahead" value="$(arg lookahead)"/>
+    <param name="map_frame" value="map"/>
     <remap from="scan" to="$(arg scan)"/>
     <remap from="odom" to="$(arg odom)"/>
     <remap from="move_base_simple/goal" to="$(arg goal)"/>
     <remap from="cmd_vel" to="$(arg cmd_vel)"/>
+    <remap from="map" to="$(arg map)"/>
   </node>
 </launch>

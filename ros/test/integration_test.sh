@@ -2,7 +2,9 @@
 # ROS integration test: a ROS master on loopback, the simulator and the controller
 # (DWA) on a small scenario. Checks that the robot reaches the goal, that cmd_vel
 # goes to zero within 0.5 s after the scan stops, that odd scans (NaN/inf, another
-# ray count) are handled, and that `hrlnav explain` works on a bag recorded here.
+# ray count) are handled, that `hrlnav explain` works on a bag recorded here, and
+# that with ~route_guide the controller follows a route planned on the simulator's
+# map: the `straight` agent, which drives into the room's wall bare, gets round it.
 # Usage: integration_test.sh BUILD_DIR SOURCE_DIR. Cleans up every process it starts.
 set -uo pipefail
 build=$(realpath "$1")
@@ -30,7 +32,8 @@ scenario="$src/tests/data/ros_room_scenario.yaml"
 sim=$!
 pids+=($sim)
 "$build/ros/hrlnav_controller" _agent:=dwa _timeout:=0.3 _goal_tolerance:=0.5 >"$work/controller.log" 2>&1 &
-pids+=($!)
+controller=$!
+pids+=($controller)
 rosbag record -O "$work/run.bag" /scan /odom /move_base_simple/goal >"$work/bag.log" 2>&1 &
 bag=$!
 pids+=($bag)
@@ -59,4 +62,19 @@ rows=$(($(wc -l <"$work/explain/explanation.csv") - 1))
 [ "$rows" -gt 20 ] || fail "explanation trace has only $rows rows"
 [ -s "$work/explain/explanation.png" ] || fail "no explanation plot"
 echo "explain: $rows steps"
+
+echo "== 5. route guide: the straight agent follows a route round the wall to (8, 6)"
+kill -INT "$controller"; wait "$controller" 2>/dev/null
+"$build/ros/hrlnav_sim" _scenario:="$scenario" _seed:=3 _end_on_crash:=true >"$work/sim2.log" 2>&1 &
+pids+=($!)
+"$build/ros/hrlnav_controller" _agent:=straight _timeout:=0.3 _goal_tolerance:=0.5 _route_guide:=true _lookahead:=2.0 \
+  >"$work/controller2.log" 2>&1 &
+pids+=($!)
+"$build/ros/hrlnav_ros_check" route 8.0 6.0 1.0 30 >"$work/route.out" 2>&1 &
+route_check=$!
+"$build/ros/hrlnav_ros_check" reach 8.0 6.0 0.6 90 || fail "goal not reached with the route guide"
+wait "$route_check"; rc=$?
+cat "$work/route.out"
+[ $rc -eq 0 ] || fail "no route round the wall on ~route"
+grep -q "hrlnav_sim: collision" "$work/sim2.log" && fail "the robot touched something on the way"
 echo "1 passed, 0 failed"

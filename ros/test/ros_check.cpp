@@ -4,9 +4,12 @@
 //   ros_check goal X Y                        publishes a goal (odom frame) and waits for it to arrive
 //   ros_check robust SECONDS                  odd scans (NaN/inf, 1081 rays over 270 deg) give finite,
 //                                             bounded, non-zero commands
+//   ros_check route GX GY DETOUR TIMEOUT      the controller publishes a route (map frame) that ends at
+//                                             the goal and is at least DETOUR m longer than the straight line
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/Twist.h>
 #include <nav_msgs/Odometry.h>
+#include <nav_msgs/Path.h>
 #include <ros/ros.h>
 #include <sensor_msgs/LaserScan.h>
 
@@ -130,6 +133,37 @@ int robust(double seconds) {
   return !bad && commands > 5 && moving > 0 ? 0 : 1;
 }
 
+int route(double gx, double gy, double detour, double timeout) {
+  ros::NodeHandle nh;
+  nav_msgs::Path path;
+  bool got = false;
+  ros::Subscriber sub = nh.subscribe<nav_msgs::Path>("hrlnav_controller/route", 1, [&](const nav_msgs::PathConstPtr& p) {
+    path = *p;
+    got = true;
+  });
+  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(timeout);
+  while (ros::ok() && !got && ros::WallTime::now() < end) {
+    ros::spinOnce();
+    ros::WallDuration(0.01).sleep();
+  }
+  if (!got || path.poses.empty()) {
+    std::printf("route: none received\n");
+    return 1;
+  }
+  double length = 0.0;
+  for (std::size_t i = 1; i < path.poses.size(); ++i) {
+    length += std::hypot(path.poses[i].pose.position.x - path.poses[i - 1].pose.position.x,
+                         path.poses[i].pose.position.y - path.poses[i - 1].pose.position.y);
+  }
+  const auto& first = path.poses.front().pose.position;
+  const auto& last = path.poses.back().pose.position;
+  const double straight = std::hypot(last.x - first.x, last.y - first.y);
+  const double miss = std::hypot(last.x - gx, last.y - gy);
+  std::printf("route: %zu poses in '%s', %.1f m long (straight line %.1f m), ends %.2f m from the goal\n", path.poses.size(),
+              path.header.frame_id.c_str(), length, straight, miss);
+  return path.header.frame_id == "map" && miss < 0.01 && length >= straight + detour ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -140,6 +174,7 @@ int main(int argc, char** argv) {
   if (mode == "stop" && argc == 4) return stop(std::atof(argv[2]), std::atof(argv[3]));
   if (mode == "goal" && argc == 4) return goal(std::atof(argv[2]), std::atof(argv[3]));
   if (mode == "robust" && argc == 3) return robust(std::atof(argv[2]));
+  if (mode == "route" && argc == 6) return route(std::atof(argv[2]), std::atof(argv[3]), std::atof(argv[4]), std::atof(argv[5]));
   std::fprintf(stderr, "usage: see the comment at the top of ros_check.cpp\n");
   return 2;
 }

@@ -5,6 +5,10 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <string>
+
+#include "hrlnav/geometry/pose.hpp"
+#include "hrlnav/map/occupancy_grid.hpp"
 
 #include "hrlnav/ros_bridge/explain.hpp"
 #include "hrlnav/ros_bridge/sim_core.hpp"
@@ -132,6 +136,142 @@ TEST_F(ControllerTest, NeverNanAlwaysWithinLimits) {
 TEST(ControllerCore, BadSettingsAreRejected) {
   EXPECT_THROW(ControllerCore(ControllerSettings{"warp", 0.5, 0.5}), std::invalid_argument);
   EXPECT_THROW(ControllerCore(ControllerSettings{"dwa", 0.0, 0.5}), std::invalid_argument);
+}
+
+/// A 20 m x 10 m map (0.1 m cells, origin (-5, -5)) walled all round, with a wall
+/// across the middle from the left to 15 m: the way from the lower half to the
+/// upper half is round its right end. Unknown cells (-1) seal the right edge.
+MapData u_turn_map() {
+  MapData m{200, 100, 0.1, -5.0, -5.0, {}};
+  m.cells.assign(200 * 100, 0);
+  for (int y = 0; y < 100; ++y) {
+    for (int x = 0; x < 200; ++x) {
+      const bool border = x == 0 || y == 0 || y == 99;
+      const bool wall = y >= 48 && y <= 52 && x < 150;
+      if (border || wall) m.cells[static_cast<std::size_t>(y * 200 + x)] = 100;
+      if (x == 199) m.cells[static_cast<std::size_t>(y * 200 + x)] = -1;
+    }
+  }
+  return m;
+}
+
+ControllerSettings guided(const std::string& agent) {
+  ControllerSettings s{agent, 0.5, 0.5};
+  s.route_guide = true;
+  return s;
+}
+
+TEST(ControllerRouteGuide, WaitsForTheMapAndItsPose) {
+  ControllerCore c(guided("straight"));
+  c.set_map_goal(-3.0, 2.5);
+  c.on_scan(full_scan(512, 10.0F, 0.0));
+  c.on_odom(OdomData{0.0, 0.0, 0.0, 0.0, 0.0, 0.0});
+  EXPECT_EQ(c.update(0.1).reason, "no map");
+  c.set_map(u_turn_map());
+  EXPECT_EQ(c.update(0.1).reason, "no map pose");
+  c.set_map_to_odom(-3.0, -2.5, 0.0);
+  EXPECT_TRUE(c.update(0.1).driving);
+  c.clear_map_to_odom();
+  EXPECT_EQ(c.update(0.1).reason, "no map pose");
+}
+
+TEST(ControllerRouteGuide, DrivesRoundTheWallInTheOdometryFrame) {
+  // The odometry frame starts at map (-3, -2.5), turned by 90 degrees: the robot
+  // stands there facing map +x (odom yaw -90 degrees). The goal, on the map, lies
+  // 5 m straight across the wall.
+  ControllerCore c(guided("straight"));
+  c.set_map(u_turn_map());
+  const Pose2 map_to_odom{-3.0, -2.5, std::numbers::pi / 2};
+  c.set_map_to_odom(map_to_odom.x, map_to_odom.y, map_to_odom.theta);
+  const Vec2 goal_on_map{-3.0, 2.5};
+  c.set_map_goal(goal_on_map.x, goal_on_map.y);
+  Pose2 odom{0.0, 0.0, -std::numbers::pi / 2};
+  const OccupancyGrid walls = [] {
+    const MapData m = u_turn_map();
+    OccupancyGrid g(GridGeometry{m.width, m.height, m.resolution, {m.origin_x, m.origin_y}});
+    for (std::size_t i = 0; i < m.cells.size(); ++i) g.cells()[i] = m.cells[i] != 0 ? OccupancyGrid::kOccupied : OccupancyGrid::kFree;
+    return g;
+  }();
+  double t = 0.0;
+  ControlOutput out;
+  bool first = true;
+  double max_x_on_map = -10.0;
+  for (int step = 0; step < 800; ++step, t += 0.2) {
+    c.on_scan(full_scan(512, 10.0F, t));
+    c.on_odom(OdomData{t, odom.x, odom.y, odom.theta, 0.0, 0.0});
+    out = c.update(t + 0.01);
+    if (out.reason == "goal reached") break;
+    ASSERT_TRUE(out.driving) << out.reason;
+    ASSERT_TRUE(out.has_waypoint);
+    if (first) {
+      // The first update planned the route, from the robot to the goal.
+      ASSERT_TRUE(out.route_changed);
+      ASSERT_GT(out.route.size(), 10U);
+      EXPECT_NEAR(out.route.back().first, goal_on_map.x, 1e-9);
+      EXPECT_NEAR(out.route.back().second, goal_on_map.y, 1e-9);
+      EXPECT_GT(out.waypoint_x, -3.0 + 2.0);  // along the lower half, away from the goal
+      first = false;
+    }
+    // Unicycle kinematics in the odometry frame.
+    odom.theta = wrap_angle(odom.theta + out.w * 0.2);
+    odom.x += out.v * 0.2 * std::cos(odom.theta);
+    odom.y += out.v * 0.2 * std::sin(odom.theta);
+    const Vec2 on_map = map_to_odom.transform(odom.position());
+    max_x_on_map = std::max(max_x_on_map, on_map.x);
+    ASSERT_FALSE(walls.is_obstacle(on_map)) << "step " << step << " at " << on_map.x << ", " << on_map.y;
+  }
+  EXPECT_EQ(out.reason, "goal reached");
+  EXPECT_GT(max_x_on_map, 10.0);  // it went round the wall's end (x = 10 m on the map)
+  // Without the route the straight agent drives at the goal, into the wall.
+  ControllerCore bare(ControllerSettings{"straight", 0.5, 0.5});
+  bare.set_goal(map_to_odom.inverse_transform(goal_on_map).x, map_to_odom.inverse_transform(goal_on_map).y);
+  bare.on_scan(full_scan(512, 10.0F, 0.0));
+  bare.on_odom(OdomData{0.0, 0.0, 0.0, -std::numbers::pi / 2, 0.0, 0.0});
+  EXPECT_FALSE(bare.update(0.01).has_waypoint);
+}
+
+TEST(ControllerRouteGuide, StopsWhenNoRouteLeadsToTheGoal) {
+  MapData m = u_turn_map();
+  for (int y = 48; y <= 52; ++y) {
+    for (int x = 150; x < 200; ++x) m.cells[static_cast<std::size_t>(y * 200 + x)] = 100;  // the way round is closed
+  }
+  ControllerCore c(guided("straight"));
+  c.set_map(m);
+  c.set_map_to_odom(0.0, 0.0, 0.0);
+  c.set_map_goal(-3.0, 2.5);
+  c.on_scan(full_scan(512, 10.0F, 0.0));
+  c.on_odom(OdomData{0.0, -3.0, -2.5, 0.0, 0.0, 0.0});
+  const ControlOutput out = c.update(0.1);
+  EXPECT_FALSE(out.driving);
+  EXPECT_EQ(out.reason, "no route to goal");
+  EXPECT_EQ(out.v, 0.0);
+  // A new map that opens the way again: it plans and drives.
+  c.set_map(u_turn_map());
+  EXPECT_TRUE(c.update(0.1).driving);
+}
+
+TEST(ControllerRouteGuide, MalformedMapsAreClearErrors) {
+  ControllerCore c(guided("dwa"));
+  MapData m = u_turn_map();
+  m.cells.pop_back();
+  try {
+    c.set_map(m);
+    FAIL() << "a map with a missing cell was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("cells"), std::string::npos) << e.what();
+  }
+  m = u_turn_map();
+  m.resolution = 0.0;
+  EXPECT_THROW(c.set_map(m), std::invalid_argument);
+  m = u_turn_map();
+  m.width = -1;
+  EXPECT_THROW(c.set_map(m), std::invalid_argument);
+  ControllerSettings bad = guided("dwa");
+  bad.lookahead_m = 0.0;
+  EXPECT_THROW(ControllerCore{bad}, std::invalid_argument);
+  bad = guided("dwa");
+  bad.occupied_threshold = 0;
+  EXPECT_THROW(ControllerCore{bad}, std::invalid_argument);
 }
 
 TEST(SimCore, DrivesTheScenarioAndExposesWhatARobotPublishes) {

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "hrlnav/hierarchy/hrl_agent.hpp"
+#include "hrlnav/planning/route_guide.hpp"
 
 namespace hrlnav::ros_bridge {
 
@@ -43,6 +44,28 @@ std::vector<float> resample_scan(const LaserScanData& scan, int rays, double max
   return out;
 }
 
+namespace {
+
+OccupancyGrid to_grid(const MapData& map, int occupied_threshold) {
+  if (map.width <= 0 || map.height <= 0) throw std::invalid_argument("controller: map width and height must be positive");
+  if (!(map.resolution > 0.0) || !std::isfinite(map.resolution)) {
+    throw std::invalid_argument("controller: map resolution must be a positive number of metres");
+  }
+  if (!std::isfinite(map.origin_x) || !std::isfinite(map.origin_y)) throw std::invalid_argument("controller: map origin must be finite");
+  if (map.cells.size() != static_cast<std::size_t>(map.width) * static_cast<std::size_t>(map.height)) {
+    throw std::invalid_argument("controller: map has " + std::to_string(map.cells.size()) + " cells, width x height is " +
+                                std::to_string(static_cast<long long>(map.width) * map.height));
+  }
+  OccupancyGrid grid(GridGeometry{map.width, map.height, map.resolution, {map.origin_x, map.origin_y}});
+  for (std::size_t i = 0; i < map.cells.size(); ++i) {
+    const std::int8_t c = map.cells[i];
+    grid.cells()[i] = c < 0 || c >= occupied_threshold ? OccupancyGrid::kOccupied : OccupancyGrid::kFree;
+  }
+  return grid;
+}
+
+}  // namespace
+
 struct ControllerCore::Impl {
   ControllerSettings settings;
   AgentContext context;
@@ -50,13 +73,26 @@ struct ControllerCore::Impl {
   std::optional<LaserScanData> scan;
   std::optional<OdomData> odom;
   std::optional<Vec2> goal;
+  bool goal_in_map = false;
   Twist last_command;
   bool goal_reached = false;
+  // Route guide: the map, where odom lies on it, and whether the route is current.
+  std::optional<OccupancyGrid> map;
+  std::unique_ptr<RouteGuide> guide;
+  std::optional<Pose2> map_to_odom;
+  bool route_planned = false;
+  int replans_seen = 0;
 };
 
 ControllerCore::ControllerCore(const ControllerSettings& settings) : impl_(std::make_unique<Impl>()) {
   if (!(settings.timeout_s > 0.0) || !(settings.goal_tolerance > 0.0)) {
     throw std::invalid_argument("controller: timeout and goal_tolerance must be positive");
+  }
+  if (settings.route_guide) {
+    validate(RouteGuideConfig{.lookahead_m = settings.lookahead_m});
+    if (settings.occupied_threshold < 1 || settings.occupied_threshold > 100) {
+      throw std::invalid_argument("controller: occupied_threshold must be in [1, 100]");
+    }
   }
   impl_->settings = settings;
   impl_->agent = make_navigation_agent(settings.agent, impl_->context);
@@ -73,16 +109,41 @@ void ControllerCore::on_odom(const OdomData& odom) { impl_->odom = odom; }
 void ControllerCore::set_goal(double x, double y) {
   if (!std::isfinite(x) || !std::isfinite(y)) return;  // a broken goal is ignored, the old one stays
   impl_->goal = Vec2{x, y};
+  impl_->goal_in_map = false;
   impl_->goal_reached = false;
+  impl_->route_planned = false;
   impl_->agent->reset(0);
 }
+
+void ControllerCore::set_map_goal(double x, double y) {
+  set_goal(x, y);
+  if (std::isfinite(x) && std::isfinite(y)) impl_->goal_in_map = true;
+}
+
+void ControllerCore::set_map(const MapData& map) {
+  if (!impl_->settings.route_guide) return;
+  OccupancyGrid grid = to_grid(map, impl_->settings.occupied_threshold);
+  impl_->guide.reset();  // it points into the old map's cost maps
+  impl_->map = std::move(grid);
+  impl_->guide = std::make_unique<RouteGuide>(*impl_->map, RouteGuideConfig{.lookahead_m = impl_->settings.lookahead_m});
+  impl_->route_planned = false;
+}
+
+void ControllerCore::set_map_to_odom(double x, double y, double yaw) {
+  if (std::isfinite(x) && std::isfinite(y) && std::isfinite(yaw)) impl_->map_to_odom = Pose2{x, y, yaw};
+}
+
+void ControllerCore::clear_map_to_odom() { impl_->map_to_odom.reset(); }
 
 ControlOutput ControllerCore::update(double now) {
   Impl& s = *impl_;
   ControlOutput out;
   const auto stop = [&](const std::string& why) {
-    out = ControlOutput{};
-    out.reason = why;
+    ControlOutput stopped;
+    stopped.reason = why;
+    stopped.route_changed = out.route_changed;  // a route planned before the stop is still news
+    stopped.route = std::move(out.route);
+    out = std::move(stopped);
     s.last_command = {};
     return out;
   };
@@ -92,15 +153,39 @@ ControlOutput ControllerCore::update(double now) {
   if (now - s.scan->stamp > s.settings.timeout_s) return stop("stale scan");
   if (now - s.odom->stamp > s.settings.timeout_s) return stop("stale odometry");
   const Pose2 pose{s.odom->x, s.odom->y, s.odom->yaw};
-  const Vec2 rel = *s.goal - pose.position();
-  if (s.goal_reached || rel.norm() < s.settings.goal_tolerance) {
+  const bool need_map_pose = s.settings.route_guide || s.goal_in_map;
+  if (s.settings.route_guide && !s.guide) return stop("no map");
+  if (need_map_pose && !s.map_to_odom) return stop("no map pose");
+  // The goal and (with the route guide) the waypoint, in the odometry frame.
+  const Vec2 goal = s.goal_in_map ? s.map_to_odom->inverse_transform(*s.goal) : *s.goal;
+  if (s.goal_reached || distance(goal, pose.position()) < s.settings.goal_tolerance) {
     s.goal_reached = true;
     return stop("goal reached");
+  }
+  Vec2 target = goal;
+  if (s.settings.route_guide) {
+    const Vec2 robot_on_map = s.map_to_odom->transform(pose.position());
+    if (!s.route_planned) {
+      // Planned when the goal, the map or (after a failure) the robot moved.
+      if (!s.guide->reset(robot_on_map, s.map_to_odom->transform(goal))) return stop("no route to goal");
+      s.route_planned = true;
+      s.replans_seen = -1;
+    }
+    const Vec2 waypoint = s.guide->target(robot_on_map);
+    if (s.guide->replans() != s.replans_seen) {
+      s.replans_seen = s.guide->replans();
+      out.route_changed = true;
+      for (const Vec2 p : s.guide->route()) out.route.emplace_back(p.x, p.y);
+    }
+    out.has_waypoint = true;
+    out.waypoint_x = waypoint.x;
+    out.waypoint_y = waypoint.y;
+    target = s.map_to_odom->inverse_transform(waypoint);
   }
   Observation obs;
   obs.scan = resample_scan(*s.scan, s.context.lidar.rays, s.context.lidar.max_range);
   obs.velocity = s.last_command;
-  aim_at(obs, pose, *s.goal);
+  aim_at(obs, pose, target);
   Twist cmd;
   try {
     cmd = s.agent->act(obs);

@@ -8,7 +8,10 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
+
+#include "hrlnav/ros_bridge/map_data.hpp"
 
 namespace hrlnav::ros_bridge {
 
@@ -36,15 +39,33 @@ struct ControllerSettings {
   std::string agent = "dwa";
   double timeout_s = 0.5;       ///< scan or odometry older than this: stop
   double goal_tolerance = 0.5;  ///< m: stop when this close to the goal
+  /// Plan a route on the static map (set_map) and give the agent a waypoint
+  /// `lookahead_m` along it instead of the goal (hrlnav::RouteGuide, as in
+  /// `hrlnav eval --route-guide`). Needs the map and the map -> odom transform.
+  bool route_guide = false;
+  double lookahead_m = 3.0;
+  /// Map cells at or above this occupancy (%) are walls for the route, as are
+  /// unknown ones (map_server's default occupied_thresh, 0.65).
+  int occupied_threshold = 65;
 };
 
 struct ControlOutput {
   double v = 0.0;
   double w = 0.0;
   bool driving = false;  ///< false: a stop (see `reason`)
-  std::string reason;    ///< "driving", "no goal", "no scan", "stale scan", "stale odometry", "goal reached", "agent error: ..."
+  /// "driving", "no goal", "no scan", "no odometry", "stale scan", "stale odometry",
+  /// "goal reached", "agent error: ...", and with the route guide "no map",
+  /// "no map pose" (no map -> odom transform), "no route to goal".
+  std::string reason;
   std::vector<std::string> explanation_names;
   std::vector<double> explanation;
+  /// With the route guide: where the agent is heading (map frame), and the whole
+  /// route (map frame, robot to goal) in the update that planned a new one.
+  bool has_waypoint = false;
+  double waypoint_x = 0.0;
+  double waypoint_y = 0.0;
+  bool route_changed = false;
+  std::vector<std::pair<double, double>> route;
 };
 
 /// Resamples any scan to `rays` rays over 360 degrees, ray 0 at -pi (the policy's
@@ -65,6 +86,15 @@ class ControllerCore {
   void on_odom(const OdomData& odom);
   /// Goal in the odometry frame.
   void set_goal(double x, double y);
+  /// Goal in the map frame (with the route guide: a goal that stays put on the map
+  /// while localisation corrects the odometry).
+  void set_map_goal(double x, double y);
+  /// The static map for the route guide (ignored without it); the route is planned
+  /// anew. Throws std::invalid_argument naming the field for a malformed grid.
+  void set_map(const MapData& map);
+  /// The map -> odom transform: where the odometry frame's origin lies on the map.
+  void set_map_to_odom(double x, double y, double yaw);
+  void clear_map_to_odom();
   /// The command for time `now` (same clock as the stamps). Never NaN; always
   /// within the robot's limits; zero whenever it is not safe to drive.
   ControlOutput update(double now);

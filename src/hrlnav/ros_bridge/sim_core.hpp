@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "hrlnav/ros_bridge/map_data.hpp"
+
 namespace hrlnav::ros_bridge {
 
 struct SimSettings {
@@ -19,15 +21,6 @@ struct Disc {
   double x = 0.0;
   double y = 0.0;
   double radius = 0.0;
-};
-
-struct MapData {
-  int width = 0;
-  int height = 0;
-  double resolution = 0.0;
-  double origin_x = 0.0;
-  double origin_y = 0.0;
-  std::vector<std::int8_t> cells;  ///< row-major, row 0 at the bottom (nav_msgs/OccupancyGrid)
 };
 
 class SimCore {
