@@ -5,7 +5,7 @@ hrlnav_warnings(hrlnav_bench_sim)
 
 add_library(hrlnav_bench_agents STATIC agent_benchmarks.cpp)
 target_include_directories(hrlnav_bench_agents PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hrlnav_bench_agents PUBLIC benchmark::benchmark PRIVATE hrlnav::agents hrlnav::scenario)
+target_link_libraries(hrlnav_bench_agents PUBLIC benchmark::benchmark PRIVATE hrlnav::agents hrlnav::planning hrlnav::scenario)
 hrlnav_warnings(hrlnav_bench_agents)
 
 add_executable(hrlnav_benchmarks benchmarks_main.cpp)

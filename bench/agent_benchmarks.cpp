@@ -2,7 +2,10 @@
 
 #include <benchmark/benchmark.h>
 
+#include <vector>
+
 #include "hrlnav/agents/dwa.hpp"
+#include "hrlnav/planning/route_guide.hpp"
 #include "hrlnav/scenario/scenario.hpp"
 
 namespace hrlnav::bench {
@@ -28,10 +31,47 @@ void BM_DwaAct(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
 }
 
+/// The mall's first episode and a route guide on its map (the cost maps are built
+/// once, as in an episode).
+struct MallRoute {
+  Scenario mall = resolve_scenario("mall");
+  NavEnv env = mall.make_env();
+  Vec2 start = (env.reset(1), env.pose().position());
+  Vec2 goal = env.goal();
+  RouteGuide guide{*env.world().map};
+};
+
+/// One A* route across the mall, start to goal: what a (re)plan costs.
+void BM_RoutePlan(benchmark::State& state) {
+  MallRoute m;
+  for (auto _ : state) benchmark::DoNotOptimize(m.guide.reset(m.start, m.goal));
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
+}
+
+/// The per-step cost: the waypoint for robot positions along that route.
+void BM_RouteTarget(benchmark::State& state) {
+  MallRoute m;
+  m.guide.reset(m.start, m.goal);
+  const std::vector<Vec2> route = m.guide.route();
+  std::size_t k = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(m.guide.target(route[k]));
+    if (++k == route.size()) {  // back to the start: a new route (not timed)
+      state.PauseTiming();
+      m.guide.reset(m.start, m.goal);
+      k = 0;
+      state.ResumeTiming();
+    }
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
+}
+
 }  // namespace
 
 void register_agent_benchmarks() {
   benchmark::RegisterBenchmark("agent/dwa", BM_DwaAct)->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("route/plan_mall", BM_RoutePlan)->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("route/target_mall", BM_RouteTarget)->Unit(benchmark::kMicrosecond);
 }
 
 }  // namespace hrlnav::bench

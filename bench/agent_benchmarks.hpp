@@ -3,7 +3,8 @@
 
 namespace hrlnav::bench {
 
-/// Registers: agent/dwa (one DwaAgent::act on a mall observation).
+/// Registers: agent/dwa (one DwaAgent::act on a mall observation), route/plan_mall
+/// (one A* route across the mall) and route/target_mall (one waypoint lookup).
 void register_agent_benchmarks();
 
 }  // namespace hrlnav::bench
