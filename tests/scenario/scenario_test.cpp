@@ -49,6 +49,21 @@ TEST(Scenario, BuiltInWorldsLoadWithTheirCrowds) {
   EXPECT_LT(distance(corridor.env.start->position(), *corridor.env.goal), 10.0);
 }
 
+TEST(Scenario, AnEmptyListOfHumansIsAnEmptyWorld) {
+  // Not the random 5-15 pedestrians that a crowd without a list would draw.
+  const Scenario s = parse_scenario(outdoor("humans: []\n"), "empty.yaml", kData);
+  NavEnv env = s.make_env();
+  for (std::uint64_t seed = 0; seed < 5; ++seed) {
+    env.reset(seed);
+    ASSERT_NE(env.population(), nullptr);
+    EXPECT_TRUE(env.population()->bodies().empty()) << "seed " << seed;
+  }
+  // A count still draws people.
+  NavEnv crowded = parse_scenario(outdoor("humans: {count: 3}\n"), "crowd.yaml", kData).make_env();
+  crowded.reset(0);
+  EXPECT_EQ(crowded.population()->bodies().size(), 3U);
+}
+
 TEST(Scenario, TrainingDistributionAndRandomWorlds) {
   const Scenario t = resolve_scenario("training");
   EXPECT_EQ(t.env.world, WorldKind::kMixed);

@@ -91,6 +91,8 @@ void parse_robot(const YAML::Node& node, const YamlReader& r, Scenario& s) {
 void parse_humans(const YAML::Node& node, const YamlReader& r, Scenario& s) {
   s.has_humans = true;
   if (node.IsSequence()) {
+    // A list is the whole crowd: `humans: []` means nobody, not the random default.
+    s.humans.min_count = s.humans.max_count = 0;
     for (std::size_t i = 0; i < node.size(); ++i) {
       const std::string key = "humans[" + std::to_string(i) + "]";
       r.only_keys(node[i], key, {"start", "goal", "speed"});
