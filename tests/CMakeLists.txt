@@ -63,14 +63,14 @@ set_tests_properties(cli.sim_skill_agent PROPERTIES FIXTURES_REQUIRED tiny_skill
 add_test(NAME cli.shipped_models_drive COMMAND hrlnav sim --scenario mall --episodes 1 --seed 1 --max-steps 40
   --agent hrl:${PROJECT_SOURCE_DIR}/models/high.pt:${PROJECT_SOURCE_DIR}/models/skills.pt)
 set_tests_properties(cli.shipped_models_drive PROPERTIES PASS_REGULAR_EXPRESSION "mall: 1 episodes of 'hrl:")
-# ... and navigate: the shipped pair reaches 92 % of mall goals (docs/RESULTS.md), so at
-# least one arrival in four episodes (all four fail with < 0.01 % chance at that rate).
+# ... and navigate: the shipped pair reaches 86 % of mall goals (docs/RESULTS.md), so at
+# least one arrival in four episodes (all four fail with < 0.1 % chance at that rate).
 add_test(NAME cli.shipped_models_reach_mall_goals COMMAND hrlnav eval --scenario mall --episodes 4 --seed 1 --jobs 2
   --quiet --agent hrl:${PROJECT_SOURCE_DIR}/models/high.pt:${PROJECT_SOURCE_DIR}/models/skills.pt
   --out ${CMAKE_CURRENT_BINARY_DIR}/cli_shipped_mall)
 set_tests_properties(cli.shipped_models_reach_mall_goals PROPERTIES PASS_REGULAR_EXPRESSION "success +[1-9][0-9.]* %")
-# The longer pair (docs/RESULTS.md: 79 % of random training-distribution goals, its
-# skill family's goal-oriented skill 80 %) reaches goals: at least one in four
+# The longer pair (docs/RESULTS.md: 80 % of random training-distribution goals, its
+# skill family's goal-oriented skill 81 %) reaches goals: at least one in four
 # episodes each (all four fail with ~0.2 % chance at those rates).
 add_test(NAME cli.shipped_long_skills_reach_goals COMMAND hrlnav eval --scenario training --episodes 4 --seed 1
   --jobs 2 --quiet --agent skill:${PROJECT_SOURCE_DIR}/models/skills_long.pt:goal-oriented
