@@ -166,7 +166,7 @@ ControlOutput ControllerCore::update(double now) {
   if (s.settings.route_guide) {
     const Vec2 robot_on_map = s.map_to_odom->transform(pose.position());
     if (!s.route_planned) {
-      // Planned when the goal, the map or (after a failure) the robot moved.
+      // After a new goal or map; while none exists, again on every update.
       if (!s.guide->reset(robot_on_map, s.map_to_odom->transform(goal))) return stop("no route to goal");
       s.route_planned = true;
       s.replans_seen = -1;
