@@ -31,7 +31,7 @@ void validate(const RouteGuideConfig& config);
 
 class RouteGuide {
  public:
-  /// Plans on `map` (its cost maps are built here, at 0.25 m).
+  /// Plans on `map` (its cost maps are built here, at 0.25 m; no reference to `map` is kept).
   explicit RouteGuide(const OccupancyGrid& map, const RouteGuideConfig& config = {});
   RouteGuide(const RouteGuide&) = delete;  // the planners point into this object
   RouteGuide& operator=(const RouteGuide&) = delete;

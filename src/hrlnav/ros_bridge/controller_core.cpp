@@ -76,8 +76,7 @@ struct ControllerCore::Impl {
   bool goal_in_map = false;
   Twist last_command;
   bool goal_reached = false;
-  // Route guide: the map, where odom lies on it, and whether the route is current.
-  std::optional<OccupancyGrid> map;
+  // Route guide (planning on the last map), where odom lies on the map, and whether the route is current.
   std::unique_ptr<RouteGuide> guide;
   std::optional<Pose2> map_to_odom;
   bool route_planned = false;
@@ -122,10 +121,8 @@ void ControllerCore::set_map_goal(double x, double y) {
 
 void ControllerCore::set_map(const MapData& map) {
   if (!impl_->settings.route_guide) return;
-  OccupancyGrid grid = to_grid(map, impl_->settings.occupied_threshold);
-  impl_->guide.reset();  // it points into the old map's cost maps
-  impl_->map = std::move(grid);
-  impl_->guide = std::make_unique<RouteGuide>(*impl_->map, RouteGuideConfig{.lookahead_m = impl_->settings.lookahead_m});
+  const OccupancyGrid grid = to_grid(map, impl_->settings.occupied_threshold);
+  impl_->guide = std::make_unique<RouteGuide>(grid, RouteGuideConfig{.lookahead_m = impl_->settings.lookahead_m});
   impl_->route_planned = false;
 }
 
