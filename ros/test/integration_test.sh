@@ -31,7 +31,10 @@ scenario="$src/tests/data/ros_room_scenario.yaml"
 "$build/ros/hrlnav_sim" _scenario:="$scenario" _seed:=3 >"$work/sim.log" 2>&1 &
 sim=$!
 pids+=($sim)
-"$build/ros/hrlnav_controller" _agent:=dwa _timeout:=0.3 _goal_tolerance:=0.5 >"$work/controller.log" 2>&1 &
+# Timeout 0.25 s: a stop comes at the first 5 Hz tick after the scan is that old, so at
+# most 0.45 s after it, inside step 2's 0.5 s with room for scheduling jitter (0.3 s
+# left no room: 0.501 s measured once on a loaded machine).
+"$build/ros/hrlnav_controller" _agent:=dwa _timeout:=0.25 _goal_tolerance:=0.5 >"$work/controller.log" 2>&1 &
 controller=$!
 pids+=($controller)
 rosbag record -O "$work/run.bag" /scan /odom /move_base_simple/goal >"$work/bag.log" 2>&1 &
