@@ -55,6 +55,14 @@ add_test(NAME cli.train_low_tiny COMMAND hrlnav train low --config ${CMAKE_CURRE
   --out ${CMAKE_CURRENT_BINARY_DIR}/cli_train_low --seed 4)
 set_tests_properties(cli.train_low_tiny PROPERTIES FIXTURES_SETUP tiny_skills
   PASS_REGULAR_EXPRESSION "done after 2 epochs: 80 environment steps, 10 updates")
+# Fine-tuning: a fresh run whose actor starts from the tiny family's policy.
+add_test(NAME cli.train_low_init COMMAND hrlnav train low --config ${CMAKE_CURRENT_SOURCE_DIR}/data/train_low_tiny.yaml
+  --init ${CMAKE_CURRENT_BINARY_DIR}/cli_train_low/policy.pt --out ${CMAKE_CURRENT_BINARY_DIR}/cli_train_low_init --seed 6)
+set_tests_properties(cli.train_low_init PROPERTIES FIXTURES_REQUIRED tiny_skills
+  PASS_REGULAR_EXPRESSION "done after 2 epochs: 80 environment steps, 10 updates")
+add_test(NAME cli.train_low_init_missing COMMAND hrlnav train low --config ${CMAKE_CURRENT_SOURCE_DIR}/data/train_low_tiny.yaml
+  --init /nonexistent/policy.pt --out ${CMAKE_CURRENT_BINARY_DIR}/cli_train_low_init_missing)
+set_tests_properties(cli.train_low_init_missing PROPERTIES PASS_REGULAR_EXPRESSION "/nonexistent/policy.pt: file:")
 add_test(NAME cli.sim_skill_agent COMMAND hrlnav sim --scenario mall --episodes 1 --seed 2
   --agent skill:${CMAKE_CURRENT_BINARY_DIR}/cli_train_low/policy.pt:w=0.1,0.2,0,0.05,0.1)
 set_tests_properties(cli.sim_skill_agent PROPERTIES FIXTURES_REQUIRED tiny_skills

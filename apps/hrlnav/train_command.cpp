@@ -28,6 +28,7 @@ struct TrainArgs {
   std::uint64_t seed = 0;
   std::string device = "cpu";
   std::string low;  ///< phase 2: the skill family's policy file
+  std::string init;  ///< fine-tuning: the policy the actor starts from
 };
 
 void report(const TrainSummary& s, const std::string& out) {
@@ -43,6 +44,9 @@ void add_common(CLI::App* cmd, TrainArgs& a) {
   cmd->add_flag("--resume", a.resume, "continue from OUT/checkpoint.pt");
   cmd->add_option("--seed", a.seed, "run seed")->capture_default_str();
   cmd->add_option("--device", a.device, "cpu, cuda or cuda:N")->capture_default_str();
+  cmd->add_option("--init", a.init,
+                  "fine-tune: start the actor from this policy file (same phase; its critics first learn alone "
+                  "for schedule.critic_warmup_updates)");
 }
 
 /// Loads the phase's config and scenario, arms Ctrl-C, trains and reports.
@@ -52,7 +56,7 @@ void run_phase(const std::string& phase, const TrainArgs& a,
   const Scenario scenario = resolve_scenario(config.scenario);
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
-  report(train(config, scenario, TrainOptions{a.out, a.resume, a.seed, a.device, true, &g_stop}), a.out);
+  report(train(config, scenario, TrainOptions{a.out, a.resume, a.seed, a.device, true, &g_stop, a.init}), a.out);
 }
 
 }  // namespace

@@ -164,6 +164,58 @@ TEST(Sac, ResumedTrainingContinuesTheSameRun) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(Sac, CriticOnlyUpdatesHoldTheActorAndAlpha) {
+  const ReplayBuffer buffer = random_buffer(8);
+  Sac sac(kObs, 2, small_config(), 1);
+  Rng rng(2);
+  const std::string actor_before = fingerprint(*sac.actor());
+  const std::string critic_before = fingerprint(*sac.critic());
+  const std::string target_before = fingerprint(*sac.target_critic());
+  const double alpha_before = sac.alpha();
+  for (int i = 0; i < 5; ++i) {
+    const UpdateMetrics m = sac.update(buffer.sample(32, rng), rng, false);
+    EXPECT_GT(m.critic_loss, 0.0);
+    EXPECT_EQ(m.actor_loss, 0.0);
+  }
+  EXPECT_EQ(sac.updates(), 5);
+  EXPECT_EQ(fingerprint(*sac.actor()), actor_before);
+  EXPECT_EQ(sac.alpha(), alpha_before);
+  EXPECT_NE(fingerprint(*sac.critic()), critic_before);
+  EXPECT_NE(fingerprint(*sac.target_critic()), target_before);
+  sac.update(buffer.sample(32, rng), rng);  // a full update moves the actor again
+  EXPECT_NE(fingerprint(*sac.actor()), actor_before);
+  EXPECT_NE(sac.alpha(), alpha_before);
+}
+
+TEST(Sac, LoadActorStartsFromAPolicyFilesWeights) {
+  const auto dir = temp_dir("load_actor");
+  const ReplayBuffer buffer = random_buffer(9);
+  Sac trained(kObs, 2, small_config(), 1);
+  Rng rng(3);
+  for (int i = 0; i < 5; ++i) trained.update(buffer.sample(32, rng), rng);
+  trained.save_policy(dir / "policy.pt", {{"kind", "test"}});
+  trained.save(dir / "ckpt.pt", {{"policy_info", {{"kind", "from checkpoint"}}}});
+
+  Sac fresh(kObs, 2, small_config(), 42);
+  const std::string critic_before = fingerprint(*fresh.critic());
+  EXPECT_EQ(fresh.load_actor(dir / "policy.pt").at("kind"), "test");
+  EXPECT_EQ(fingerprint(*fresh.actor()), fingerprint(*trained.actor()));
+  EXPECT_EQ(fingerprint(*fresh.critic()), critic_before);  // only the actor
+  EXPECT_EQ(fresh.updates(), 0);
+  const torch::Tensor s = torch::rand({4, kObs.signal_length}) - 0.5, f = torch::rand({4, kObs.feature_dim}) - 0.5;
+  Rng r1(1), r2(1);
+  EXPECT_TRUE(torch::equal(fresh.act(s, f, true, r1), trained.act(s, f, true, r2)));
+  Sac from_checkpoint(kObs, 2, small_config(), 43);
+  EXPECT_EQ(from_checkpoint.load_actor(dir / "ckpt.pt").at("kind"), "from checkpoint");
+  EXPECT_EQ(fingerprint(*from_checkpoint.actor()), fingerprint(*trained.actor()));
+
+  Sac other_features({kObs.signal_length, 5}, 2, small_config(), 1);
+  const std::string p = (dir / "policy.pt").string();
+  testing::expect_input_error([&] { other_features.load_actor(dir / "policy.pt"); }, p, "feature_dim", "5 features");
+  testing::expect_input_error([&] { fresh.load_actor(dir / "none.pt"); }, (dir / "none.pt").string(), "file", "missing");
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Sac, CorruptOrMismatchedCheckpointsAreClearErrors) {
   const auto dir = temp_dir("bad");
   Sac sac(kObs, 2, small_config(), 1);

@@ -82,6 +82,25 @@ TEST(Scenario, TrainingDistributionAndRandomWorlds) {
   EXPECT_DOUBLE_EQ(fixed.env.goal_tolerance, 0.7);
 }
 
+TEST(Scenario, GeneratedWorldsTakeTheirCorridorWidthAndIndoorShare) {
+  const Scenario narrow = resolve_scenario("training-narrow");  // worlds/training-narrow
+  EXPECT_EQ(narrow.env.world, WorldKind::kMixed);
+  EXPECT_DOUBLE_EQ(narrow.env.indoor_probability, 0.7);
+  EXPECT_EQ(narrow.env.indoor.min_corridor_radius, 2);
+  EXPECT_EQ(narrow.env.indoor.max_corridor_radius, 4);
+  EXPECT_EQ(narrow.humans.min_count, 5);  // otherwise the training distribution
+  EXPECT_EQ(narrow.humans.max_count, 15);
+  EXPECT_DOUBLE_EQ(narrow.env.min_goal_distance, training_scenario().env.min_goal_distance);
+  // One fixed world drawn with 1-cell corridors is mostly rock: far less free
+  // space than the same seed with the paper's 3-4.
+  const auto free_share = [](const std::string& radius) {
+    const Scenario s = parse_scenario("map: {generate: {type: indoor, seed: 3, corridor_radius: " + radius + "}}\n", "w.yaml", kData);
+    const auto counts = s.env.fixed_map->counts();
+    return static_cast<double>(counts.free) / static_cast<double>(counts.free + counts.occupied + counts.unknown);
+  };
+  EXPECT_LT(free_share("1"), 0.7 * free_share("[3, 4]"));
+}
+
 TEST(Scenario, MapFileRelativeToTheScenario) {
   const Scenario s = parse_scenario(
       "map: {file: small_map.yaml, resolution_scale: 2.0, origin: [0, 0], unknown_is_occupied: false}\n", "m.yaml", kData);
@@ -96,6 +115,12 @@ TEST(Scenario, ValidationErrorsNameTheKey) {
   expect_error("map: {generate: {type: indoor}}\ncolour: red\n", "colour");
   expect_error("map: {generate: {type: moon}}\n", "map.generate.type");
   expect_error("map: {generate: {type: indoor, size: 3}}\n", "map.generate.size");
+  expect_error("map: {generate: {type: indoor, corridor_radius: [0, 3]}}\n", "map.generate.corridor_radius");
+  expect_error("map: {generate: {type: indoor, corridor_radius: [2.5, 3]}}\n", "map.generate.corridor_radius");
+  expect_error("map: {generate: {type: indoor, corridor_radius: [4, 2]}}\n", "map.generate.corridor_radius");
+  expect_error("map: {generate: {type: indoor, corridor_radius: 99}}\n", "map.generate.corridor_radius");
+  expect_error("map: {generate: {type: mixed, indoor_probability: 1.5}}\n", "map.generate.indoor_probability");
+  expect_error("map: {generate: {type: outdoor, indoor_probability: 0.5}}\n", "map.generate.indoor_probability");
   expect_error("map: {file: missing.yaml}\n", "map.file");
   expect_error("map: {file: small_map.yaml, generate: {type: indoor}}\n", "map");
   expect_error("map: {file: small_map.yaml, resolution_scale: -1}\n", "map.resolution_scale");

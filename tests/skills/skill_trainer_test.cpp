@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "hrlnav/learn/policy.hpp"
+#include "hrlnav/learn/sac.hpp"
 #include "support/expect_input_error.hpp"
 #include "support/training_fixtures.hpp"
 
@@ -121,6 +122,46 @@ TEST(SkillTrainer, StopRequestSavesAndReturns) {
   o.resume = true;
   EXPECT_EQ(train_skills(tiny(2), small_room(), o).epochs_done, 2);
   std::filesystem::remove_all(o.out);
+}
+
+TEST(SkillTrainer, FineTuningStartsFromAPolicyAndTrainsItsCriticsFirst) {
+  TrainOptions source;
+  source.out = fresh_dir("init_source");
+  source.progress = false;
+  (void)train_skills(testing::tiny_training(1), small_room(), source);
+  const std::filesystem::path policy_file = source.out / "policy.pt";
+  const learn::Policy trained = learn::Policy::load(policy_file);
+
+  TrainingConfig c = testing::tiny_training(1);
+  c.critic_warmup_updates = 8;  // more than this epoch's 5 updates
+  TrainOptions o;
+  o.out = fresh_dir("init_run");
+  o.progress = false;
+  o.init_policy = policy_file;
+  EXPECT_EQ(train_skills(c, small_room(), o).updates, 5);
+  EXPECT_EQ(learn::Policy::load(o.out / "policy.pt").fingerprint(), trained.fingerprint())
+      << "while the critics warm up the loaded actor is held";
+  // Resumed (the run remembers it was initialised): 3 more critic-only updates, then the actor learns.
+  c.epochs = 2;
+  o.resume = true;
+  EXPECT_EQ(train_skills(c, small_room(), o).updates, 10);
+  EXPECT_NE(learn::Policy::load(o.out / "policy.pt").fingerprint(), trained.fingerprint());
+
+  // A policy of the same shape trained for something else is refused, naming the file.
+  learn::Sac other(trained.observation(), 2, c.sac, 1);
+  other.save_policy(source.out / "other.pt", {{"kind", "not-a-skill-family"}});
+  TrainOptions bad;
+  bad.out = fresh_dir("init_bad");
+  bad.progress = false;
+  bad.init_policy = source.out / "other.pt";
+  testing::expect_input_error([&] { (void)train_skills(c, small_room(), bad); }, bad.init_policy.string(), "info",
+                              "another task");
+  TrainingConfig wider = c;
+  wider.sac.network.hidden = 32;
+  bad.init_policy = policy_file;
+  testing::expect_input_error([&] { (void)train_skills(wider, small_room(), bad); }, policy_file.string(), "hidden",
+                              "another architecture");
+  for (const auto& dir : {source.out, o.out, bad.out}) std::filesystem::remove_all(dir);
 }
 
 TEST(SkillTrainer, ResumeWithoutOrWithAForeignCheckpointIsAnError) {

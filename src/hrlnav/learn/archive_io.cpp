@@ -63,6 +63,14 @@ void load_module(torch::nn::Module& module, torch::serialize::InputArchive& arch
   }
 }
 
+nlohmann::json read_policy_info(torch::serialize::InputArchive& archive, const nlohmann::json& header,
+                                const std::string& source) {
+  const std::string kind = header.value("kind", "");
+  if (kind == "policy") return read_json(archive, "info", source);
+  if (kind == "training") return read_json(archive, "state", source).value("policy_info", nlohmann::json::object());
+  throw InputError(source, "kind", "expected 'policy' or 'training'");
+}
+
 void expect_header(const nlohmann::json& header, const std::string& field, const nlohmann::json& expected,
                    const std::string& source) {
   if (!header.contains(field)) throw InputError(source, field, "missing");

@@ -26,6 +26,11 @@ nlohmann::json read_json(torch::serialize::InputArchive& archive, const std::str
 void load_module(torch::nn::Module& module, torch::serialize::InputArchive& archive, const std::string& key,
                  const std::string& source);
 
+/// The policy info of a policy file (kind "policy") or of a training checkpoint
+/// (kind "training", from its state); InputError("kind") for any other kind.
+nlohmann::json read_policy_info(torch::serialize::InputArchive& archive, const nlohmann::json& header,
+                                const std::string& source);
+
 /// Checks that header[field] equals `expected`; InputError(field) otherwise.
 void expect_header(const nlohmann::json& header, const std::string& field, const nlohmann::json& expected,
                    const std::string& source);

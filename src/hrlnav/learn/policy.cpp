@@ -45,15 +45,7 @@ Policy Policy::load(const std::filesystem::path& path, torch::Device device) {
   NetworkShape shape{positive_int(head, "channels", source), positive_int(head, "encoder_hidden", source),
                      positive_int(head, "hidden", source)};
   const int action_dim = positive_int(head, "action_dim", source);
-  nlohmann::json info;
-  const std::string kind = head.value("kind", "");
-  if (kind == "policy") {
-    info = read_json(archive, "info", source);
-  } else if (kind == "training") {
-    info = read_json(archive, "state", source).value("policy_info", nlohmann::json::object());
-  } else {
-    throw InputError(source, "kind", "expected 'policy' or 'training'");
-  }
+  nlohmann::json info = read_policy_info(archive, head, source);
   EnsembleNet actor = [&] {
     try {
       return EnsembleNet(1, obs, obs.feature_dim, 2 * action_dim, shape);

@@ -71,7 +71,7 @@ torch::Tensor Sac::act(const torch::Tensor& signal, const torch::Tensor& feature
   return sample_tanh_gaussian(mean, log_std, noise(mean.size(0), rng)).action.to(torch::kCPU);
 }
 
-UpdateMetrics Sac::update(const TransitionBatch& host_batch, Rng& rng) {
+UpdateMetrics Sac::update(const TransitionBatch& host_batch, Rng& rng, bool train_actor) {
   const TransitionBatch b = host_batch.to(device_);
   const std::int64_t n = b.reward.size(0);
   const torch::Tensor alpha = log_alpha_.exp().detach();
@@ -92,6 +92,18 @@ UpdateMetrics Sac::update(const TransitionBatch& host_batch, Rng& rng) {
   const torch::Tensor encoded = critic_->encode(b.signal);
   const torch::Tensor q = critic_->head(encoded, torch::cat({b.features, b.action}, 1)).squeeze(2);  // [2, B]
   const torch::Tensor critic_loss = (q - target.unsqueeze(0)).pow(2).mean(1).sum();
+  UpdateMetrics m;
+  m.alpha = alpha.item<double>();
+  if (!train_actor) {
+    critic_optim_->zero_grad();
+    critic_loss.backward();
+    critic_optim_->step();
+    polyak_update(*target_critic_, *critic_, config_.tau);
+    ++updates_;
+    m.critic_loss = critic_loss.item<double>();
+    m.q_mean = q.mean().item<double>();
+    return m;
+  }
 
   // Policy: gradients reach the actor only (frozen critic head, detached encoding).
   const torch::Tensor out = actor_->forward(b.signal, b.features).squeeze(0);
@@ -114,11 +126,9 @@ UpdateMetrics Sac::update(const TransitionBatch& host_batch, Rng& rng) {
   polyak_update(*target_critic_, *critic_, config_.tau);
   ++updates_;
 
-  UpdateMetrics m;
   m.critic_loss = critic_loss.item<double>();
   m.actor_loss = actor_loss.item<double>();
   m.alpha_loss = alpha_loss.item<double>();
-  m.alpha = alpha.item<double>();
   m.q_mean = q.mean().item<double>();
   m.log_prob_mean = pi.log_prob.mean().item<double>();
   return m;
@@ -197,6 +207,18 @@ nlohmann::json Sac::load(const std::filesystem::path& path) {
   }
   updates_ = updates.toInt();
   return state;
+}
+
+nlohmann::json Sac::load_actor(const std::filesystem::path& path) {
+  const std::string source = path.string();
+  torch::serialize::InputArchive archive;
+  open_archive(archive, path, device_);
+  const nlohmann::json head = read_json(archive, "header", source);
+  const nlohmann::json expected = header();
+  for (const auto& [field, value] : expected.items()) expect_header(head, field, value, source);
+  nlohmann::json info = read_policy_info(archive, head, source);
+  load_module(*actor_, archive, "actor", source);
+  return info;
 }
 
 void Sac::save_policy(const std::filesystem::path& path, const nlohmann::json& info) const {

@@ -51,8 +51,10 @@ class Sac {
   /// returned on the CPU. Stochastic draws use `rng`; deterministic is tanh(mean).
   torch::Tensor act(const torch::Tensor& signal, const torch::Tensor& features, bool deterministic, Rng& rng) const;
 
-  /// One gradient step on a batch.
-  UpdateMetrics update(const TransitionBatch& batch, Rng& rng);
+  /// One gradient step on a batch. With `train_actor` false only the critics (and
+  /// their targets) learn; the actor and the entropy coefficient are held, e.g.
+  /// while fresh critics catch up with an actor from load_actor().
+  UpdateMetrics update(const TransitionBatch& batch, Rng& rng, bool train_actor = true);
 
   /// Full training state: networks, targets, optimisers, entropy coefficient,
   /// update count, plus the caller's `state` (e.g. counters, RNG). Atomic.
@@ -60,6 +62,10 @@ class Sac {
   /// Restores what save() wrote and returns the caller's state. A file for
   /// another architecture, or a corrupt one, is an InputError naming file and field.
   nlohmann::json load(const std::filesystem::path& path);
+  /// Starts the actor from the weights of a policy or training file of the same
+  /// architecture (fine-tuning) and returns the policy info saved with them.
+  /// Critics, targets, optimisers and the entropy coefficient are untouched.
+  nlohmann::json load_actor(const std::filesystem::path& path);
   /// The actor alone (a few MB), for deployment with Policy; `info` travels with it.
   void save_policy(const std::filesystem::path& path, const nlohmann::json& info) const;
 

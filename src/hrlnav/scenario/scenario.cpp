@@ -27,12 +27,28 @@ void parse_map(const YAML::Node& node, const YamlReader& r, const std::filesyste
   if (node["generate"]) {
     if (node["file"]) r.fail("map", "give either 'file' or 'generate', not both");
     const YAML::Node gen = node["generate"];
-    r.only_keys(gen, "map.generate", {"type", "seed"});
+    r.only_keys(gen, "map.generate", {"type", "seed", "indoor_probability", "corridor_radius"});
     const std::string type = gen["type"] ? r.text(gen["type"], "map.generate.type") : "mixed";
     WorldKind kind = WorldKind::kMixed;
     if (type == "indoor") kind = WorldKind::kIndoor;
     else if (type == "outdoor") kind = WorldKind::kOutdoor;
     else if (type != "mixed") r.fail("map.generate.type", "unknown world type '" + type + "' (indoor, outdoor or mixed)");
+    if (gen["indoor_probability"]) {
+      if (kind != WorldKind::kMixed) r.fail("map.generate.indoor_probability", "only for type: mixed");
+      s.env.indoor_probability = r.number(gen["indoor_probability"], "map.generate.indoor_probability");
+      if (!(s.env.indoor_probability >= 0.0 && s.env.indoor_probability <= 1.0)) {
+        r.fail("map.generate.indoor_probability", "must be in [0, 1]");
+      }
+    }
+    if (gen["corridor_radius"]) {  // half-widths in coarse cells (0.5 m each by default), drawn per world
+      const auto [lo, hi] = r.range(gen["corridor_radius"], "map.generate.corridor_radius");
+      const int limit = s.env.indoor.coarse_size / 4;
+      if (lo < 1 || hi > limit || lo != std::floor(lo) || hi != std::floor(hi)) {
+        r.fail("map.generate.corridor_radius", "expected whole numbers in 1.." + std::to_string(limit));
+      }
+      s.env.indoor.min_corridor_radius = static_cast<int>(lo);
+      s.env.indoor.max_corridor_radius = static_cast<int>(hi);
+    }
     if (gen["seed"]) {  // one fixed world
       const auto seed = static_cast<std::uint64_t>(r.integer(gen["seed"], "map.generate.seed"));
       Rng rng(seed);

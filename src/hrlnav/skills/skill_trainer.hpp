@@ -23,6 +23,9 @@ struct TrainOptions {
   bool progress = true;
   /// Set (e.g. by SIGINT) to stop: a checkpoint is written and training returns.
   const std::atomic<bool>* stop = nullptr;
+  /// Fine-tuning: a fresh run's actor starts from this policy (or checkpoint) of the
+  /// same architecture and task; empty: from scratch. Ignored when resuming.
+  std::filesystem::path init_policy;
 };
 
 struct TrainSummary {

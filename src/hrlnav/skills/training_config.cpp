@@ -69,13 +69,15 @@ TrainingConfig parse_training_config(const std::string& yaml_text, const std::st
     }
   }
   if (const YAML::Node n = root["schedule"]) {
-    r.only_keys(n, "schedule", {"epochs", "steps_per_epoch", "updates_per_epoch", "warmup_steps"});
+    r.only_keys(n, "schedule", {"epochs", "steps_per_epoch", "updates_per_epoch", "warmup_steps", "critic_warmup_updates"});
     if (n["epochs"]) c.epochs = positive(n["epochs"], "schedule.epochs");
     if (n["steps_per_epoch"]) c.steps_per_epoch = positive(n["steps_per_epoch"], "schedule.steps_per_epoch");
     if (n["updates_per_epoch"]) c.updates_per_epoch = r.integer(n["updates_per_epoch"], "schedule.updates_per_epoch");
     if (c.updates_per_epoch < 0) r.fail("schedule.updates_per_epoch", "must not be negative");
     if (n["warmup_steps"]) c.warmup_steps = r.integer(n["warmup_steps"], "schedule.warmup_steps");
     if (c.warmup_steps < 0) r.fail("schedule.warmup_steps", "must not be negative");
+    if (n["critic_warmup_updates"]) c.critic_warmup_updates = r.integer(n["critic_warmup_updates"], "schedule.critic_warmup_updates");
+    if (c.critic_warmup_updates < 0) r.fail("schedule.critic_warmup_updates", "must not be negative");
   }
   if (const YAML::Node n = root["replay"]) {
     r.only_keys(n, "replay", {"capacity", "save_with_checkpoint"});

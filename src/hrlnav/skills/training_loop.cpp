@@ -82,6 +82,7 @@ TrainSummary run_training(TrainingTask& task, const TrainingConfig& config, cons
   TrainSummary summary;
   int first_epoch = 0;
   double wall_before = 0;  // training time of the run before a resume
+  std::string init_policy;  // the policy a fine-tuning run started from (kept across resumes)
   if (options.resume) {
     if (!std::filesystem::exists(checkpoint)) throw InputError(checkpoint.string(), "file", "nothing to resume from");
     const nlohmann::json state = sac.load(checkpoint);
@@ -93,9 +94,16 @@ TrainSummary run_training(TrainingTask& task, const TrainingConfig& config, cons
       throw InputError(checkpoint.string(), "state", "missing epochs_done or env_steps");
     }
     rng = rng_from_json(state.value("rng", nlohmann::json()), checkpoint.string());
+    init_policy = state.value("init_policy", "");
     if (state.value("replay_saved", false) && config.save_replay) buffer.load(replay_file);
     metrics.keep_rows_before(first_epoch);
   } else {
+    if (!options.init_policy.empty()) {
+      if (sac.load_actor(options.init_policy) != task.policy_info()) {
+        throw InputError(options.init_policy.string(), "info", "the policy was trained for another phase or robot than this run");
+      }
+      init_policy = options.init_policy.string();
+    }
     metrics.start_new();
   }
   summary.epochs_done = first_epoch;
@@ -112,6 +120,7 @@ TrainSummary run_training(TrainingTask& task, const TrainingConfig& config, cons
                             {"rng", rng_to_json(rng)},
                             {"replay_saved", config.save_replay},
                             {"config", config.source},
+                            {"init_policy", init_policy},
                             {"policy_info", policy_info}};
     if (config.save_replay) buffer.save(replay_file);
     sac.save(checkpoint, state);
@@ -174,7 +183,7 @@ TrainSummary run_training(TrainingTask& task, const TrainingConfig& config, cons
       const torch::Tensor s = torch::from_blob(signal.data(), {config.envs, rays}, torch::kFloat);
       const torch::Tensor f = torch::from_blob(features.data(), {config.envs, features_n}, torch::kFloat);
       torch::Tensor actions;
-      if (summary.env_steps < config.warmup_steps) {
+      if (summary.env_steps < config.warmup_steps && init_policy.empty()) {
         actions = torch::empty({config.envs, actions_n});
         for (std::int64_t k = 0; k < actions.numel(); ++k) actions.data_ptr<float>()[k] = static_cast<float>(rng.uniform(-1, 1));
       } else {
@@ -212,7 +221,8 @@ TrainSummary run_training(TrainingTask& task, const TrainingConfig& config, cons
     const auto update_start = Clock::now();
     if (summary.env_steps >= config.warmup_steps) {
       for (int u = 0; u < config.updates_per_epoch && !(options.stop && options.stop->load()); ++u) {
-        stats.add_update(sac.update(buffer.sample(config.sac.batch_size, rng, task.relabelling()), rng));
+        const bool train_actor = init_policy.empty() || sac.updates() >= config.critic_warmup_updates;
+        stats.add_update(sac.update(buffer.sample(config.sac.batch_size, rng, task.relabelling()), rng, train_actor));
         ++updates_timed;
       }
     }
