@@ -41,6 +41,14 @@ ReplayBuffer random_buffer(std::uint64_t seed) {
   return buffer;
 }
 
+Sac trained_for_five_updates(std::uint64_t buffer_seed, std::uint64_t rng_seed) {
+  const ReplayBuffer buffer = random_buffer(buffer_seed);
+  Sac sac(kObs, 2, small_config(), 1);
+  Rng rng(rng_seed);
+  for (int i = 0; i < 5; ++i) sac.update(buffer.sample(32, rng), rng);
+  return sac;
+}
+
 std::filesystem::path temp_dir(const std::string& name) {
   const auto dir = std::filesystem::temp_directory_path() / ("hrlnav_sac_test_" + name);
   std::filesystem::remove_all(dir);
@@ -108,10 +116,7 @@ TEST(Sac, LearnsQValuesOfAKnownProblem) {
 
 TEST(Sac, CheckpointRoundTripGivesBitIdenticalActions) {
   const auto dir = temp_dir("roundtrip");
-  const ReplayBuffer buffer = random_buffer(3);
-  Sac sac(kObs, 2, small_config(), 1);
-  Rng rng(4);
-  for (int i = 0; i < 5; ++i) sac.update(buffer.sample(32, rng), rng);
+  Sac sac = trained_for_five_updates(3, 4);
   sac.save(dir / "ckpt.pt", {{"note", "hello"}});
   sac.save_policy(dir / "policy.pt", {{"kind", "test"}});
 
@@ -189,10 +194,7 @@ TEST(Sac, CriticOnlyUpdatesHoldTheActorAndAlpha) {
 
 TEST(Sac, LoadActorStartsFromAPolicyFilesWeights) {
   const auto dir = temp_dir("load_actor");
-  const ReplayBuffer buffer = random_buffer(9);
-  Sac trained(kObs, 2, small_config(), 1);
-  Rng rng(3);
-  for (int i = 0; i < 5; ++i) trained.update(buffer.sample(32, rng), rng);
+  Sac trained = trained_for_five_updates(9, 3);
   trained.save_policy(dir / "policy.pt", {{"kind", "test"}});
   trained.save(dir / "ckpt.pt", {{"policy_info", {{"kind", "from checkpoint"}}}});
 

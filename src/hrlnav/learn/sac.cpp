@@ -169,13 +169,19 @@ void Sac::save(const std::filesystem::path& path, const nlohmann::json& state) c
   save_archive_atomically(archive, path);
 }
 
+nlohmann::json Sac::open_same_architecture(torch::serialize::InputArchive& archive, const std::filesystem::path& path) const {
+  const std::string source = path.string();
+  open_archive(archive, path, device_);
+  nlohmann::json head = read_json(archive, "header", source);
+  const nlohmann::json expected = header();
+  for (const auto& [field, value] : expected.items()) expect_header(head, field, value, source);
+  return head;
+}
+
 nlohmann::json Sac::load(const std::filesystem::path& path) {
   const std::string source = path.string();
   torch::serialize::InputArchive archive;
-  open_archive(archive, path, device_);
-  const nlohmann::json head = read_json(archive, "header", source);
-  const nlohmann::json expected = header();
-  for (const auto& [field, value] : expected.items()) expect_header(head, field, value, source);
+  const nlohmann::json head = open_same_architecture(archive, path);
   expect_header(head, "kind", "training", source);
   nlohmann::json state = read_json(archive, "state", source);
   load_module(*actor_, archive, "actor", source);
@@ -212,10 +218,7 @@ nlohmann::json Sac::load(const std::filesystem::path& path) {
 nlohmann::json Sac::load_actor(const std::filesystem::path& path) {
   const std::string source = path.string();
   torch::serialize::InputArchive archive;
-  open_archive(archive, path, device_);
-  const nlohmann::json head = read_json(archive, "header", source);
-  const nlohmann::json expected = header();
-  for (const auto& [field, value] : expected.items()) expect_header(head, field, value, source);
+  const nlohmann::json head = open_same_architecture(archive, path);
   nlohmann::json info = read_policy_info(archive, head, source);
   load_module(*actor_, archive, "actor", source);
   return info;

@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 #include <torch/optim/adam.h>
+#include <torch/serialize/archive.h>
 #include <torch/types.h>
 
 #include "hrlnav/core/random.hpp"
@@ -83,6 +84,8 @@ class Sac {
 
  private:
   torch::Tensor noise(std::int64_t rows, Rng& rng) const;
+  /// Opens `path` and checks that its header describes this architecture; returns the header.
+  nlohmann::json open_same_architecture(torch::serialize::InputArchive& archive, const std::filesystem::path& path) const;
 
   ObservationShape obs_;
   int action_dim_;
