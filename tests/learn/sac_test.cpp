@@ -218,6 +218,40 @@ TEST(Sac, LoadActorStartsFromAPolicyFilesWeights) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(Sac, AnAnchorKeepsAFineTunedActorNearTheLoadedOne) {
+  const auto dir = temp_dir("anchor");
+  Sac source = trained_for_five_updates(10, 5);
+  source.save_policy(dir / "policy.pt", {});
+  const ReplayBuffer buffer = random_buffer(11);
+  const torch::Tensor s = torch::rand({64, kObs.signal_length}) - 0.5, f = torch::rand({64, kObs.feature_dim}) - 0.5;
+  Rng act_rng(1);
+  const torch::Tensor start = source.act(s, f, true, act_rng);
+  double drift[2] = {0, 0};
+  for (int anchored = 0; anchored < 2; ++anchored) {
+    SacConfig c = small_config();
+    c.anchor_weight = anchored ? 50.0 : 0.0;
+    Sac tuned(kObs, 2, c, 7);
+    tuned.load_actor(dir / "policy.pt");
+    Rng rng(8);
+    UpdateMetrics m;
+    for (int i = 0; i < 60; ++i) m = tuned.update(buffer.sample(32, rng), rng);
+    EXPECT_EQ(m.anchor_loss > 0.0, anchored == 1);
+    drift[anchored] = (tuned.act(s, f, true, act_rng) - start).abs().mean().item<double>();
+    if (anchored) {  // the anchor travels with the checkpoint: a resumed run is the same run
+      tuned.save(dir / "ckpt.pt", {});
+      Sac resumed(kObs, 2, c, 9);
+      resumed.load(dir / "ckpt.pt");
+      Rng r1(3), r2(3);
+      const TransitionBatch batch = buffer.sample(32, r1);
+      (void)buffer.sample(32, r2);
+      EXPECT_DOUBLE_EQ(resumed.update(batch, r2).anchor_loss, tuned.update(batch, r1).anchor_loss);
+    }
+  }
+  EXPECT_GT(drift[0], 0.0);
+  EXPECT_LT(drift[1], 0.5 * drift[0]) << "unanchored drift " << drift[0] << ", anchored " << drift[1];
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Sac, CorruptOrMismatchedCheckpointsAreClearErrors) {
   const auto dir = temp_dir("bad");
   Sac sac(kObs, 2, small_config(), 1);

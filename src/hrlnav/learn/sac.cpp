@@ -35,20 +35,23 @@ Sac::Sac(ObservationShape obs, int action_dim, SacConfig config, std::uint64_t s
       device_(device),
       actor_(1, obs, obs.feature_dim, 2 * action_dim, config.network),
       critic_(2, obs, obs.feature_dim + action_dim, 1, config.network),
-      target_critic_(2, obs, obs.feature_dim + action_dim, 1, config.network) {
+      target_critic_(2, obs, obs.feature_dim + action_dim, 1, config.network),
+      anchor_(1, obs, obs.feature_dim, 2 * action_dim, config.network) {
   if (config.batch_size < 1 || config.gamma < 0 || config.gamma > 1 || config.tau <= 0 || config.tau > 1 ||
-      config.initial_alpha <= 0) {
-    throw std::invalid_argument("SAC: batch_size >= 1, gamma in [0, 1], tau in (0, 1], initial_alpha > 0 required");
+      config.initial_alpha <= 0 || config.anchor_weight < 0) {
+    throw std::invalid_argument(
+        "SAC: batch_size >= 1, gamma in [0, 1], tau in (0, 1], initial_alpha > 0, anchor_weight >= 0 required");
   }
   Rng rng(seed);
   actor_->initialise(rng);
   critic_->initialise(rng);
-  for (EnsembleNet* net : {&actor_, &critic_, &target_critic_}) (*net)->set_encoder_precision(config.encoder_precision);
-  actor_->to(device);
-  critic_->to(device);
-  target_critic_->to(device);
+  for (EnsembleNet* net : {&actor_, &critic_, &target_critic_, &anchor_}) {
+    (*net)->set_encoder_precision(config.encoder_precision);
+    (*net)->to(device);
+  }
   copy_parameters(*target_critic_, *critic_);
   for (auto& p : target_critic_->parameters()) p.set_requires_grad(false);
+  for (auto& p : anchor_->parameters()) p.set_requires_grad(false);
   log_alpha_ = torch::full({1}, std::log(config.initial_alpha), torch::TensorOptions().device(device)).set_requires_grad(true);
   actor_optim_ = std::make_unique<torch::optim::Adam>(make_adam(actor_->parameters(), config.actor_lr));
   critic_optim_ = std::make_unique<torch::optim::Adam>(make_adam(critic_->parameters(), config.critic_lr));
@@ -111,7 +114,19 @@ UpdateMetrics Sac::update(const TransitionBatch& host_batch, Rng& rng, bool trai
   const SquashedSample pi = sample_tanh_gaussian(mean, log_std, noise(n, rng));
   const torch::Tensor q_pi =
       std::get<0>(critic_->head(encoded.detach(), torch::cat({b.features, pi.action}, 1), true).squeeze(2).min(0));
-  const torch::Tensor actor_loss = (alpha * pi.log_prob - q_pi).mean();
+  torch::Tensor anchor_loss = torch::zeros({}, q_pi.options());
+  if (has_anchor_) {
+    torch::Tensor anchor_action;
+    {
+      torch::NoGradGuard no_grad;
+      anchor_action = torch::tanh(
+          split_actor_output(anchor_->forward(b.signal, b.features).squeeze(0), action_dim_, config_.log_std_min,
+                             config_.log_std_max).first);
+    }
+    anchor_loss = config_.anchor_weight * q_pi.abs().mean().detach() *
+                  (torch::tanh(mean) - anchor_action).pow(2).sum(1).mean();
+  }
+  const torch::Tensor actor_loss = (alpha * pi.log_prob - q_pi).mean() + anchor_loss;
   const torch::Tensor alpha_loss = config_.auto_entropy
                                        ? -(log_alpha_ * (pi.log_prob.detach() + target_entropy_)).mean()
                                        : torch::zeros({}, log_alpha_.options());
@@ -129,6 +144,7 @@ UpdateMetrics Sac::update(const TransitionBatch& host_batch, Rng& rng, bool trai
   m.critic_loss = critic_loss.item<double>();
   m.actor_loss = actor_loss.item<double>();
   m.alpha_loss = alpha_loss.item<double>();
+  m.anchor_loss = anchor_loss.item<double>();
   m.q_mean = q.mean().item<double>();
   m.log_prob_mean = pi.log_prob.mean().item<double>();
   return m;
@@ -161,6 +177,7 @@ void Sac::save(const std::filesystem::path& path, const nlohmann::json& state) c
   sub("actor", [&](auto& a) { actor_->save(a); });
   sub("critic", [&](auto& a) { critic_->save(a); });
   sub("target_critic", [&](auto& a) { target_critic_->save(a); });
+  if (has_anchor_) sub("anchor", [&](auto& a) { anchor_->save(a); });
   sub("actor_optim", [&](auto& a) { actor_optim_->save(a); });
   sub("critic_optim", [&](auto& a) { critic_optim_->save(a); });
   sub("alpha_optim", [&](auto& a) { alpha_optim_->save(a); });
@@ -187,6 +204,9 @@ nlohmann::json Sac::load(const std::filesystem::path& path) {
   load_module(*actor_, archive, "actor", source);
   load_module(*critic_, archive, "critic", source);
   load_module(*target_critic_, archive, "target_critic", source);
+  torch::serialize::InputArchive anchor;
+  has_anchor_ = archive.try_read("anchor", anchor);
+  if (has_anchor_) load_module(*anchor_, archive, "anchor", source);
   const auto load_optim = [&](torch::optim::Optimizer& optim, const std::string& key) {
     torch::serialize::InputArchive a;
     try {
@@ -221,6 +241,8 @@ nlohmann::json Sac::load_actor(const std::filesystem::path& path) {
   const nlohmann::json head = open_same_architecture(archive, path);
   nlohmann::json info = read_policy_info(archive, head, source);
   load_module(*actor_, archive, "actor", source);
+  has_anchor_ = config_.anchor_weight > 0.0;
+  if (has_anchor_) copy_parameters(*anchor_, *actor_);
   return info;
 }
 

@@ -33,12 +33,18 @@ struct SacConfig {
   double log_std_max = 2.0;
   NetworkShape network;
   Precision encoder_precision = Precision::float32;  ///< of all networks in updates and actions
+  /// Fine-tuning: after load_actor(), the policy loss adds this times mean |Q| times
+  /// the squared distance between the actor's mean action and the loaded actor's
+  /// (a frozen copy, the anchor), so that fresh critics cannot drag the actor far
+  /// from what it knew (as TD3+BC anchors to data actions). 0: no anchor.
+  double anchor_weight = 0.0;
 };
 
 struct UpdateMetrics {
   double critic_loss = 0;
   double actor_loss = 0;
   double alpha_loss = 0;
+  double anchor_loss = 0;  ///< the anchor's share of the actor loss
   double alpha = 0;
   double q_mean = 0;
   double log_prob_mean = 0;
@@ -64,7 +70,8 @@ class Sac {
   /// another architecture, or a corrupt one, is an InputError naming file and field.
   nlohmann::json load(const std::filesystem::path& path);
   /// Starts the actor from the weights of a policy or training file of the same
-  /// architecture (fine-tuning) and returns the policy info saved with them.
+  /// architecture (fine-tuning) and returns the policy info saved with them; with
+  /// an anchor_weight they also become the anchor (saved in checkpoints).
   /// Critics, targets, optimisers and the entropy coefficient are untouched.
   nlohmann::json load_actor(const std::filesystem::path& path);
   /// The actor alone (a few MB), for deployment with Policy; `info` travels with it.
@@ -95,6 +102,8 @@ class Sac {
   EnsembleNet actor_;
   EnsembleNet critic_;
   EnsembleNet target_critic_;
+  EnsembleNet anchor_;       ///< the loaded actor, frozen (used if has_anchor_)
+  bool has_anchor_ = false;
   torch::Tensor log_alpha_;
   std::unique_ptr<torch::optim::Adam> actor_optim_, critic_optim_, alpha_optim_;
   std::int64_t updates_ = 0;

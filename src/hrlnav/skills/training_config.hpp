@@ -19,9 +19,11 @@ struct TrainingConfig {
   int epochs = 121;
   int steps_per_epoch = 5000;   ///< environment steps (all environments together)
   int updates_per_epoch = 1000;
-  int warmup_steps = 5000;      ///< steps collected before updates start (uniform random actions, unless fine-tuning)
+  int warmup_steps = 5000;      ///< uniform random actions before the policy acts
   /// A fine-tuning run (TrainOptions::init_policy) trains only its fresh critics
-  /// for this many updates before the loaded actor learns too.
+  /// for this many updates before the loaded actor learns too. The warm-up's random
+  /// actions stay: a critic that has seen only the loaded actor's actions misjudges
+  /// the others, and the actor, following it, collapses (docs/TRAINING.md).
   int critic_warmup_updates = 0;
   std::int64_t replay_capacity = 5'000'000;
   bool save_replay = false;     ///< keep the buffer in checkpoints (exact resume; large)

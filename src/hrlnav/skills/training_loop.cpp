@@ -183,7 +183,7 @@ TrainSummary run_training(TrainingTask& task, const TrainingConfig& config, cons
       const torch::Tensor s = torch::from_blob(signal.data(), {config.envs, rays}, torch::kFloat);
       const torch::Tensor f = torch::from_blob(features.data(), {config.envs, features_n}, torch::kFloat);
       torch::Tensor actions;
-      if (summary.env_steps < config.warmup_steps && init_policy.empty()) {
+      if (summary.env_steps < config.warmup_steps) {
         actions = torch::empty({config.envs, actions_n});
         for (std::int64_t k = 0; k < actions.numel(); ++k) actions.data_ptr<float>()[k] = static_cast<float>(rng.uniform(-1, 1));
       } else {

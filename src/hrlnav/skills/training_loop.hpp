@@ -1,10 +1,9 @@
 #pragma once
 // The off-policy training loop both phases share (PAPER.md §4, §5): parallel
 // environments collect steps with the current policy (uniform random actions
-// during warm-up, unless the run fine-tunes a loaded policy), then SAC updates
-// from the replay buffer; per epoch a checkpoint, the deployable policy, metrics,
-// curves and (sometimes) an evaluation. What differs between the phases is a
-// TrainingTask.
+// during warm-up), then SAC updates from the replay buffer; per epoch a
+// checkpoint, the deployable policy, metrics, curves and (sometimes) an
+// evaluation. What differs between the phases is a TrainingTask.
 #include <filesystem>
 #include <memory>
 #include <span>
