@@ -115,7 +115,7 @@ UpdateMetrics Sac::update(const TransitionBatch& host_batch, Rng& rng, bool trai
   const torch::Tensor q_pi =
       std::get<0>(critic_->head(encoded.detach(), torch::cat({b.features, pi.action}, 1), true).squeeze(2).min(0));
   torch::Tensor anchor_loss = torch::zeros({}, q_pi.options());
-  if (has_anchor_) {
+  if (has_anchor_ && config_.anchor_weight > 0.0) {
     torch::Tensor anchor_action;
     {
       torch::NoGradGuard no_grad;
