@@ -71,9 +71,33 @@ void replay_sample_batch256(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 
+/// The update's dominant product: the encoder's dense layer (4096 -> 256) at batch
+/// 256, forward, as LibTorch runs it (OpenBLAS in float32, oneDNN in bfloat16). One
+/// update runs twelve products of this size (six forward: the actor on s and s', two
+/// critics on s, two targets on s'; six backward: weight and input gradients of the
+/// actor and the two critics), so 12 x its time bounds the update from below.
+void dense_product(benchmark::State& state, torch::ScalarType type) {
+  learn::configure_runtime();
+  torch::manual_seed(5);
+  const torch::Tensor x = (torch::rand({256, 4096}) - 0.5).to(type);
+  const torch::Tensor w = (torch::rand({256, 4096}) - 0.5).to(type);
+  const torch::Tensor b = torch::zeros({256}).to(type);
+  for (int i = 0; i < 3; ++i) benchmark::DoNotOptimize(torch::addmm(b, x, w.t()));
+  for (auto _ : state) benchmark::DoNotOptimize(torch::addmm(b, x, w.t()));
+  state.SetItemsProcessed(state.iterations());
+  state.counters["GFLOP/s"] = benchmark::Counter(2.0 * 256 * 4096 * 256 * 1e-9 * static_cast<double>(state.iterations()),
+                                                 benchmark::Counter::kIsRate);
+}
+
 }  // namespace
 
 void register_learn_benchmarks() {
+  benchmark::RegisterBenchmark("learn/dense_256x4096x256", dense_product, torch::kFloat)
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime();
+  benchmark::RegisterBenchmark("learn/dense_256x4096x256_bf16", dense_product, torch::kBFloat16)
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime();
   benchmark::RegisterBenchmark("learn/sac_update", sac_update, learn::Precision::float32)
       ->Unit(benchmark::kMillisecond)
       ->UseRealTime();
