@@ -35,8 +35,7 @@ Sac::Sac(ObservationShape obs, int action_dim, SacConfig config, std::uint64_t s
       device_(device),
       actor_(1, obs, obs.feature_dim, 2 * action_dim, config.network),
       critic_(2, obs, obs.feature_dim + action_dim, 1, config.network),
-      target_critic_(2, obs, obs.feature_dim + action_dim, 1, config.network),
-      anchor_(1, obs, obs.feature_dim, 2 * action_dim, config.network) {
+      target_critic_(2, obs, obs.feature_dim + action_dim, 1, config.network) {
   if (config.batch_size < 1 || config.gamma < 0 || config.gamma > 1 || config.tau <= 0 || config.tau > 1 ||
       config.initial_alpha <= 0 || config.anchor_weight < 0) {
     throw std::invalid_argument(
@@ -45,13 +44,12 @@ Sac::Sac(ObservationShape obs, int action_dim, SacConfig config, std::uint64_t s
   Rng rng(seed);
   actor_->initialise(rng);
   critic_->initialise(rng);
-  for (EnsembleNet* net : {&actor_, &critic_, &target_critic_, &anchor_}) {
+  for (EnsembleNet* net : {&actor_, &critic_, &target_critic_}) {
     (*net)->set_encoder_precision(config.encoder_precision);
     (*net)->to(device);
   }
   copy_parameters(*target_critic_, *critic_);
   for (auto& p : target_critic_->parameters()) p.set_requires_grad(false);
-  for (auto& p : anchor_->parameters()) p.set_requires_grad(false);
   log_alpha_ = torch::full({1}, std::log(config.initial_alpha), torch::TensorOptions().device(device)).set_requires_grad(true);
   actor_optim_ = std::make_unique<torch::optim::Adam>(make_adam(actor_->parameters(), config.actor_lr));
   critic_optim_ = std::make_unique<torch::optim::Adam>(make_adam(critic_->parameters(), config.critic_lr));
@@ -115,7 +113,7 @@ UpdateMetrics Sac::update(const TransitionBatch& host_batch, Rng& rng, bool trai
   const torch::Tensor q_pi =
       std::get<0>(critic_->head(encoded.detach(), torch::cat({b.features, pi.action}, 1), true).squeeze(2).min(0));
   torch::Tensor anchor_loss = torch::zeros({}, q_pi.options());
-  if (has_anchor_ && config_.anchor_weight > 0.0) {
+  if (!anchor_.is_empty() && config_.anchor_weight > 0.0) {
     torch::Tensor anchor_action;
     {
       torch::NoGradGuard no_grad;
@@ -177,7 +175,7 @@ void Sac::save(const std::filesystem::path& path, const nlohmann::json& state) c
   sub("actor", [&](auto& a) { actor_->save(a); });
   sub("critic", [&](auto& a) { critic_->save(a); });
   sub("target_critic", [&](auto& a) { target_critic_->save(a); });
-  if (has_anchor_) sub("anchor", [&](auto& a) { anchor_->save(a); });
+  if (!anchor_.is_empty()) sub("anchor", [&](auto& a) { anchor_->save(a); });
   sub("actor_optim", [&](auto& a) { actor_optim_->save(a); });
   sub("critic_optim", [&](auto& a) { critic_optim_->save(a); });
   sub("alpha_optim", [&](auto& a) { alpha_optim_->save(a); });
@@ -205,8 +203,12 @@ nlohmann::json Sac::load(const std::filesystem::path& path) {
   load_module(*critic_, archive, "critic", source);
   load_module(*target_critic_, archive, "target_critic", source);
   torch::serialize::InputArchive anchor;
-  has_anchor_ = archive.try_read("anchor", anchor);
-  if (has_anchor_) load_module(*anchor_, archive, "anchor", source);
+  if (archive.try_read("anchor", anchor)) {
+    make_anchor();
+    load_module(*anchor_, archive, "anchor", source);
+  } else {
+    anchor_ = nullptr;
+  }
   const auto load_optim = [&](torch::optim::Optimizer& optim, const std::string& key) {
     torch::serialize::InputArchive a;
     try {
@@ -241,9 +243,18 @@ nlohmann::json Sac::load_actor(const std::filesystem::path& path) {
   const nlohmann::json head = open_same_architecture(archive, path);
   nlohmann::json info = read_policy_info(archive, head, source);
   load_module(*actor_, archive, "actor", source);
-  has_anchor_ = config_.anchor_weight > 0.0;
-  if (has_anchor_) copy_parameters(*anchor_, *actor_);
+  if (config_.anchor_weight > 0.0) {
+    make_anchor();
+    copy_parameters(*anchor_, *actor_);
+  }
   return info;
+}
+
+void Sac::make_anchor() {
+  anchor_ = EnsembleNet(1, obs_, obs_.feature_dim, 2 * action_dim_, config_.network);
+  anchor_->set_encoder_precision(config_.encoder_precision);
+  anchor_->to(device_);
+  for (auto& p : anchor_->parameters()) p.set_requires_grad(false);
 }
 
 void Sac::save_policy(const std::filesystem::path& path, const nlohmann::json& info) const {

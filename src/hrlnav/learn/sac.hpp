@@ -91,6 +91,8 @@ class Sac {
 
  private:
   torch::Tensor noise(std::int64_t rows, Rng& rng) const;
+  /// A fresh, frozen network of the actor's shape for anchor_.
+  void make_anchor();
   /// Opens `path` and checks that its header describes this architecture; returns the header.
   nlohmann::json open_same_architecture(torch::serialize::InputArchive& archive, const std::filesystem::path& path) const;
 
@@ -102,8 +104,7 @@ class Sac {
   EnsembleNet actor_;
   EnsembleNet critic_;
   EnsembleNet target_critic_;
-  EnsembleNet anchor_;       ///< the loaded actor, frozen (used if has_anchor_)
-  bool has_anchor_ = false;
+  EnsembleNet anchor_{nullptr};  ///< the loaded actor, frozen; empty unless fine-tuning with an anchor
   torch::Tensor log_alpha_;
   std::unique_ptr<torch::optim::Adam> actor_optim_, critic_optim_, alpha_optim_;
   std::int64_t updates_ = 0;
