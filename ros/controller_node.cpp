@@ -58,6 +58,9 @@ int main(int argc, char** argv) {
   pnh.param("route_guide", settings.route_guide, false);
   pnh.param("lookahead", settings.lookahead_m, 3.0);
   pnh.param("occupied_threshold", settings.occupied_threshold, 65);
+  pnh.param("shield", settings.shield, false);
+  pnh.param("shield_margin", settings.shield_margin_m, 0.2);
+  pnh.param("shield_horizon", settings.shield_horizon_s, 1.0);
   pnh.param<std::string>("map_frame", map_frame, "map");
   if (!(rate_hz > 0.0)) {
     ROS_FATAL("~rate must be positive, got %f", rate_hz);
@@ -187,6 +190,7 @@ int main(int argc, char** argv) {
     cmd.linear.x = out.v;
     cmd.angular.z = out.w;
     cmd_pub.publish(cmd);
+    if (out.shield_intervened) ROS_INFO_THROTTLE(5.0, "hrlnav_controller: the safety shield changed the command");
     if (out.reason != last_reason) {
       std_msgs::String st;
       st.data = out.reason;

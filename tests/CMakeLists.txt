@@ -32,8 +32,8 @@ set_tests_properties(cli.render_outdoor PROPERTIES PASS_REGULAR_EXPRESSION "wrot
 
 hrlnav_test(crowd SOURCES crowd/orca_test.cpp crowd/pedestrians_test.cpp DEPS hrlnav::crowd)
 hrlnav_test(scenario SOURCES scenario/scenario_test.cpp DEPS hrlnav::scenario)
-hrlnav_test(agents SOURCES agents/agent_test.cpp agents/dwa_test.cpp DEPS hrlnav::agents hrlnav::eval)
-hrlnav_test(eval SOURCES eval/episode_test.cpp eval/evaluation_test.cpp DEPS hrlnav::eval hrlnav::crowd)
+hrlnav_test(agents SOURCES agents/agent_test.cpp agents/dwa_test.cpp agents/safety_shield_test.cpp DEPS hrlnav::agents hrlnav::eval)
+hrlnav_test(eval SOURCES eval/episode_test.cpp eval/evaluation_test.cpp DEPS hrlnav::eval hrlnav::crowd nlohmann_json::nlohmann_json)
 hrlnav_test(report SOURCES report/report_test.cpp report/notable_moments_test.cpp DEPS hrlnav::report hrlnav::eval)
 
 add_test(NAME cli.sim_corridor_random COMMAND hrlnav sim --scenario corridor --agent random --episodes 2 --seed 1
@@ -103,3 +103,9 @@ set_tests_properties(cli.train_high_tiny PROPERTIES FIXTURES_REQUIRED tiny_skill
 add_test(NAME cli.eval_hrl_agent COMMAND hrlnav eval --scenario corridor --episodes 2 --jobs 2 --seed 1 --quiet
   --agent hrl:${CMAKE_CURRENT_BINARY_DIR}/cli_train_high/policy.pt --out ${CMAKE_CURRENT_BINARY_DIR}/cli_eval_hrl)
 set_tests_properties(cli.eval_hrl_agent PROPERTIES FIXTURES_REQUIRED tiny_hierarchy PASS_REGULAR_EXPRESSION "corridor")
+
+add_test(NAME cli.eval_shield COMMAND hrlnav eval --scenario building --agent straight --shield --episodes 2 --jobs 2 --seed 1 --json --quiet)
+# "straight" drives into the first wall; behind the shield it never does.
+set_tests_properties(cli.eval_shield PROPERTIES PASS_REGULAR_EXPRESSION "\"collision_rate\": {[^}]*\"value\": 0.0.*\"safety_shield\": {")
+add_test(NAME cli.eval_shield_bad_margin COMMAND hrlnav eval --scenario building --agent straight --shield --shield-margin -1 --episodes 1)
+set_tests_properties(cli.eval_shield_bad_margin PROPERTIES WILL_FAIL TRUE)

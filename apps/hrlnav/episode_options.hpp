@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "hrlnav/agents/safety_shield.hpp"
 #include "hrlnav/hierarchy/hrl_agent.hpp"
 #include "hrlnav/planning/route_guide.hpp"
 #include "hrlnav/scenario/scenario.hpp"
@@ -21,13 +22,21 @@ struct EpisodeOptions {
   std::uint64_t seed = 0;
   bool route_guide = false;
   RouteGuideConfig route;
+  bool shield = false;
+  SafetyShieldConfig shield_config;
 
   std::optional<RouteGuideConfig> route_or_none() const {
     return route_guide ? std::optional<RouteGuideConfig>(route) : std::nullopt;
   }
 
   /// The agent, made for the scenario's robot and sensor.
-  std::unique_ptr<Agent> make_agent_for(const Scenario& s) const { return make_navigation_agent(agent, {s.env.robot, s.env.lidar}); }
+  /// The agent, made for the scenario's robot and sensor (behind the safety shield with --shield).
+  std::unique_ptr<Agent> make_agent_for(const Scenario& s) const {
+    const AgentContext context{s.env.robot, s.env.lidar};
+    std::unique_ptr<Agent> a = make_navigation_agent(agent, context);
+    if (shield) a = std::make_unique<ShieldedAgent>(std::move(a), shield_config, context);
+    return a;
+  }
 };
 
 inline void add_episode_options(CLI::App* cmd, EpisodeOptions& o) {
@@ -39,6 +48,14 @@ inline void add_episode_options(CLI::App* cmd, EpisodeOptions& o) {
                 "guide the agent along an A* route on the scenario's map: it sees a waypoint --lookahead "
                 "metres ahead as its goal (off: the paper's protocol, no global planner)");
   cmd->add_option("--lookahead", o.route.lookahead_m, "route guide: metres of route between the robot and its waypoint")
+      ->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_flag("--shield", o.shield,
+                "put a safety shield between the agent and the robot: commands whose 1 s rollout would bring the "
+                "collision footprint within --shield-margin of a scan point are replaced by the nearest safe one "
+                "(off: the paper's protocol)");
+  cmd->add_option("--shield-margin", o.shield_config.margin_m, "safety shield: metres kept around the collision footprint")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
+  cmd->add_option("--shield-horizon", o.shield_config.horizon_s, "safety shield: seconds each command is rolled out")
       ->check(CLI::PositiveNumber)->capture_default_str();
 }
 

@@ -13,7 +13,11 @@ namespace hrlnav::cli {
 void add_eval_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("eval", "Evaluate an agent: many episodes in parallel, metrics to CSV/JSON");
   struct Args : EpisodeOptions {
-    Args() : EpisodeOptions{"mall", "dwa", 100, 0, false, {}} {}
+    Args() {
+      scenario = "mall";
+      agent = "dwa";
+      episodes = 100;
+    }
     int jobs = 0;
     std::string out;
     bool json = false;

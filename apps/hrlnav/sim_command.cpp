@@ -19,7 +19,10 @@ namespace hrlnav::cli {
 void add_sim_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("sim", "Run episodes of an agent in a scenario");
   struct Args : EpisodeOptions {
-    Args() : EpisodeOptions{"training", "straight", 1, 0, false, {}} {}
+    Args() {
+      scenario = "training";
+      agent = "straight";
+    }
     std::string gif;
     std::string png;
     int gif_every = 2;

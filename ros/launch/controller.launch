@@ -11,6 +11,9 @@
   <arg name="route_guide" default="false"/>
   <arg name="lookahead" default="3.0"/>
   <arg name="map" default="map"/>
+  <!-- shield: a safety shield between the agent and cmd_vel (keeps shield_margin m round the footprint) -->
+  <arg name="shield" default="false"/>
+  <arg name="shield_margin" default="0.2"/>
   <node pkg="hrlnav" type="hrlnav_controller" name="hrlnav_controller" output="screen">
     <param name="agent" value="$(arg agent)"/>
     <param name="rate" value="5.0"/>
@@ -20,6 +23,8 @@
     <param name="route_guide" value="$(arg route_guide)"/>
     <param name="lookahead" value="$(arg lookahead)"/>
     <param name="map_frame" value="map"/>
+    <param name="shield" value="$(arg shield)"/>
+    <param name="shield_margin" value="$(arg shield_margin)"/>
     <remap from="scan" to="$(arg scan)"/>
     <remap from="odom" to="$(arg odom)"/>
     <remap from="move_base_simple/goal" to="$(arg goal)"/>

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <memory>
+#include <nlohmann/json.hpp>
 
 #include "explaining_agent.hpp"
 #include "hrlnav/core/atomic_file.hpp"
@@ -91,8 +93,10 @@ TEST(Evaluate, SameFilesForOneOrTwoJobs) {
   for (const auto& d : dirs) fs::remove_all(d);
 }
 
-/// One noise-free episode of the explaining agent on `map` with one pedestrian standing at `pedestrian`.
-EvalRun one_episode(const OccupancyGrid& map, Pose2 start, Vec2 goal, Vec2 pedestrian) {
+/// One noise-free episode of `agent` (default: the explaining one) on `map` with one
+/// pedestrian standing at `pedestrian`.
+EvalRun one_episode(const OccupancyGrid& map, Pose2 start, Vec2 goal, Vec2 pedestrian,
+                    const Agent& agent = testing::ExplainingAgent{}) {
   Scenario s;
   s.name = "fixed";
   s.env.world = WorldKind::kFixedMap;
@@ -105,7 +109,7 @@ EvalRun one_episode(const OccupancyGrid& map, Pose2 start, Vec2 goal, Vec2 pedes
   EvalOptions o;
   o.episodes = 1;
   o.progress = false;
-  return evaluate(s, testing::ExplainingAgent{}, o);
+  return evaluate(s, agent, o);
 }
 
 TEST(Evaluate, SocialMetricsOfDrivingAtAStandingPedestrian) {
@@ -121,6 +125,32 @@ TEST(Evaluate, SocialMetricsOfDrivingAtAStandingPedestrian) {
   EXPECT_GT(e.discomfort_time_s, 0.0);
   EXPECT_EQ(e.trajectory.size(), static_cast<std::size_t>(e.result.steps + 1));
   EXPECT_EQ(e.explanations.size(), static_cast<std::size_t>(e.result.steps));
+}
+
+TEST(Evaluate, AShieldedAgentStopsShortOfAStandingPedestrianAndItIsRecorded) {
+  const OccupancyGrid open(GridGeometry{400, 200, 0.05, {0, 0}});
+  const ShieldedAgent shielded(std::make_unique<testing::ExplainingAgent>(), {}, {});
+  const EvalRun run = one_episode(open, {2, 5, 0}, {18, 5}, {8.0, 5.0}, shielded);
+  const EpisodeRecord& e = run.episodes[0];
+  EXPECT_EQ(e.result.outcome, Outcome::kTimeout) << "the bare agent crashes here (test above)";
+  EXPECT_EQ(e.result.collisions, 0);
+  EXPECT_GT(e.result.shield_interventions, 0);
+  EXPECT_GT(e.min_pedestrian_distance_m, 0.3) << "outside the collision footprint";
+  ASSERT_TRUE(run.shield.has_value());
+  EXPECT_EQ(run.explanation_names.size(), 5U) << "the wrapped agent's explanation comes through";
+  const nlohmann::json j = nlohmann::json::parse(summary_json(run, summarize(run)));
+  EXPECT_DOUBLE_EQ(j.at("safety_shield").at("margin_m").get<double>(), SafetyShieldConfig{}.margin_m);
+  EXPECT_NEAR(j.at("safety_shield").at("intervention_rate").get<double>(),
+              static_cast<double>(e.result.shield_interventions) / e.result.steps, 1e-12);
+  const fs::path dir = fs::temp_directory_path() / "hrlnav_eval_shield";
+  fs::remove_all(dir);
+  write_eval(run, summarize(run), dir);
+  const std::string csv = slurp(dir / "episodes.csv");
+  EXPECT_NE(csv.substr(0, csv.find('\n')).find(",shield_interventions"), std::string::npos);
+  fs::remove_all(dir);
+
+  const EvalRun bare = one_episode(open, {2, 5, 0}, {18, 5}, {8.0, 5.0});
+  EXPECT_TRUE(nlohmann::json::parse(summary_json(bare, summarize(bare))).at("safety_shield").is_null());
 }
 
 TEST(Evaluate, EveryPoseRecordsItsSurroundings) {

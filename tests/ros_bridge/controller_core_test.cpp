@@ -117,6 +117,34 @@ TEST_F(ControllerTest, StopsAtTheGoalAndIgnoresBrokenGoals) {
   EXPECT_TRUE(controller.update(0.1).driving);
 }
 
+TEST(Controller, TheShieldSlowsAStraightAgentBeforeAnObstacleAhead) {
+  // Something 1.0 m straight ahead (rays within 0.5 rad of the heading), the rest far;
+  // the goal lies beyond it. "straight" alone drives at it at full speed.
+  LaserScanData scan = full_scan(512, 10.0F, 0.0);
+  for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
+    const double a = scan.angle_min + scan.angle_increment * static_cast<double>(i);
+    if (std::abs(a) < 0.5) scan.ranges[i] = static_cast<float>(1.0 / std::cos(a));
+  }
+  ControllerSettings settings{"straight", 0.5, 0.5};
+  ControllerCore bare(settings);
+  settings.shield = true;
+  ControllerCore shielded(settings);
+  for (ControllerCore* c : {&bare, &shielded}) {
+    c->set_goal(5.0, 0.0);
+    c->on_scan(scan);
+    c->on_odom(OdomData{0.0, 0.0, 0.0, 0.0, 0.0, 0.0});
+  }
+  const ControlOutput fast = bare.update(0.1);
+  EXPECT_EQ(fast.v, 0.5);
+  EXPECT_FALSE(fast.shield_intervened);
+  const ControlOutput slow = shielded.update(0.1);
+  EXPECT_TRUE(slow.driving);
+  EXPECT_TRUE(slow.shield_intervened);
+  EXPECT_LT(slow.v, 0.5);
+  settings.shield_margin_m = -0.1;
+  EXPECT_THROW(ControllerCore{settings}, std::invalid_argument);
+}
+
 TEST_F(ControllerTest, NeverNanAlwaysWithinLimits) {
   controller.set_goal(3.0, 2.0);
   for (int i = 0; i < 50; ++i) {

@@ -52,7 +52,7 @@ DwaConfig parse_dwa_config(const std::string& overrides) {
 }
 
 DwaAgent::DwaAgent(const DwaConfig& config, const AgentContext& context, std::string spec)
-    : config_(config), context_(context), spec_(std::move(spec)) {
+    : config_(config), context_(context), spec_(std::move(spec)), rollout_(context.robot, context.lidar) {
   const Lidar lidar(context.lidar);
   for (int i = 0; i < lidar.rays(); ++i) {
     cos_.push_back(std::cos(lidar.angle(i)));
@@ -100,35 +100,7 @@ void DwaAgent::update_recovery(const Observation& obs) {
 }
 
 double DwaAgent::rollout_clearance(double v, double w, Pose2& end) const {
-  Rect fp = context_.robot.collision;
-  fp.x_min -= config_.safety_margin;
-  fp.x_max += config_.safety_margin;
-  fp.y_min -= config_.safety_margin;
-  fp.y_max += config_.safety_margin;
-  RobotConfig kin = context_.robot;
-  kin.dt = config_.sim_step;
-  Pose2 pose;  // robot frame: start at the origin
-  double clearance_sq = std::numeric_limits<double>::infinity();
-  const int steps = std::max(1, static_cast<int>(std::lround(config_.sim_time / config_.sim_step)));
-  for (int k = 0; k < steps; ++k) {
-    pose = integrate(pose, {v, w}, kin);
-    // The hot loop of DWA: one rotation per pose, not per point.
-    const double c = std::cos(pose.theta);
-    const double s = std::sin(pose.theta);
-    for (const Vec2& p : points_) {
-      const double dx = p.x - pose.x;
-      const double dy = p.y - pose.y;
-      const Vec2 local{c * dx + s * dy, -s * dx + c * dy};
-      const double d2 = squared_distance_to_rect(local, fp);
-      if (d2 == 0.0 && fp.contains(local)) {
-        end = pose;
-        return -1.0;
-      }
-      clearance_sq = std::min(clearance_sq, d2);
-    }
-  }
-  end = pose;
-  return std::sqrt(clearance_sq);
+  return rollout_.clearance({v, w}, config_.sim_time, config_.sim_step, grown(context_.robot.collision, config_.safety_margin), &end);
 }
 
 double DwaAgent::turn_room_deficit(const Pose2& pose) const {
@@ -138,17 +110,13 @@ double DwaAgent::turn_room_deficit(const Pose2& pose) const {
                                    std::max(std::abs(c.y_min), std::abs(c.y_max))) + config_.safety_margin;
   const Vec2 centre = pose.transform({d, 0.0});
   double deficit = 0.0;
-  for (const Vec2& p : points_) deficit = std::max(deficit, radius - distance(p, centre));
+  for (const Vec2& p : rollout_.points()) deficit = std::max(deficit, radius - distance(p, centre));
   return deficit;
 }
 
 Twist DwaAgent::act(const Observation& obs) {
   const RobotConfig& rc = context_.robot;
-  points_.clear();
-  for (std::size_t i = 0; i < obs.scan.size() && i < cos_.size(); ++i) {
-    const double r = obs.scan[i];
-    if (r < config_.scan_range) points_.push_back({r * cos_[i], r * sin_[i]});
-  }
+  rollout_.set_scan(obs.scan, config_.scan_range);
   // The dynamic window: reachable from the current velocity within one control
   // period, inside the limits.
   const double dt = rc.dt;

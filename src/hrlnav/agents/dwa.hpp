@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "hrlnav/agents/agent.hpp"
+#include "hrlnav/agents/footprint_rollout.hpp"
 
 namespace hrlnav {
 
@@ -66,14 +67,14 @@ class DwaAgent : public Agent {
   /// How far scan points reach into the turning circle at `pose` (0 if none).
   double turn_room_deficit(const Pose2& pose) const;
 
+  void update_recovery(const Observation& obs);
+
   DwaConfig config_;
   AgentContext context_;
   std::vector<double> cos_;
   std::vector<double> sin_;
-  void update_recovery(const Observation& obs);
-
   std::string spec_;
-  std::vector<Vec2> points_;  ///< scan points near the robot, robot frame
+  FootprintRollout rollout_;  ///< the scan points near the robot, and the collision check
   Window window_{};
   // Recovery state, in an odometry frame integrated from the applied velocities.
   Pose2 odom_;

@@ -22,6 +22,7 @@ struct EpisodeResult {
   double path_length_m = 0.0;
   int collisions = 0;  ///< crash steps (more than one only when crashes do not end episodes)
   int route_replans = 0;  ///< with a route guide: times the robot left its route
+  int shield_interventions = 0;  ///< behind a safety shield (ShieldedAgent): commands it changed
 };
 
 /// Called after reset (step 0) and after every step, e.g. to record frames.

@@ -125,6 +125,7 @@ EvalRun evaluate(const Scenario& scenario, const Agent& agent, const EvalOptions
   probe->reset(0);
   probe->act(env.reset(derive_seed(options.seed, 0, 0)));
   if (auto ex = probe->explanation()) run.explanation_names = ex->names;
+  if (const auto* shielded = dynamic_cast<const ShieldedAgent*>(&agent)) run.shield = shielded->config();
   return run;
 }
 
@@ -211,6 +212,18 @@ std::string summary_json(const EvalRun& run, const EvalSummary& s) {
   } else {
     j["route_guide"] = nullptr;
   }
+  if (run.shield) {
+    double steps = 0.0, changed = 0.0;
+    for (const EpisodeRecord& e : run.episodes) {
+      steps += e.result.steps;
+      changed += e.result.shield_interventions;
+    }
+    j["safety_shield"] = {{"horizon_s", run.shield->horizon_s},
+                          {"margin_m", run.shield->margin_m},
+                          {"intervention_rate", steps > 0.0 ? changed / steps : 0.0}};
+  } else {
+    j["safety_shield"] = nullptr;
+  }
   j["wall_time_s"] = run.wall_time_s;
   j["success_rate"] = to_json(s.success);
   j["collision_rate"] = to_json(s.collision);
@@ -239,13 +252,13 @@ void write_eval(const EvalRun& run, const EvalSummary& summary, const std::files
   std::ostringstream ep;
   ep.precision(10);
   ep << "episode,seed,outcome,steps,time_s,path_length_m,collisions,min_pedestrian_distance_m,"
-        "personal_space_intrusions,discomfort_time_s,min_clearance_m,mean_abs_turn_rad_s,goal_alignment,route_replans\n";
+        "personal_space_intrusions,discomfort_time_s,min_clearance_m,mean_abs_turn_rad_s,goal_alignment,route_replans,shield_interventions\n";
   for (const EpisodeRecord& e : run.episodes) {
     ep << e.episode << ',' << e.result.seed << ',' << to_string(e.result.outcome) << ',' << e.result.steps << ','
        << e.result.time_s << ',' << e.result.path_length_m << ',' << e.result.collisions << ','
        << e.min_pedestrian_distance_m << ',' << e.personal_space_intrusions << ',' << e.discomfort_time_s << ','
        << e.min_clearance_m << ',' << e.mean_abs_turn_rad_s << ',' << e.goal_alignment << ','
-       << e.result.route_replans << '\n';
+       << e.result.route_replans << ',' << e.result.shield_interventions << '\n';
   }
   write_file_atomically(dir / "episodes.csv", ep.str());
 

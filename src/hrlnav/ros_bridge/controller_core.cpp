@@ -6,6 +6,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "hrlnav/agents/safety_shield.hpp"
 #include "hrlnav/hierarchy/hrl_agent.hpp"
 #include "hrlnav/planning/route_guide.hpp"
 
@@ -95,6 +96,10 @@ ControllerCore::ControllerCore(const ControllerSettings& settings) : impl_(std::
   }
   impl_->settings = settings;
   impl_->agent = make_navigation_agent(settings.agent, impl_->context);
+  if (settings.shield) {
+    const SafetyShieldConfig shield{.horizon_s = settings.shield_horizon_s, .margin_m = settings.shield_margin_m};
+    impl_->agent = std::make_unique<ShieldedAgent>(std::move(impl_->agent), shield, impl_->context);
+  }
   impl_->agent->reset(0);
 }
 
@@ -198,6 +203,9 @@ ControlOutput ControllerCore::update(double now) {
   out.w = cmd.w;
   out.driving = true;
   out.reason = "driving";
+  if (const auto* shielded = dynamic_cast<const ShieldedAgent*>(s.agent.get())) {
+    out.shield_intervened = shielded->last_intervened();
+  }
   if (const auto ex = s.agent->explanation()) {
     out.explanation_names = ex->names;
     out.explanation = ex->values;

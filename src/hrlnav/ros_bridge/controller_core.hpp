@@ -47,6 +47,12 @@ struct ControllerSettings {
   /// Map cells at or above this occupancy (%) are walls for the route, as are
   /// unknown ones (map_server's default occupied_thresh, 0.65).
   int occupied_threshold = 65;
+  /// Put hrlnav::SafetyShield between the agent and cmd_vel: commands whose rollout
+  /// would bring the collision footprint within `shield_margin_m` of a scan point
+  /// are replaced by the nearest safe one (as `hrlnav eval --shield`).
+  bool shield = false;
+  double shield_margin_m = 0.2;
+  double shield_horizon_s = 1.0;
 };
 
 struct ControlOutput {
@@ -57,6 +63,7 @@ struct ControlOutput {
   /// "goal reached", "agent error: ...", and with the route guide "no map",
   /// "no map pose" (no map -> odom transform), "no route to goal".
   std::string reason;
+  bool shield_intervened = false;  ///< with the shield: it changed the agent's command
   std::vector<std::string> explanation_names;
   std::vector<double> explanation;
   /// With the route guide: where the agent is heading (map frame), and the whole

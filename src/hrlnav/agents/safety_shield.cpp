@@ -1,0 +1,84 @@
+#include "hrlnav/agents/safety_shield.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace hrlnav {
+
+void validate(const SafetyShieldConfig& c) {
+  auto fail = [](const std::string& field, const std::string& why) {
+    throw std::invalid_argument("safety shield: " + field + " " + why);
+  };
+  if (!(c.horizon_s > 0.0) || !std::isfinite(c.horizon_s)) fail("horizon_s", "must be a positive number of seconds");
+  if (!(c.margin_m >= 0.0) || !std::isfinite(c.margin_m)) fail("margin_m", "must be a non-negative number of metres");
+  if (!(c.scan_range_m > 0.0) || !std::isfinite(c.scan_range_m)) fail("scan_range_m", "must be a positive number of metres");
+  if (c.v_samples < 2) fail("v_samples", "must be at least 2 (the stop and the proposed speed)");
+  if (c.w_samples < 1 || c.w_samples % 2 == 0) fail("w_samples", "must be odd and positive (so that 0 is sampled)");
+}
+
+SafetyShield::SafetyShield(const SafetyShieldConfig& config, const RobotConfig& robot, const LidarConfig& lidar)
+    : config_(config), robot_(robot), rollout_(robot, lidar) {
+  validate(config_);
+}
+
+bool SafetyShield::safe(const Twist& cmd, double required) const {
+  const double c = rollout_.clearance(cmd, config_.horizon_s, robot_.dt, robot_.collision);
+  return c >= 0.0 && c >= required;
+}
+
+Twist SafetyShield::filter(const std::vector<float>& scan, const Twist& proposal) {
+  rollout_.set_scan(scan, config_.scan_range_m);
+  // Where the robot is already inside the margin (a narrow door), it may go on as
+  // long as it gets no closer; otherwise it keeps the margin.
+  const double here = rollout_.clearance_here(robot_.collision);
+  const double required = here < 0.0 ? 0.0 : std::min(config_.margin_m, here - 1e-3);
+  intervened_ = false;
+  if (safe(proposal, required)) return proposal;
+  intervened_ = true;
+  auto cost = [&](const Twist& t) {
+    const double dv = (t.v - proposal.v) / robot_.v_max;
+    const double dw = (t.w - proposal.w) / robot_.w_max;
+    return dv * dv + dw * dw;
+  };
+  // The stop needs no check (standing still never hits what stands still); the
+  // nearest of the other safe commands replaces it if it is nearer.
+  Twist best{0.0, 0.0};
+  double best_cost = cost(best);
+  const double v_top = std::max(proposal.v, 0.0);
+  for (int iv = 0; iv < config_.v_samples; ++iv) {
+    const double v = v_top * iv / (config_.v_samples - 1);
+    for (int iw = -1; iw < config_.w_samples; ++iw) {
+      // iw = -1: the proposed turn rate; then a grid over the limits.
+      const double w = iw < 0 ? proposal.w
+                              : (config_.w_samples == 1 ? 0.0
+                                                        : -robot_.w_max + 2.0 * robot_.w_max * iw / (config_.w_samples - 1));
+      const double c = cost({v, w});
+      if (c < best_cost && safe({v, w}, required)) {
+        best_cost = c;
+        best = {v, w};
+      }
+    }
+  }
+  return best;
+}
+
+ShieldedAgent::ShieldedAgent(std::unique_ptr<Agent> agent, const SafetyShieldConfig& config, const AgentContext& context)
+    : agent_(std::move(agent)), shield_(config, context.robot, context.lidar) {
+  if (!agent_) throw std::invalid_argument("ShieldedAgent: no agent to shield");
+}
+
+ShieldedAgent::ShieldedAgent(const ShieldedAgent& other)
+    : agent_(other.agent_->clone()), shield_(other.shield_), interventions_(other.interventions_) {}
+
+void ShieldedAgent::reset(std::uint64_t seed) {
+  agent_->reset(seed);
+  interventions_ = 0;
+}
+
+Twist ShieldedAgent::act(const Observation& observation) {
+  const Twist cmd = shield_.filter(observation.scan, agent_->act(observation));
+  interventions_ += shield_.intervened() ? 1 : 0;
+  return cmd;
+}
+
+}  // namespace hrlnav

@@ -1,0 +1,137 @@
+#include "hrlnav/agents/safety_shield.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <memory>
+
+#include "hrlnav/eval/episode.hpp"
+#include "support/test_worlds.hpp"
+
+namespace hrlnav {
+namespace {
+
+const RobotConfig kRobot{};
+const LidarConfig kLidar{};
+
+/// The scan of a robot at the origin (heading +x) inside the rectangle `walls`
+/// (robot frame): every ray ends on the rectangle's boundary.
+std::vector<float> scan_inside(const Rect& walls) {
+  const Lidar lidar(kLidar);
+  std::vector<float> scan(static_cast<std::size_t>(lidar.rays()));
+  for (int i = 0; i < lidar.rays(); ++i) {
+    const double c = std::cos(lidar.angle(i)), s = std::sin(lidar.angle(i));
+    double t = std::numeric_limits<double>::infinity();
+    if (c > 1e-12) t = std::min(t, walls.x_max / c);
+    if (c < -1e-12) t = std::min(t, walls.x_min / c);
+    if (s > 1e-12) t = std::min(t, walls.y_max / s);
+    if (s < -1e-12) t = std::min(t, walls.y_min / s);
+    scan[static_cast<std::size_t>(i)] = static_cast<float>(std::min(t, kLidar.max_range));
+  }
+  return scan;
+}
+
+double rollout_clearance(const std::vector<float>& scan, Twist cmd, double horizon) {
+  FootprintRollout rollout(kRobot, kLidar);
+  rollout.set_scan(scan, 25.0);
+  return rollout.clearance(cmd, horizon, kRobot.dt, kRobot.collision);
+}
+
+TEST(SafetyShield, LetsASafeCommandThroughUnchanged) {
+  SafetyShield shield({}, kRobot, kLidar);
+  const std::vector<float> open(static_cast<std::size_t>(kLidar.rays), static_cast<float>(kLidar.max_range));
+  const Twist out = shield.filter(open, {0.5, -0.3});
+  EXPECT_EQ(out.v, 0.5);
+  EXPECT_EQ(out.w, -0.3);
+  EXPECT_FALSE(shield.intervened());
+}
+
+TEST(SafetyShield, SlowsDownBeforeAWallAndKeepsItsMargin) {
+  // A wall 1.0 m ahead (0.4 m beyond the collision footprint's front), the others far.
+  const std::vector<float> scan = scan_inside({-10.0, 1.0, -10.0, 10.0});
+  const SafetyShieldConfig config;
+  ASSERT_LT(rollout_clearance(scan, {0.5, 0.0}, config.horizon_s), config.margin_m) << "full speed would come too close";
+  SafetyShield shield(config, kRobot, kLidar);
+  const Twist out = shield.filter(scan, {0.5, 0.0});
+  EXPECT_TRUE(shield.intervened());
+  EXPECT_GT(out.v, 0.0) << "a slower command is safe, so it does not stop";
+  EXPECT_LT(out.v, 0.5);
+  EXPECT_GE(rollout_clearance(scan, out, config.horizon_s), config.margin_m);
+}
+
+TEST(SafetyShield, StopsWhenEveryMotionGetsCloser) {
+  // Walls 5 cm around the collision footprint: any motion brings a corner closer.
+  const std::vector<float> scan = scan_inside(grown(kRobot.collision, 0.05));
+  SafetyShield shield({}, kRobot, kLidar);
+  const Twist out = shield.filter(scan, {0.5, 0.4});
+  EXPECT_TRUE(shield.intervened());
+  EXPECT_EQ(out.v, 0.0);
+  EXPECT_EQ(out.w, 0.0);
+}
+
+TEST(SafetyShield, InsideTheMarginItMayGoOnWithoutGettingCloser) {
+  // A wall 5 cm beside the footprint's left side (inside the 20 cm margin), as in a
+  // narrow door: straight on keeps that distance and passes; turning into it does not.
+  const std::vector<float> scan = scan_inside({-10.0, 10.0, -10.0, kRobot.collision.y_max + 0.05});
+  SafetyShield shield({}, kRobot, kLidar);
+  const Twist straight = shield.filter(scan, {0.4, 0.0});
+  EXPECT_FALSE(shield.intervened());
+  EXPECT_EQ(straight.v, 0.4);
+  const Twist turned = shield.filter(scan, {0.4, 0.6});
+  EXPECT_TRUE(shield.intervened());
+  EXPECT_LT(turned.w, 0.6);
+  EXPECT_GT(rollout_clearance(scan, turned, 1.0), 0.0);
+}
+
+TEST(SafetyShield, RefusesAMalformedConfigNamingTheField) {
+  auto message = [](SafetyShieldConfig c) {
+    try {
+      validate(c);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_NE(message({.horizon_s = 0.0}).find("horizon_s"), std::string::npos);
+  EXPECT_NE(message({.horizon_s = std::nan("")}).find("horizon_s"), std::string::npos);
+  EXPECT_NE(message({.margin_m = -0.1}).find("margin_m"), std::string::npos);
+  EXPECT_NE(message({.scan_range_m = 0.0}).find("scan_range_m"), std::string::npos);
+  EXPECT_NE(message({.v_samples = 1}).find("v_samples"), std::string::npos);
+  EXPECT_NE(message({.w_samples = 4}).find("w_samples"), std::string::npos);
+  EXPECT_EQ(message({}), "accepted");
+  EXPECT_THROW(SafetyShield({.margin_m = -1.0}, kRobot, kLidar), std::invalid_argument);
+}
+
+/// The 20 m room with a wall across it (x 10-10.5 m, y 6-14 m) between start and goal.
+NavEnvConfig room_with_wall() {
+  OccupancyGrid g = testing::walled_room(400, 400);
+  g.fill_rect({200, 120}, {210, 280}, OccupancyGrid::kOccupied);
+  return testing::fixed_episode(std::move(g), {6, 10, 0.0}, {15, 10}, 200);
+}
+
+TEST(ShieldedAgent, KeepsAnAgentThatDrivesAtAWallFromHittingIt) {
+  NavEnv bare_env(room_with_wall());
+  StraightAgent straight{bare_env.config().robot};
+  ASSERT_EQ(run_episode(bare_env, straight, 1).outcome, Outcome::kCollision);
+
+  NavEnv env(room_with_wall());
+  const AgentContext context{env.config().robot, env.config().lidar};
+  ShieldedAgent shielded(std::make_unique<StraightAgent>(env.config().robot), {}, context);
+  EXPECT_EQ(shielded.spec(), "straight");
+  const EpisodeResult r = run_episode(env, shielded, 1);
+  EXPECT_EQ(r.outcome, Outcome::kTimeout);
+  EXPECT_EQ(r.collisions, 0);
+  EXPECT_GT(r.shield_interventions, 0);
+  EXPECT_EQ(r.shield_interventions, shielded.interventions());
+  EXPECT_GT(env.pose().x, 8.0) << "it drove up to the wall before stopping";
+
+  // A clone starts its own count; reset() clears it.
+  const std::unique_ptr<Agent> copy = shielded.clone();
+  shielded.reset(2);
+  EXPECT_EQ(shielded.interventions(), 0);
+  EXPECT_EQ(dynamic_cast<const ShieldedAgent&>(*copy).interventions(), r.shield_interventions);
+}
+
+}  // namespace
+}  // namespace hrlnav
