@@ -2,9 +2,12 @@
 
 #include <benchmark/benchmark.h>
 
+#include <cmath>
+#include <utility>
 #include <vector>
 
 #include "hrlnav/agents/dwa.hpp"
+#include "hrlnav/agents/safety_shield.hpp"
 #include "hrlnav/planning/route_guide.hpp"
 #include "hrlnav/scenario/scenario.hpp"
 
@@ -28,6 +31,48 @@ void BM_DwaAct(benchmark::State& state) {
     benchmark::DoNotOptimize(dwa.act(observations[k]));
     k = (k + 1) % observations.size();
   }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
+}
+
+/// SafetyShield::filter on the observations and commands of DWA in a mall episode:
+/// mostly safe commands, one rollout each (the cost on every step of a shielded agent).
+void BM_ShieldPass(benchmark::State& state) {
+  const Scenario mall = resolve_scenario("mall");
+  NavEnv env = mall.make_env();
+  DwaAgent dwa({}, {mall.env.robot, mall.env.lidar});
+  SafetyShield shield({}, mall.env.robot, mall.env.lidar);
+  std::vector<std::pair<Observation, Twist>> steps;
+  Observation obs = env.reset(1);
+  for (int i = 0; i < 300 && !env.episode_over(); ++i) {
+    const Twist cmd = dwa.act(obs);
+    steps.emplace_back(obs, cmd);
+    obs = env.step(cmd).observation;
+  }
+  std::size_t k = 0;
+  std::int64_t vetoed = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(shield.filter(steps[k].first.scan, steps[k].second));
+    vetoed += shield.intervened() ? 1 : 0;
+    k = (k + 1) % steps.size();
+  }
+  state.counters["vetoed"] = benchmark::Counter(static_cast<double>(vetoed) / static_cast<double>(state.iterations()));
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
+}
+
+/// The worst case: full speed at a wall 0.5 m ahead of the collision footprint, every
+/// alternative command rolled out to find the nearest safe one.
+void BM_ShieldVeto(benchmark::State& state) {
+  const RobotConfig robot;
+  const LidarConfig lidar;
+  const Lidar l(lidar);
+  std::vector<float> scan(static_cast<std::size_t>(l.rays()), static_cast<float>(lidar.max_range));
+  for (int i = 0; i < l.rays(); ++i) {  // a wall across the way, x = 1.1 m in the robot frame
+    const double c = std::cos(l.angle(i));
+    if (c > 0.05) scan[static_cast<std::size_t>(i)] = static_cast<float>(std::min(1.1 / c, lidar.max_range));
+  }
+  SafetyShield shield({}, robot, lidar);
+  for (auto _ : state) benchmark::DoNotOptimize(shield.filter(scan, {0.5, 0.0}));
+  if (!shield.intervened()) state.SkipWithError("the wall did not stop the command");
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
 }
 
@@ -70,6 +115,8 @@ void BM_RouteTarget(benchmark::State& state) {
 
 void register_agent_benchmarks() {
   benchmark::RegisterBenchmark("agent/dwa", BM_DwaAct)->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("shield/pass_mall", BM_ShieldPass)->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("shield/veto_wall", BM_ShieldVeto)->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("route/plan_mall", BM_RoutePlan)->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("route/target_mall", BM_RouteTarget)->Unit(benchmark::kMicrosecond);
 }

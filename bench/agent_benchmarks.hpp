@@ -3,7 +3,9 @@
 
 namespace hrlnav::bench {
 
-/// Registers: agent/dwa (one DwaAgent::act on a mall observation), route/plan_mall
+/// Registers: agent/dwa (one DwaAgent::act on a mall observation), shield/pass_mall
+/// (SafetyShield::filter on DWA's mall commands), shield/veto_wall (the search for a
+/// safe command in front of a wall), route/plan_mall
 /// (one A* route across the mall) and route/target_mall (one waypoint lookup).
 void register_agent_benchmarks();
 

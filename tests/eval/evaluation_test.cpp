@@ -64,6 +64,9 @@ TEST(Summarize, HandMadeEpisodes) {
   EXPECT_DOUBLE_EQ(s.personal_space_intrusions.mean, 0.75);
   ASSERT_EQ(s.explanation.size(), 1U);
   EXPECT_NEAR(s.explanation[0].mean, 0.2, 1e-12);
+  EXPECT_DOUBLE_EQ(s.collision_while_stopped.value, 0.0);
+  run.episodes[3].collision_while_stopped = true;
+  EXPECT_DOUBLE_EQ(summarize(run).collision_while_stopped.value, 0.25);
 }
 
 std::string slurp(const fs::path& p) { return read_file(p); }
@@ -125,6 +128,32 @@ TEST(Evaluate, SocialMetricsOfDrivingAtAStandingPedestrian) {
   EXPECT_GT(e.discomfort_time_s, 0.0);
   EXPECT_EQ(e.trajectory.size(), static_cast<std::size_t>(e.result.steps + 1));
   EXPECT_EQ(e.explanations.size(), static_cast<std::size_t>(e.result.steps));
+  EXPECT_FALSE(e.collision_while_stopped) << "the robot drove into the person";
+}
+
+TEST(Evaluate, APedestrianWalkingIntoAStandingRobotIsACollisionWhileStopped) {
+  // The person walks at the standing robot's side and round it: it keeps its distance
+  // from the disc round the robot's body, which leaves the collision footprint's
+  // front corners (0.3 m ahead of the body, 0.2 m aside) exposed, and grazes one.
+  Scenario s;
+  s.name = "crossing";
+  s.env.world = WorldKind::kFixedMap;
+  s.env.fixed_map = std::make_shared<const OccupancyGrid>(GridGeometry{400, 200, 0.05, {0, 0}});
+  s.env.start = {5, 5, 0};
+  s.env.goal = {15, 5};
+  s.env.noise_std_max = 0.0;
+  s.env.max_steps = 150;
+  s.has_humans = true;
+  s.humans.scripted = {{{5.0, 1.0}, {5.0, 9.0}, 0.3}};
+  s.humans.legs_fraction = 0.0;
+  EvalOptions o;
+  o.episodes = 1;
+  o.progress = false;
+  const EvalRun run = evaluate(s, IdleAgent{}, o);
+  const EpisodeRecord& e = run.episodes[0];
+  ASSERT_EQ(e.result.outcome, Outcome::kCollision);
+  EXPECT_TRUE(e.collision_while_stopped);
+  EXPECT_DOUBLE_EQ(summarize(run).collision_while_stopped.value, 1.0);
 }
 
 TEST(Evaluate, AShieldedAgentStopsShortOfAStandingPedestrianAndItIsRecorded) {

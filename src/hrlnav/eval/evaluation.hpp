@@ -30,6 +30,9 @@ struct EpisodeRecord {
   int personal_space_intrusions = 0;        ///< times the gap fell below the personal-space radius
   double discomfort_time_s = 0.0;           ///< time with the scan inside the discomfort footprint
   double min_clearance_m = -1.0;            ///< shortest LiDAR range seen (distance to anything)
+  /// A crash with the robot standing still (|v| < 0.01 m/s, |w| < 0.01 rad/s on that
+  /// step): something, a pedestrian, moved into its collision footprint.
+  bool collision_while_stopped = false;
   double mean_abs_turn_rad_s = 0.0;         ///< mean |w| commanded: how much the agent turns
   /// Mean cosine of the goal's bearing over the steps: 1 when always facing the
   /// goal, about 0 for an agent that ignores it, -1 driving away.
@@ -86,6 +89,7 @@ struct EvalSummary {
   Rate success;
   Rate collision;
   Rate timeout;
+  Rate collision_while_stopped;  ///< episodes ending in a crash with the robot standing still
   Stat time_s;         ///< over successes
   Stat path_length_m;  ///< over successes
   Stat min_pedestrian_distance_m;  ///< over episodes with pedestrians
