@@ -4,7 +4,8 @@
 // a fixed rate and the agent's explanation on ~skill. With ~route_guide it also
 // subscribes map (nav_msgs/OccupancyGrid), keeps the goal in the map frame, follows
 // a route planned on the map (map -> odom from tf) and publishes it on ~route
-// (nav_msgs/Path) and its waypoint on ~waypoint (geometry_msgs/PointStamped).
+// (nav_msgs/Path) and its waypoint on ~waypoint (geometry_msgs/PointStamped). With
+// ~shield a safety shield vets every command against the scan before cmd_vel.
 // All decisions live in hrlnav::ros_bridge::ControllerCore; this file converts messages.
 #include <geometry_msgs/PointStamped.h>
 #include <geometry_msgs/PoseStamped.h>

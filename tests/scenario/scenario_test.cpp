@@ -109,6 +109,14 @@ TEST(Scenario, MapFileRelativeToTheScenario) {
   EXPECT_EQ(s.env.fixed_map->counts().unknown, 1U);
 }
 
+TEST(Scenario, PedestriansKeepTheClearanceFromTheRobotThatTheScenarioAsksFor) {
+  const auto clearance = [](const std::string& extra) {
+    return parse_scenario("map: {generate: {type: outdoor, seed: 1}}\n" + extra, "c.yaml", kData).humans.robot_clearance;
+  };
+  EXPECT_DOUBLE_EQ(clearance(""), PedestrianConfig{}.robot_clearance);
+  EXPECT_DOUBLE_EQ(clearance("human_robot_clearance: 0.6\n"), 0.6);
+}
+
 TEST(Scenario, ValidationErrorsNameTheKey) {
   expect_error("name: x\n", "map");
   expect_error("- a list\n", "");
@@ -137,6 +145,8 @@ TEST(Scenario, ValidationErrorsNameTheKey) {
   expect_error(outdoor("humans: [{start: [0.1, 0.1], goal: [10, 10]}]\n"), "humans[0].start");
   expect_error(outdoor("humans: [{start: [10, 10], goal: [10, 12], speed: -1}]\n"), "humans[0].speed");
   expect_error(outdoor("human_speed: [0.5, 0.1]\n"), "human_speed");
+  expect_error(outdoor("human_robot_clearance: -0.1\n"), "human_robot_clearance");
+  expect_error(outdoor("human_robot_clearance: far\n"), "human_robot_clearance");
   expect_error(outdoor("max_steps: 0\n"), "max_steps");
   expect_error(outdoor("end_on_crash: maybe\n"), "end_on_crash");
   expect_error("map: {generate: {type: indoor}}\nrobot: [\n", "yaml");

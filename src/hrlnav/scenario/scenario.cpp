@@ -204,7 +204,8 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source,
     r.fail("yaml", "invalid YAML at line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
   }
   if (!root.IsMap()) r.fail("", "a scenario must be a mapping of keys to values");
-  r.only_keys(root, "", {"name", "map", "robot", "humans", "human_speed", "max_steps", "end_on_crash", "planning_inflation"});
+  r.only_keys(root, "", {"name", "map", "robot", "humans", "human_speed", "human_robot_clearance", "max_steps",
+                         "end_on_crash", "planning_inflation"});
   Scenario s;
   s.source = source;
   s.name = root["name"] ? r.text(root["name"], "name") : std::filesystem::path(source).stem().string();
@@ -222,6 +223,12 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source,
     if (lo < 0.0 || hi > 5.0) r.fail("human_speed", "must lie in [0, 5] m/s");
     s.humans.min_speed = lo;
     s.humans.max_speed = hi;
+  }
+  if (root["human_robot_clearance"]) {
+    s.humans.robot_clearance = r.number(root["human_robot_clearance"], "human_robot_clearance");
+    if (s.humans.robot_clearance < 0.0 || s.humans.robot_clearance > 5.0) {
+      r.fail("human_robot_clearance", "must lie in [0, 5] m");
+    }
   }
   if (root["max_steps"]) {
     s.env.max_steps = r.integer(root["max_steps"], "max_steps");
