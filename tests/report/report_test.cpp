@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <memory>
 
 #include "../eval/explaining_agent.hpp"
 #include "hrlnav/core/atomic_file.hpp"
@@ -48,7 +49,8 @@ TEST(Report, FiguresTableOverlaysAndExplanations) {
   const std::string md = read_file(out / "results.md");
   EXPECT_NE(md.find("| mall | explaining | 3 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| building | explaining | 3 |"), std::string::npos);
-  EXPECT_NE(md.find("| mall | straight | 3 | 0 [0, 56] | 100 [44, 100]"), std::string::npos) << md;
+  // Straight drives into things: none of its crashes comes with the robot standing.
+  EXPECT_NE(md.find("| mall | straight | 3 | 0 [0, 56] | 100 [44, 100] | 0 |"), std::string::npos) << md;
   EXPECT_EQ(files.written.size(), 8U);
 }
 
@@ -62,6 +64,17 @@ TEST(Report, AnExplanationThatNeverChangesGetsNoExplanationFigures) {
   EXPECT_TRUE(fs::exists(out / "fig7_metrics.png"));
   EXPECT_FALSE(fs::exists(out / "fig8_explanations_constant.png"));
   EXPECT_FALSE(fs::exists(out / "fig9_mall_constant.png"));
+}
+
+TEST(Report, AShieldedRunIsLabelledApart) {
+  const ShieldedAgent shielded(std::make_unique<StraightAgent>(RobotConfig{}), {}, {});
+  const std::vector<EvalData> runs = {load_eval_dir(eval_to("mall", shielded, "mall_straight_shield"))};
+  EXPECT_EQ(runs[0].agent, "straight+shield");
+  EXPECT_EQ(runs[0].collision_while_stopped.n, 3);
+  const fs::path out = fs::temp_directory_path() / "hrlnav_report_test" / "report_shield";
+  fs::remove_all(out);
+  (void)make_report(runs, out);
+  EXPECT_NE(read_file(out / "results.md").find("| mall | straight+shield | 3 |"), std::string::npos);
 }
 
 TEST(Report, AgentLabelsKeepTheSpecButShortenFiles) {

@@ -206,6 +206,10 @@ EvalData load_eval_dir(const std::filesystem::path& dir) {
   d.success = rate(j, "success_rate", source);
   d.collision = rate(j, "collision_rate", source);
   d.timeout = rate(j, "timeout_rate", source);
+  if (j.contains("collision_while_stopped_rate")) {
+    d.collision_while_stopped = rate(j, "collision_while_stopped_rate", source);
+    d.collision_while_stopped.n = d.episodes;
+  }
   d.time_s = stat(j, "time_to_goal_s", source);
   d.path_length_m = stat(j, "path_length_m", source);
   d.min_gap_m = stat(j, "min_pedestrian_distance_m", source);
@@ -295,9 +299,9 @@ ReportFiles make_report(const std::vector<EvalData>& runs, const std::filesystem
   // The same numbers as a Markdown table.
   {
     std::ostringstream md;
-    md << "| scenario | agent | episodes | success % | collision % | timeout % | time to goal (s) | path length (m) | "
-          "min gap to pedestrians (m) | personal-space intrusions | wall time (s) |\n";
-    md << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+    md << "| scenario | agent | episodes | success % | collision % | of them standing % | timeout % | time to goal (s) | "
+          "path length (m) | min gap to pedestrians (m) | personal-space intrusions | wall time (s) |\n";
+    md << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
     char buf[512];
     for (const std::string& sc : scenarios) {
       for (const std::string& a : agents) {
@@ -309,16 +313,24 @@ ReportFiles make_report(const std::vector<EvalData>& runs, const std::filesystem
           std::snprintf(b, sizeof b, "%.1f ± %.1f", m.value, m.std);
           return std::string(b);
         };
-        std::snprintf(buf, sizeof buf, "| %s | %s | %d | %.0f [%.0f, %.0f] | %.0f [%.0f, %.0f] | %.0f | %s | %s | %s | %.2f | %.1f |\n",
+        std::string standing = "–";
+        if (r->collision_while_stopped.n > 0) {
+          char b[32];
+          std::snprintf(b, sizeof b, "%.0f", 100 * r->collision_while_stopped.value);
+          standing = b;
+        }
+        std::snprintf(buf, sizeof buf, "| %s | %s | %d | %.0f [%.0f, %.0f] | %.0f [%.0f, %.0f] | %s | %.0f | %s | %s | %s | %.2f | %.1f |\n",
                       sc.c_str(), a.c_str(), r->episodes, 100 * r->success.value, 100 * r->success.lo, 100 * r->success.hi,
-                      100 * r->collision.value, 100 * r->collision.lo, 100 * r->collision.hi, 100 * r->timeout.value,
+                      100 * r->collision.value, 100 * r->collision.lo, 100 * r->collision.hi, standing.c_str(), 100 * r->timeout.value,
                       mean_sd(r->time_s).c_str(),
                       mean_sd(r->path_length_m).c_str(), mean_sd(r->min_gap_m).c_str(), r->intrusions.value, r->wall_time_s);
         md << buf;
       }
     }
     md << "\nRates: value [95 % Wilson interval]. Time and path: mean ± standard deviation over successful "
-          "episodes. Minimum gap: between the robot's body and the nearest pedestrian's, mean over episodes.\n";
+          "episodes. Minimum gap: between the robot's body and the nearest pedestrian's, mean over episodes. "
+          "Standing: episodes that ended in a crash with the robot standing still (something moved into it), "
+          "– for evaluations from before that was recorded.\n";
     write_file_atomically(out / "results.md", md.str());
     files.written.push_back(out / "results.md");
   }

@@ -29,6 +29,8 @@ struct EvalData {
     int n = 0;
   };
   Metric success, collision, timeout, time_s, path_length_m, min_gap_m, intrusions;
+  /// Crashes with the robot standing still; n = 0 for folders from before the metric.
+  Metric collision_while_stopped;
   std::vector<std::string> outcomes;                 ///< per episode
   std::vector<std::vector<Vec2>> trajectories;       ///< per episode
   std::vector<std::vector<PoseContext>> contexts;    ///< per episode, per pose (empty in older folders)
