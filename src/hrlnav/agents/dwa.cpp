@@ -100,7 +100,8 @@ void DwaAgent::update_recovery(const Observation& obs) {
 }
 
 double DwaAgent::rollout_clearance(double v, double w, Pose2& end) const {
-  return rollout_.clearance({v, w}, config_.sim_time, config_.sim_step, grown(context_.robot.collision, config_.safety_margin), &end);
+  const Rect footprint = grown(context_.robot.collision, config_.safety_margin);
+  return rollout_.clearance({v, w}, config_.sim_time, config_.sim_step, footprint, &end);
 }
 
 double DwaAgent::turn_room_deficit(const Pose2& pose) const {

@@ -11,7 +11,9 @@ void validate(const SafetyShieldConfig& c) {
   };
   if (!(c.horizon_s > 0.0) || !std::isfinite(c.horizon_s)) fail("horizon_s", "must be a positive number of seconds");
   if (!(c.margin_m >= 0.0) || !std::isfinite(c.margin_m)) fail("margin_m", "must be a non-negative number of metres");
-  if (!(c.scan_range_m > 0.0) || !std::isfinite(c.scan_range_m)) fail("scan_range_m", "must be a positive number of metres");
+  if (!(c.scan_range_m > 0.0) || !std::isfinite(c.scan_range_m)) {
+    fail("scan_range_m", "must be a positive number of metres");
+  }
   if (c.v_samples < 2) fail("v_samples", "must be at least 2 (the stop and the proposed speed)");
   if (c.w_samples < 1 || c.w_samples % 2 == 0) fail("w_samples", "must be odd and positive (so that 0 is sampled)");
 }
@@ -45,17 +47,16 @@ Twist SafetyShield::filter(const std::vector<float>& scan, const Twist& proposal
   Twist best{0.0, 0.0};
   double best_cost = cost(best);
   const double v_top = std::max(proposal.v, 0.0);
+  const double w_step = config_.w_samples == 1 ? 0.0 : 2.0 * robot_.w_max / (config_.w_samples - 1);
   for (int iv = 0; iv < config_.v_samples; ++iv) {
     const double v = v_top * iv / (config_.v_samples - 1);
+    // The proposed turn rate first, then a grid over the limits (0 included).
     for (int iw = -1; iw < config_.w_samples; ++iw) {
-      // iw = -1: the proposed turn rate; then a grid over the limits.
-      const double w = iw < 0 ? proposal.w
-                              : (config_.w_samples == 1 ? 0.0
-                                                        : -robot_.w_max + 2.0 * robot_.w_max * iw / (config_.w_samples - 1));
-      const double c = cost({v, w});
-      if (c < best_cost && safe({v, w}, required)) {
+      const Twist candidate{v, iw < 0 ? proposal.w : (config_.w_samples == 1 ? 0.0 : -robot_.w_max + w_step * iw)};
+      const double c = cost(candidate);
+      if (c < best_cost && safe(candidate, required)) {
         best_cost = c;
-        best = {v, w};
+        best = candidate;
       }
     }
   }

@@ -40,7 +40,9 @@ EpisodeResult run_episode(NavEnv& env, Agent& agent, std::uint64_t seed, const S
   }
   result.steps = env.steps();
   if (guide) result.route_replans = guide->replans();
-  if (const auto* shielded = dynamic_cast<const ShieldedAgent*>(&agent)) result.shield_interventions = shielded->interventions();
+  if (const auto* shielded = dynamic_cast<const ShieldedAgent*>(&agent)) {
+    result.shield_interventions = shielded->interventions();
+  }
   result.time_s = env.steps() * env.config().robot.dt;
   result.path_length_m = polyline_length(env.trail());
   return result;
