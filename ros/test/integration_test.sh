@@ -4,7 +4,8 @@
 # goes to zero within 0.5 s after the scan stops, that odd scans (NaN/inf, another
 # ray count) are handled, that `hrlnav explain` works on a bag recorded here, and
 # that with ~route_guide the controller follows a route planned on the simulator's
-# map: the `straight` agent, which drives into the room's wall bare, gets round it.
+# map: the `straight` agent, which drives into the room's wall bare, gets round it;
+# and that with ~shield the same agent, bare, stops short of the wall instead.
 # Usage: integration_test.sh BUILD_DIR SOURCE_DIR. Cleans up every process it starts.
 set -uo pipefail
 build=$(realpath "$1")
@@ -17,7 +18,7 @@ cleanup() {
   for p in "${pids[@]}"; do kill -INT "$p" 2>/dev/null; done
   sleep 0.5
   for p in "${pids[@]}"; do kill -KILL "$p" 2>/dev/null; wait "$p" 2>/dev/null; done
-  rm -rf "$work"
+  [ -n "${KEEP_WORK:-}" ] || rm -rf "$work"
 }
 trap cleanup EXIT
 fail() { echo "FAIL: $*"; for f in "$work"/*.log; do echo "--- $f"; tail -n 20 "$f"; done; exit 1; }
@@ -69,10 +70,12 @@ echo "explain: $rows steps"
 echo "== 5. route guide: the straight agent follows a route round the wall to (8, 6)"
 kill -INT "$controller"; wait "$controller" 2>/dev/null
 "$build/ros/hrlnav_sim" _scenario:="$scenario" _seed:=3 _end_on_crash:=true >"$work/sim2.log" 2>&1 &
-pids+=($!)
+sim2=$!
+pids+=($sim2)
 "$build/ros/hrlnav_controller" _agent:=straight _timeout:=0.3 _goal_tolerance:=0.5 _route_guide:=true _lookahead:=2.0 \
   >"$work/controller2.log" 2>&1 &
-pids+=($!)
+controller2=$!
+pids+=($controller2)
 "$build/ros/hrlnav_ros_check" route 8.0 6.0 1.0 30 >"$work/route.out" 2>&1 &
 route_check=$!
 "$build/ros/hrlnav_ros_check" reach 8.0 6.0 0.6 90 || fail "goal not reached with the route guide"
@@ -80,4 +83,21 @@ wait "$route_check"; rc=$?
 cat "$work/route.out"
 [ $rc -eq 0 ] || fail "no route round the wall on ~route"
 grep -q "hrlnav_sim: collision" "$work/sim2.log" && fail "the robot touched something on the way"
+
+echo "== 6. safety shield: the straight agent, without the route, stops short of the wall"
+kill -INT "$controller2" "$sim2"; wait "$controller2" "$sim2" 2>/dev/null
+"$build/ros/hrlnav_sim" _scenario:="$scenario" _seed:=3 _end_on_crash:=true >"$work/sim3.log" 2>&1 &
+sim3=$!
+pids+=($sim3)
+# _route_guide:=false: private parameters stay on the server from the node before.
+"$build/ros/hrlnav_controller" _agent:=straight _timeout:=0.3 _goal_tolerance:=0.5 _route_guide:=false _shield:=true \
+  >"$work/controller3.log" 2>&1 &
+controller3=$!
+pids+=($controller3)
+"$build/ros/hrlnav_ros_check" goal 8.0 6.0 || fail "could not send a goal"
+sleep 20
+kill -INT "$controller3" "$sim3"; wait "$controller3" "$sim3" 2>/dev/null  # their logs are complete on exit
+grep -q "hrlnav_sim: collision" "$work/sim3.log" && fail "the shielded robot touched the wall"
+grep -q "safety shield changed the command" "$work/controller3.log" || fail "the shield never stepped in"
+echo "shield: no collision in 20 s, the shield stepped in"
 echo "1 passed, 0 failed"
