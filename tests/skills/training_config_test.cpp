@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "support/expect_input_error.hpp"
 
 namespace hrlnav {
@@ -38,6 +40,21 @@ TEST(TrainingConfig, PresetsLoadAndThePaperPresetIsTheReference) {
             paper.epochs * paper.updates_per_epoch * paper.sac.batch_size);
   EXPECT_EQ(her_ratio_for(cpu, "low"), 0.5);
   testing::expect_input_error([] { (void)load_training_config("low", "turbo"); }, "turbo", "config", "turbo");
+}
+
+TEST(TrainingConfig, EveryDocumentedConfigLoads) {
+  // The configs docs/TRAINING.md tells people to run must not drift from the parser.
+  const std::filesystem::path docs = std::filesystem::path(HRLNAV_TEST_DATA_DIR).parent_path().parent_path() / "docs" / "training";
+  int loaded = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(docs)) {
+    if (entry.path().extension() != ".yaml") continue;
+    const std::string phase = entry.path().stem().string().starts_with("high") ? "high" : "low";
+    EXPECT_NO_THROW((void)load_training_config(phase, entry.path().string())) << entry.path();
+    ++loaded;
+  }
+  EXPECT_GE(loaded, 7);
+  const TrainingConfig scratch = load_training_config("low", (docs / "low_cpu_narrow_scratch.yaml").string());
+  EXPECT_TRUE(scratch.save_replay) << "a run meant to span sessions keeps its replay buffer";
 }
 
 TEST(TrainingConfig, RelabellingDefaultsDependOnThePhase) {
