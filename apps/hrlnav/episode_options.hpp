@@ -29,7 +29,6 @@ struct EpisodeOptions {
     return route_guide ? std::optional<RouteGuideConfig>(route) : std::nullopt;
   }
 
-  /// The agent, made for the scenario's robot and sensor.
   /// The agent, made for the scenario's robot and sensor (behind the safety shield with --shield).
   std::unique_ptr<Agent> make_agent_for(const Scenario& s) const {
     const AgentContext context{s.env.robot, s.env.lidar};
