@@ -52,13 +52,7 @@ DwaConfig parse_dwa_config(const std::string& overrides) {
 }
 
 DwaAgent::DwaAgent(const DwaConfig& config, const AgentContext& context, std::string spec)
-    : config_(config), context_(context), spec_(std::move(spec)), rollout_(context.robot, context.lidar) {
-  const Lidar lidar(context.lidar);
-  for (int i = 0; i < lidar.rays(); ++i) {
-    cos_.push_back(std::cos(lidar.angle(i)));
-    sin_.push_back(std::sin(lidar.angle(i)));
-  }
-}
+    : config_(config), context_(context), spec_(std::move(spec)), rollout_(context.robot, context.lidar) {}
 
 void DwaAgent::reset(std::uint64_t) {
   odom_ = {};
@@ -87,8 +81,9 @@ void DwaAgent::update_recovery(const Observation& obs) {
   // Stuck: pick the side (relative to the goal bearing) with more room.
   double left = 0.0;
   double right = 0.0;
-  for (std::size_t i = 0; i < obs.scan.size() && i < cos_.size(); ++i) {
-    const double rel = wrap_angle(std::atan2(sin_[i], cos_[i]) - obs.goal_angle);
+  for (std::size_t i = 0; i < obs.scan.size() && i < rollout_.rays(); ++i) {
+    const Vec2 ray = rollout_.ray_direction(i);
+    const double rel = wrap_angle(std::atan2(ray.y, ray.x) - obs.goal_angle);
     if (rel > 0.5 && rel < 2.6) left += obs.scan[i];
     if (rel < -0.5 && rel > -2.6) right += obs.scan[i];
   }

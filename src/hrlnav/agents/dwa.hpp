@@ -71,8 +71,6 @@ class DwaAgent : public Agent {
 
   DwaConfig config_;
   AgentContext context_;
-  std::vector<double> cos_;
-  std::vector<double> sin_;
   std::string spec_;
   FootprintRollout rollout_;  ///< the scan points near the robot, and the collision check
   Window window_{};

@@ -3,6 +3,7 @@
 // frame, and how close a footprint comes to them while the robot drives a constant
 // command for a while (its own kinematics, the world held still). DWA scores
 // rollouts with it; the safety shield vetoes commands with it.
+#include <cstddef>
 #include <vector>
 
 #include "hrlnav/geometry/pose.hpp"
@@ -20,6 +21,9 @@ class FootprintRollout {
   /// Keeps the scan's points nearer than `range` metres, in the robot frame.
   void set_scan(const std::vector<float>& scan, double range);
   const std::vector<Vec2>& points() const noexcept { return points_; }
+  /// Unit vector of ray `i` in the robot frame (i < rays()).
+  Vec2 ray_direction(std::size_t i) const noexcept { return {cos_[i], sin_[i]}; }
+  std::size_t rays() const noexcept { return cos_.size(); }
 
   /// Smallest distance from `footprint` (base frame) to the points, over the poses
   /// reached after each `step` seconds of driving `cmd` for `duration` seconds
