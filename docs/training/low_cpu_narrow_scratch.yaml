@@ -2,8 +2,8 @@
 # corridors, 70 % indoor), otherwise configs/low_cpu.yaml (the preset behind
 # models/skills_long.pt) with its epochs raised to the 165 that family took:
 #   hrlnav train low --config docs/training/low_cpu_narrow_scratch.yaml --out runs/low_narrow_scratch --seed 1
-# About 9 h on a 2-core CPU (about 200 s an epoch); Ctrl-C saves, --resume continues
-# with the replay buffer (docs/TRAINING.md).
+# About 2.4 h on a 2-core CPU alone (52 s an epoch; 200 s beside evaluations); Ctrl-C
+# saves, --resume continues with the replay buffer (docs/TRAINING.md).
 sac: {actor_lr: 3.0e-4, critic_lr: 3.0e-4, alpha_lr: 3.0e-4, tau: 5.0e-3, gamma: 0.99, batch_size: 128, initial_alpha: 0.2}
 schedule: {epochs: 165, steps_per_epoch: 5000, updates_per_epoch: 1000, warmup_steps: 5000}
 replay: {capacity: 1000000, save_with_checkpoint: true}  # ~1.1 GB beside the checkpoint: a resume keeps its data
