@@ -126,6 +126,40 @@ TEST(Pedestrians, GiveWayToTheRobot) {
   EXPECT_GT(min_gap, -0.05);
 }
 
+/// Smallest gap between the person's disc and the standing robot's collision
+/// footprint while they walk from one side of it to the other, and how far they get.
+struct PastTheRobot {
+  double min_gap = 1e9;
+  double farthest_y = 0.0;
+};
+PastTheRobot walk_past_a_standing_robot(bool keep_out) {
+  OccupancyGrid g(GridGeometry{400, 200, 0.05, {0, 0}});
+  auto world = std::make_shared<const World>(std::make_shared<const OccupancyGrid>(g), CostMapConfig{0.25, 0.5});
+  PedestrianConfig pc;
+  pc.scripted = {{{5.0, 1.0}, {5.0, 9.0}, 0.3}};  // straight across the robot's nose
+  pc.keep_out_of_robot = keep_out;
+  Pedestrians peds(pc);
+  Rng rng(1);
+  const Pose2 robot{5.0, 5.0, 0.0};
+  peds.reset(*world, robot, rng);
+  PastTheRobot out;
+  for (int s = 0; s < 300; ++s) {  // 60 s: 8 m at 0.3 m/s take 27 s, the way round longer
+    peds.step(*world, robot, 0.2, rng);
+    const Vec2 local = robot.inverse_transform(peds.people()[0].position);
+    out.farthest_y = std::max(out.farthest_y, peds.people()[0].position.y);
+    out.min_gap = std::min(out.min_gap, std::sqrt(squared_distance_to_rect(local, RobotConfig{}.collision)) - peds.radius());
+  }
+  return out;
+}
+
+TEST(Pedestrians, NeverStepIntoAStandingRobotsCollisionFootprintAndGetPastIt) {
+  const PastTheRobot polite = walk_past_a_standing_robot(true);
+  EXPECT_GE(polite.min_gap, 0.0);
+  EXPECT_GT(polite.farthest_y, 8.0) << "slid round the robot instead of waiting in front of it";
+  // Without the rule the crowd model alone grazes the footprint's corner.
+  EXPECT_LT(walk_past_a_standing_robot(false).min_gap, 0.0);
+}
+
 TEST(Pedestrians, BadConfigIsRejected) {
   PedestrianConfig bad;
   bad.min_count = 5;

@@ -132,9 +132,10 @@ TEST(Evaluate, SocialMetricsOfDrivingAtAStandingPedestrian) {
 }
 
 TEST(Evaluate, APedestrianWalkingIntoAStandingRobotIsACollisionWhileStopped) {
-  // The person walks at the standing robot's side and round it: it keeps its distance
-  // from the disc round the robot's body, which leaves the collision footprint's
-  // front corners (0.3 m ahead of the body, 0.2 m aside) exposed, and grazes one.
+  // The person walks at the standing robot's side and round it: the crowd model keeps
+  // its distance from the disc round the robot's body, which leaves the collision
+  // footprint's front corners (0.3 m ahead of the body, 0.2 m aside) exposed, and
+  // without the keep-out rule the person grazes one.
   Scenario s;
   s.name = "crossing";
   s.env.world = WorldKind::kFixedMap;
@@ -146,6 +147,7 @@ TEST(Evaluate, APedestrianWalkingIntoAStandingRobotIsACollisionWhileStopped) {
   s.has_humans = true;
   s.humans.scripted = {{{5.0, 1.0}, {5.0, 9.0}, 0.3}};
   s.humans.legs_fraction = 0.0;
+  s.humans.keep_out_of_robot = false;  // the crowd before the keep-out rule
   EvalOptions o;
   o.episodes = 1;
   o.progress = false;
@@ -154,6 +156,11 @@ TEST(Evaluate, APedestrianWalkingIntoAStandingRobotIsACollisionWhileStopped) {
   ASSERT_EQ(e.result.outcome, Outcome::kCollision);
   EXPECT_TRUE(e.collision_while_stopped);
   EXPECT_DOUBLE_EQ(summarize(run).collision_while_stopped.value, 1.0);
+
+  s.humans.keep_out_of_robot = true;  // the default: the person goes round the robot
+  const EvalRun polite = evaluate(s, IdleAgent{}, o);
+  EXPECT_EQ(polite.episodes[0].result.outcome, Outcome::kTimeout);
+  EXPECT_EQ(polite.episodes[0].result.collisions, 0);
 }
 
 TEST(Evaluate, AShieldedAgentStopsShortOfAStandingPedestrianAndItIsRecorded) {

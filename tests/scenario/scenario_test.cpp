@@ -117,6 +117,14 @@ TEST(Scenario, PedestriansKeepTheClearanceFromTheRobotThatTheScenarioAsksFor) {
   EXPECT_DOUBLE_EQ(clearance("human_robot_clearance: 0.6\n"), 0.6);
 }
 
+TEST(Scenario, PedestriansKeepOutOfTheRobotsCollisionFootprintUnlessTheScenarioSaysNot) {
+  const auto parse = [](const std::string& extra) {
+    return parse_scenario("map: {generate: {type: outdoor, seed: 1}}\n" + extra, "k.yaml", kData);
+  };
+  EXPECT_TRUE(parse("").humans.keep_out_of_robot);
+  EXPECT_FALSE(parse("human_keep_out_of_robot: false\n").humans.keep_out_of_robot);
+}
+
 TEST(Scenario, ValidationErrorsNameTheKey) {
   expect_error("name: x\n", "map");
   expect_error("- a list\n", "");
@@ -147,6 +155,7 @@ TEST(Scenario, ValidationErrorsNameTheKey) {
   expect_error(outdoor("human_speed: [0.5, 0.1]\n"), "human_speed");
   expect_error(outdoor("human_robot_clearance: -0.1\n"), "human_robot_clearance");
   expect_error(outdoor("human_robot_clearance: far\n"), "human_robot_clearance");
+  expect_error(outdoor("human_keep_out_of_robot: sometimes\n"), "human_keep_out_of_robot");
   expect_error(outdoor("max_steps: 0\n"), "max_steps");
   expect_error(outdoor("end_on_crash: maybe\n"), "end_on_crash");
   expect_error("map: {generate: {type: indoor}}\nrobot: [\n", "yaml");

@@ -1,9 +1,11 @@
 #include "hrlnav/crowd/pedestrians.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
 
+#include "hrlnav/geometry/shapes.hpp"
 #include "hrlnav/map/grid_planner.hpp"
 
 namespace hrlnav {
@@ -81,6 +83,26 @@ bool Pedestrians::position_is_clear(const World& world, Vec2 pos, std::size_t se
     }
   }
   return true;
+}
+
+bool Pedestrians::keeps_out_of_robot(const Pose2& robot, Vec2 from, Vec2 to) const {
+  if (!config_.keep_out_of_robot) return true;
+  const double r = radius();
+  const double after = squared_distance_to_rect(robot.inverse_transform(to), config_.robot_keep_out);
+  if (after >= r * r) return true;
+  return after > squared_distance_to_rect(robot.inverse_transform(from), config_.robot_keep_out);
+}
+
+Vec2 Pedestrians::slide_past_robot(const Pose2& robot, Vec2 at, Vec2 velocity) const {
+  const Vec2 local = robot.inverse_transform(at);
+  const Rect& k = config_.robot_keep_out;
+  const Vec2 nearest = robot.transform({std::clamp(local.x, k.x_min, k.x_max), std::clamp(local.y, k.y_min, k.y_max)});
+  const Vec2 away = at - nearest;
+  const double n = away.norm();
+  if (n < 1e-9) return {};
+  const Vec2 normal = away * (1.0 / n);
+  const double closing = velocity.dot(normal);
+  return closing < 0.0 ? velocity - normal * closing : velocity;
 }
 
 void Pedestrians::reset(const World& world, const Pose2& robot_start, Rng& rng) {
@@ -174,13 +196,20 @@ void Pedestrians::step(const World& world, const Pose2& robot, double dt, Rng& r
   const std::vector<Vec2> v = model_->velocities(agents, context);
   for (std::size_t i = 0; i < people_.size(); ++i) {
     Person& p = people_[i];
-    const Vec2 next = p.position + v[i] * dt;
-    // Hard rule on top of the model: never into a wall or another person.
-    if (v[i].norm() > 1e-9 && position_is_clear(world, next, i)) {
-      p.position = next;
-      p.velocity = v[i];
-      const double speed = v[i].norm();
-      if (speed > 0.05) p.heading = std::atan2(v[i].y, v[i].x);
+    // Hard rule on top of the model: never into a wall, another person or the robot.
+    // Blocked by the robot alone, a person slides along it (the part of the velocity
+    // that does not close in) instead of standing in front of it.
+    const auto allowed = [&](Vec2 vel) {
+      const Vec2 next = p.position + vel * dt;
+      return vel.norm() > 1e-9 && position_is_clear(world, next, i) && keeps_out_of_robot(robot, p.position, next);
+    };
+    Vec2 vel = v[i];
+    if (!allowed(vel)) vel = slide_past_robot(robot, p.position, vel);
+    if (allowed(vel)) {
+      p.position = p.position + vel * dt;
+      p.velocity = vel;
+      const double speed = vel.norm();
+      if (speed > 0.05) p.heading = std::atan2(vel.y, vel.x);
       p.gait_phase = std::fmod(p.gait_phase + 2.0 * std::numbers::pi * speed * dt / config_.stride, 2.0 * std::numbers::pi);
     } else {
       p.velocity = {};

@@ -190,6 +190,7 @@ NavEnv Scenario::make_env() const {
   if (has_humans) {
     PedestrianConfig pc = humans;
     pc.robot_body = env.robot.body;
+    pc.robot_keep_out = env.robot.collision;
     crowd = std::make_unique<Pedestrians>(std::move(pc));
   }
   return NavEnv(env, std::move(crowd));
@@ -204,7 +205,8 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source,
     r.fail("yaml", "invalid YAML at line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
   }
   if (!root.IsMap()) r.fail("", "a scenario must be a mapping of keys to values");
-  r.only_keys(root, "", {"name", "map", "robot", "humans", "human_speed", "human_robot_clearance", "max_steps",
+  r.only_keys(root, "", {"name", "map", "robot", "humans", "human_speed", "human_robot_clearance",
+                         "human_keep_out_of_robot", "max_steps",
                          "end_on_crash", "planning_inflation"});
   Scenario s;
   s.source = source;
@@ -229,6 +231,9 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source,
     if (s.humans.robot_clearance < 0.0 || s.humans.robot_clearance > 5.0) {
       r.fail("human_robot_clearance", "must lie in [0, 5] m");
     }
+  }
+  if (root["human_keep_out_of_robot"]) {
+    s.humans.keep_out_of_robot = r.boolean(root["human_keep_out_of_robot"], "human_keep_out_of_robot");
   }
   if (root["max_steps"]) {
     s.env.max_steps = r.integer(root["max_steps"], "max_steps");
