@@ -20,7 +20,7 @@ void add_render_command(CLI::App& app) {
     std::vector<double> command{0.3, 0.0};
   };
   auto args = std::make_shared<Args>();
-  cmd->add_option("--world", args->world, "indoor, outdoor, mixed or a map_server YAML file")->capture_default_str();
+  cmd->add_option("--world", args->world, "indoor, outdoor, rooms, mixed or a map_server YAML file")->capture_default_str();
   cmd->add_option("--seed", args->seed, "episode seed")->capture_default_str();
   cmd->add_option("--out", args->out, "output PNG")->capture_default_str();
   cmd->add_option("--scale", args->scale, "pixels per metre (default: fit about 1000 px)");

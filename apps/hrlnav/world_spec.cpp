@@ -10,6 +10,9 @@ NavEnvConfig config_for_world(const std::string& world, const MapLoadOptions& ma
     config.world = WorldKind::kIndoor;
   } else if (world == "outdoor") {
     config.world = WorldKind::kOutdoor;
+  } else if (world == "rooms") {
+    config.world = WorldKind::kRooms;
+    config.cost_map.inflation_radius = 0.5;  // 1 m would close its narrower doors to start/goal sampling
   } else if (world == "mixed") {
     config.world = WorldKind::kMixed;
   } else {

@@ -82,6 +82,25 @@ TEST(Scenario, TrainingDistributionAndRandomWorlds) {
   EXPECT_DOUBLE_EQ(fixed.env.goal_tolerance, 0.7);
 }
 
+TEST(Scenario, OfficeFloorsOfRoomsWithTheirDoorWidths) {
+  const Scenario doors = resolve_scenario("training-doors");  // worlds/training-doors
+  EXPECT_EQ(doors.env.world, WorldKind::kMixed);
+  EXPECT_DOUBLE_EQ(doors.env.rooms_probability, 0.4);
+  EXPECT_DOUBLE_EQ(doors.env.rooms.min_door, 1.6);
+  EXPECT_DOUBLE_EQ(doors.env.rooms.max_door, 2.6);
+  EXPECT_DOUBLE_EQ(doors.env.cost_map.inflation_radius, 0.5);
+  // The paper's mix draws no rooms, and its draws are the same as before rooms existed.
+  EXPECT_DOUBLE_EQ(training_scenario().env.rooms_probability, 0.0);
+  const Scenario one = parse_scenario("map: {generate: {type: rooms, seed: 5}}\n", "r.yaml", kData);
+  ASSERT_TRUE(one.env.fixed_map);
+  Rng rng(5);
+  EXPECT_EQ(one.env.fixed_map->cells(), generate_rooms_world({}, rng).cells());
+  // Every episode in a new world of rooms, from the environment itself.
+  NavEnv env = parse_scenario("map: {generate: {type: rooms}}\nplanning_inflation: 0.5\nhumans: []\n", "r.yaml", kData).make_env();
+  env.reset(1);
+  EXPECT_DOUBLE_EQ(env.world().map->geometry().width_m(), RoomsWorldConfig{}.size);
+}
+
 TEST(Scenario, GeneratedWorldsTakeTheirCorridorWidthAndIndoorShare) {
   const Scenario narrow = resolve_scenario("training-narrow");  // worlds/training-narrow
   EXPECT_EQ(narrow.env.world, WorldKind::kMixed);
@@ -136,6 +155,11 @@ TEST(Scenario, ValidationErrorsNameTheKey) {
   expect_error("map: {generate: {type: indoor, corridor_radius: [4, 2]}}\n", "map.generate.corridor_radius");
   expect_error("map: {generate: {type: indoor, corridor_radius: 99}}\n", "map.generate.corridor_radius");
   expect_error("map: {generate: {type: mixed, indoor_probability: 1.5}}\n", "map.generate.indoor_probability");
+  expect_error("map: {generate: {type: mixed, rooms_probability: -0.1}}\n", "map.generate.rooms_probability");
+  expect_error("map: {generate: {type: rooms, rooms_probability: 0.5}}\n", "map.generate.rooms_probability");
+  expect_error("map: {generate: {type: rooms, door_width: [0, 2]}}\n", "map.generate.door_width");
+  expect_error("map: {generate: {type: rooms, door_width: [1.6, 3.9]}}\n", "map.generate.door_width");
+  expect_error("map: {generate: {type: rooms, door_width: wide}}\n", "map.generate.door_width");
   expect_error("map: {generate: {type: outdoor, indoor_probability: 0.5}}\n", "map.generate.indoor_probability");
   expect_error("map: {file: missing.yaml}\n", "map.file");
   expect_error("map: {file: small_map.yaml, generate: {type: indoor}}\n", "map");

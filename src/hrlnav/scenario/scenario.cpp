@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <memory>
 #include <set>
@@ -27,18 +28,33 @@ void parse_map(const YAML::Node& node, const YamlReader& r, const std::filesyste
   if (node["generate"]) {
     if (node["file"]) r.fail("map", "give either 'file' or 'generate', not both");
     const YAML::Node gen = node["generate"];
-    r.only_keys(gen, "map.generate", {"type", "seed", "indoor_probability", "corridor_radius"});
+    r.only_keys(gen, "map.generate", {"type", "seed", "indoor_probability", "rooms_probability", "corridor_radius", "door_width"});
     const std::string type = gen["type"] ? r.text(gen["type"], "map.generate.type") : "mixed";
     WorldKind kind = WorldKind::kMixed;
     if (type == "indoor") kind = WorldKind::kIndoor;
     else if (type == "outdoor") kind = WorldKind::kOutdoor;
-    else if (type != "mixed") r.fail("map.generate.type", "unknown world type '" + type + "' (indoor, outdoor or mixed)");
-    if (gen["indoor_probability"]) {
-      if (kind != WorldKind::kMixed) r.fail("map.generate.indoor_probability", "only for type: mixed");
-      s.env.indoor_probability = r.number(gen["indoor_probability"], "map.generate.indoor_probability");
-      if (!(s.env.indoor_probability >= 0.0 && s.env.indoor_probability <= 1.0)) {
-        r.fail("map.generate.indoor_probability", "must be in [0, 1]");
+    else if (type == "rooms") kind = WorldKind::kRooms;
+    else if (type != "mixed") r.fail("map.generate.type", "unknown world type '" + type + "' (indoor, outdoor, rooms or mixed)");
+    const auto probability = [&](const char* key, double& out) {
+      if (!gen[key]) return;
+      const std::string field = std::string("map.generate.") + key;
+      if (kind != WorldKind::kMixed) r.fail(field, "only for type: mixed");
+      out = r.number(gen[key], field);
+      if (!(out >= 0.0 && out <= 1.0)) r.fail(field, "must be in [0, 1]");
+    };
+    probability("indoor_probability", s.env.indoor_probability);
+    probability("rooms_probability", s.env.rooms_probability);
+    if (gen["door_width"]) {  // m, rooms worlds
+      const auto [lo, hi] = r.range(gen["door_width"], "map.generate.door_width");
+      const RoomsWorldConfig& rooms = s.env.rooms;
+      const double widest = rooms.min_room - 2.0 * rooms.door_margin;
+      if (!(lo > 0.0) || hi > widest) {
+        char message[64];
+        std::snprintf(message, sizeof message, "expected widths in (0, %.1f] m", widest);
+        r.fail("map.generate.door_width", message);
       }
+      s.env.rooms.min_door = lo;
+      s.env.rooms.max_door = hi;
     }
     if (gen["corridor_radius"]) {  // half-widths in coarse cells (0.5 m each by default), drawn per world
       const auto [lo, hi] = r.range(gen["corridor_radius"], "map.generate.corridor_radius");
@@ -52,9 +68,7 @@ void parse_map(const YAML::Node& node, const YamlReader& r, const std::filesyste
     if (gen["seed"]) {  // one fixed world
       const auto seed = static_cast<std::uint64_t>(r.integer(gen["seed"], "map.generate.seed"));
       Rng rng(seed);
-      if (kind == WorldKind::kMixed) kind = rng.bernoulli(s.env.indoor_probability) ? WorldKind::kIndoor : WorldKind::kOutdoor;
-      s.env.fixed_map = std::make_shared<const OccupancyGrid>(kind == WorldKind::kIndoor ? generate_indoor_world(s.env.indoor, rng)
-                                                                                         : generate_outdoor_world(s.env.outdoor, rng));
+      s.env.fixed_map = std::make_shared<const OccupancyGrid>(generate_world(kind, s.env, rng));
       s.env.world = WorldKind::kFixedMap;
     } else {
       s.env.world = kind;  // a new world every episode

@@ -15,6 +15,23 @@ void check_goal_distance_range(double min_distance, double max_distance) {
   }
 }
 
+OccupancyGrid generate_world(WorldKind kind, const NavEnvConfig& config, Rng& rng) {
+  if (kind == WorldKind::kMixed) {
+    // The rooms draw only where rooms are asked for: the paper's mix keeps its draws.
+    if (config.rooms_probability > 0.0 && rng.bernoulli(config.rooms_probability)) {
+      kind = WorldKind::kRooms;
+    } else {
+      kind = rng.bernoulli(config.indoor_probability) ? WorldKind::kIndoor : WorldKind::kOutdoor;
+    }
+  }
+  switch (kind) {
+    case WorldKind::kIndoor: return generate_indoor_world(config.indoor, rng);
+    case WorldKind::kOutdoor: return generate_outdoor_world(config.outdoor, rng);
+    case WorldKind::kRooms: return generate_rooms_world(config.rooms, rng);
+    default: throw std::invalid_argument("generate_world: not a random world kind");
+  }
+}
+
 namespace {
 
 constexpr int kMaxWorldRegenerations = 20;
@@ -27,6 +44,9 @@ void validate(const NavEnvConfig& c) {
   if (c.noise_std_max < 0.0) throw std::invalid_argument("NavEnvConfig: noise_std_max must be >= 0");
   if (c.indoor_probability < 0.0 || c.indoor_probability > 1.0) {
     throw std::invalid_argument("NavEnvConfig: indoor_probability must be in [0, 1]");
+  }
+  if (c.rooms_probability < 0.0 || c.rooms_probability > 1.0) {
+    throw std::invalid_argument("NavEnvConfig: rooms_probability must be in [0, 1]");
   }
 }
 
@@ -74,11 +94,8 @@ const World& NavEnv::world() const {
 }
 
 void NavEnv::build_world() {
-  WorldKind kind = config_.world;
-  if (kind == WorldKind::kFixedMap) return;
-  if (kind == WorldKind::kMixed) kind = rng_.bernoulli(config_.indoor_probability) ? WorldKind::kIndoor : WorldKind::kOutdoor;
-  auto grid = std::make_shared<const OccupancyGrid>(kind == WorldKind::kIndoor ? generate_indoor_world(config_.indoor, rng_)
-                                                                               : generate_outdoor_world(config_.outdoor, rng_));
+  if (config_.world == WorldKind::kFixedMap) return;
+  auto grid = std::make_shared<const OccupancyGrid>(generate_world(config_.world, config_, rng_));
   world_ = std::make_shared<const World>(std::move(grid), config_.cost_map);
 }
 

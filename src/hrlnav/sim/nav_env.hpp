@@ -9,13 +9,14 @@
 #include <vector>
 
 #include "hrlnav/map/procedural_worlds.hpp"
+#include "hrlnav/map/rooms_world.hpp"
 #include "hrlnav/sim/population.hpp"
 #include "hrlnav/sim/robot.hpp"
 #include "hrlnav/sim/world.hpp"
 
 namespace hrlnav {
 
-enum class WorldKind { kIndoor, kOutdoor, kMixed, kFixedMap };
+enum class WorldKind { kIndoor, kOutdoor, kRooms, kMixed, kFixedMap };
 
 struct NavEnvConfig {
   RobotConfig robot;
@@ -23,9 +24,11 @@ struct NavEnvConfig {
   double noise_std_max = 0.05;  ///< per-episode scan noise std ~ U[0, noise_std_max] (m)
 
   WorldKind world = WorldKind::kMixed;
-  double indoor_probability = 0.5;  ///< for kMixed
+  double indoor_probability = 0.5;  ///< for kMixed: indoor, else outdoor (after rooms)
+  double rooms_probability = 0.0;   ///< for kMixed: an office floor of rooms (our extension; 0: the paper's mix)
   IndoorWorldConfig indoor;
   OutdoorWorldConfig outdoor;
+  RoomsWorldConfig rooms;
   std::shared_ptr<const OccupancyGrid> fixed_map;  ///< for kFixedMap
   CostMapConfig cost_map;
 
@@ -42,6 +45,9 @@ struct NavEnvConfig {
   bool end_on_crash = true;           ///< phase 1 ends episodes at a crash; phase 2 does not
   bool restore_pose_on_crash = true;  ///< a crash puts the robot back where it was
 };
+
+/// A new random world of `kind` (kMixed: drawn with the config's probabilities).
+OccupancyGrid generate_world(WorldKind kind, const NavEnvConfig& config, Rng& rng);
 
 /// Throws std::invalid_argument unless 0 <= min_distance < max_distance (finite).
 void check_goal_distance_range(double min_distance, double max_distance);

@@ -1,0 +1,11 @@
+# Door check (docs/RESULTS.md): a 1.8 m door in a wall across a 20 m x 10 m room,
+# the door straight ahead of the robot, the goal 5 m beyond it; no pedestrians. Deterministic: one episode is the whole result.
+name: door_18_straight
+map:
+  file: door_18.yaml
+robot:
+  start: [5.0, 5.0, 0.0]
+  goal: [15.0, 5.0]
+  goal_tolerance: 1.0
+humans: []
+max_steps: 300

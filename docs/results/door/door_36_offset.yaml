@@ -1,0 +1,11 @@
+# Door check (docs/RESULTS.md): a 3.6 m door in a wall across a 20 m x 10 m room,
+# the robot 3 m to one side of the door, the goal 3 m to the other, 5 m beyond it; no pedestrians. Deterministic: one episode is the whole result.
+name: door_36_offset
+map:
+  file: door_36.yaml
+robot:
+  start: [5.0, 2.0, 0.0]
+  goal: [15.0, 8.0]
+  goal_tolerance: 1.0
+humans: []
+max_steps: 300
