@@ -154,7 +154,7 @@ PastTheRobot walk_past_a_standing_robot(bool keep_out) {
 
 TEST(Pedestrians, NeverStepIntoAStandingRobotsCollisionFootprintAndGetPastIt) {
   const PastTheRobot polite = walk_past_a_standing_robot(true);
-  EXPECT_GE(polite.min_gap, 0.0);
+  EXPECT_GE(polite.min_gap, PedestrianConfig{}.robot_keep_out_margin - 1e-9) << "and a margin for the scan's noise";
   EXPECT_GT(polite.farthest_y, 8.0) << "slid round the robot instead of waiting in front of it";
   // Without the rule the crowd model alone grazes the footprint's corner.
   EXPECT_LT(walk_past_a_standing_robot(false).min_gap, 0.0);

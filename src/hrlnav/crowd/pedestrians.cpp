@@ -87,7 +87,7 @@ bool Pedestrians::position_is_clear(const World& world, Vec2 pos, std::size_t se
 
 bool Pedestrians::keeps_out_of_robot(const Pose2& robot, Vec2 from, Vec2 to) const {
   if (!config_.keep_out_of_robot) return true;
-  const double r = radius();
+  const double r = radius() + config_.robot_keep_out_margin;
   const double after = squared_distance_to_rect(robot.inverse_transform(to), config_.robot_keep_out);
   if (after >= r * r) return true;
   return after > squared_distance_to_rect(robot.inverse_transform(from), config_.robot_keep_out);

@@ -49,6 +49,9 @@ struct PedestrianConfig {
   /// crowd of the results measured before 2026-12-17 (scenario `human_keep_out_of_robot`).
   bool keep_out_of_robot = true;
   Rect robot_keep_out = RobotConfig{}.collision;
+  /// m kept between a person's disc and that rectangle: three times the largest scan-noise
+  /// std (PAPER.md §2), so that noise does not make a person at its edge a crash.
+  double robot_keep_out_margin = 0.15;
 };
 
 class Pedestrians : public Population {
