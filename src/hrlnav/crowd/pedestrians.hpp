@@ -44,9 +44,10 @@ struct PedestrianConfig {
   Rect robot_body = RobotConfig{}.body;  ///< pedestrians keep clear of a disc around it
   double robot_clearance = 0.2;           ///< m people keep from that disc (ORCA alone grazes it)
   /// Hard rule on top of the crowd model, as for walls: a person never steps to where
-  /// their disc would overlap this rectangle of the robot (its collision footprint)
-  /// and waits instead, so a robot that stands still is never walked into. Off: the
-  /// crowd of the results measured before 2026-12-17 (scenario `human_keep_out_of_robot`).
+  /// their disc would come within robot_keep_out_margin of this rectangle of the robot
+  /// (its collision footprint) and slides along it instead, so a robot that stands
+  /// still is never walked into. Off: the crowd of the results measured before
+  /// 2026-12-17 (scenario `human_keep_out_of_robot`).
   bool keep_out_of_robot = true;
   Rect robot_keep_out = RobotConfig{}.collision;
   /// m kept between a person's disc and that rectangle: three times the largest scan-noise
@@ -88,8 +89,8 @@ class Pedestrians : public Population {
   bool plan_route(Person& p, const World& world, Vec2 goal);
   bool random_route(Person& p, const World& world, Rng& rng);
   bool position_is_clear(const World& world, Vec2 p, std::size_t self) const;
-  /// False if the move from `from` to `to` puts the person's disc into the robot's
-  /// keep-out rectangle, or deeper into it (a person the robot drove into may back off).
+  /// False if the move from `from` to `to` brings the person's disc within the margin
+  /// of the robot's keep-out rectangle, or closer once there (they may always back off).
   bool keeps_out_of_robot(const Pose2& robot, Vec2 from, Vec2 to) const;
   /// `velocity` less its part towards the robot's keep-out rectangle.
   Vec2 slide_past_robot(const Pose2& robot, Vec2 at, Vec2 velocity) const;
