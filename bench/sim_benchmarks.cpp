@@ -53,6 +53,7 @@ void BM_ScanIndoor(benchmark::State& state) {
 void BM_Reset(benchmark::State& state, WorldKind kind) {
   NavEnvConfig config;
   config.world = kind;
+  if (kind == WorldKind::kRooms) config.cost_map.inflation_radius = 0.5;  // as worlds/training-doors
   NavEnv env(config);
   std::uint64_t seed = 0;
   for (auto _ : state) {
@@ -61,11 +62,12 @@ void BM_Reset(benchmark::State& state, WorldKind kind) {
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
 }
 
-void BM_Step(benchmark::State& state) {
+void BM_Step(benchmark::State& state, bool keep_out_of_robot) {
   std::unique_ptr<Population> crowd;
   if (state.range(0) > 0) {
     PedestrianConfig pc;
     pc.min_count = pc.max_count = static_cast<int>(state.range(0));
+    pc.keep_out_of_robot = keep_out_of_robot;
     crowd = std::make_unique<Pedestrians>(pc);
   }
   NavEnv env(NavEnvConfig{}, std::move(crowd));
@@ -102,7 +104,10 @@ void register_sim_benchmarks() {
   benchmark::RegisterBenchmark("scan/indoor", BM_ScanIndoor);
   benchmark::RegisterBenchmark("reset/indoor", BM_Reset, WorldKind::kIndoor)->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("reset/outdoor", BM_Reset, WorldKind::kOutdoor)->Unit(benchmark::kMillisecond);
-  benchmark::RegisterBenchmark("step", BM_Step)->ArgName("humans")->Arg(0)->Arg(5)->Arg(10)->Arg(15)->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("reset/rooms", BM_Reset, WorldKind::kRooms)->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("step", BM_Step, true)->ArgName("humans")->Arg(0)->Arg(5)->Arg(10)->Arg(15)->Unit(benchmark::kMicrosecond);
+  // The crowd before its keep-out rule, for the rule's cost.
+  benchmark::RegisterBenchmark("step_without_keep_out", BM_Step, false)->ArgName("humans")->Arg(15)->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("vecenv", BM_VecEnv)->ArgName("threads")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMicrosecond);
 }
 
