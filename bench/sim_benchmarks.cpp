@@ -10,6 +10,7 @@
 #include "hrlnav/crowd/pedestrians.hpp"
 #include "hrlnav/map/cost_map.hpp"
 #include "hrlnav/map/procedural_worlds.hpp"
+#include "hrlnav/map/rooms_world.hpp"
 #include "hrlnav/sensor/lidar.hpp"
 #include "hrlnav/sim/nav_env.hpp"
 #include "hrlnav/sim/vec_env.hpp"
@@ -53,7 +54,7 @@ void BM_ScanIndoor(benchmark::State& state) {
 void BM_Reset(benchmark::State& state, WorldKind kind) {
   NavEnvConfig config;
   config.world = kind;
-  if (kind == WorldKind::kRooms) config.cost_map.inflation_radius = 0.5;  // as worlds/training-doors
+  if (kind == WorldKind::kRooms) config.cost_map.inflation_radius = kRoomsPlanningInflation;
   NavEnv env(config);
   std::uint64_t seed = 0;
   for (auto _ : state) {

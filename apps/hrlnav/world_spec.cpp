@@ -2,6 +2,8 @@
 
 #include <memory>
 
+#include "hrlnav/map/rooms_world.hpp"
+
 namespace hrlnav::cli {
 
 NavEnvConfig config_for_world(const std::string& world, const MapLoadOptions& map_options) {
@@ -12,7 +14,7 @@ NavEnvConfig config_for_world(const std::string& world, const MapLoadOptions& ma
     config.world = WorldKind::kOutdoor;
   } else if (world == "rooms") {
     config.world = WorldKind::kRooms;
-    config.cost_map.inflation_radius = 0.5;  // 1 m would close its narrower doors to start/goal sampling
+    config.cost_map.inflation_radius = kRoomsPlanningInflation;
   } else if (world == "mixed") {
     config.world = WorldKind::kMixed;
   } else {

@@ -147,7 +147,7 @@ PastTheRobot walk_past_a_standing_robot(bool keep_out) {
     peds.step(*world, robot, 0.2, rng);
     const Vec2 local = robot.inverse_transform(peds.people()[0].position);
     out.farthest_y = std::max(out.farthest_y, peds.people()[0].position.y);
-    out.min_gap = std::min(out.min_gap, std::sqrt(squared_distance_to_rect(local, RobotConfig{}.collision)) - peds.radius());
+    out.min_gap = std::min(out.min_gap, distance_to_rect(local, RobotConfig{}.collision) - peds.radius());
   }
   return out;
 }

@@ -6,6 +6,7 @@
 
 #include "hrlnav/core/error.hpp"
 #include "hrlnav/map/grid_planner.hpp"
+#include "hrlnav/map/rooms_world.hpp"
 #include "hrlnav/sim/vec_env.hpp"
 
 #include "support/expect_input_error.hpp"
@@ -88,7 +89,7 @@ TEST(Scenario, OfficeFloorsOfRoomsWithTheirDoorWidths) {
   EXPECT_DOUBLE_EQ(doors.env.rooms_probability, 0.4);
   EXPECT_DOUBLE_EQ(doors.env.rooms.min_door, 1.6);
   EXPECT_DOUBLE_EQ(doors.env.rooms.max_door, 2.6);
-  EXPECT_DOUBLE_EQ(doors.env.cost_map.inflation_radius, 0.5);
+  EXPECT_DOUBLE_EQ(doors.env.cost_map.inflation_radius, kRoomsPlanningInflation);
   // The paper's mix draws no rooms (and then no extra random number: generate_world).
   EXPECT_DOUBLE_EQ(training_scenario().env.rooms_probability, 0.0);
   const Scenario one = parse_scenario("map: {generate: {type: rooms, seed: 5}}\n", "r.yaml", kData);

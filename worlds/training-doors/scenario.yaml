@@ -9,4 +9,4 @@ map:
   generate: {type: mixed, rooms_probability: 0.4, indoor_probability: 0.7, corridor_radius: [2, 4], door_width: [1.6, 2.6]}
 robot: random
 humans: {count: [5, 15]}
-planning_inflation: 0.5
+planning_inflation: 0.5  # kRoomsPlanningInflation (src/hrlnav/map/rooms_world.hpp)

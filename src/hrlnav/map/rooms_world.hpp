@@ -21,6 +21,11 @@ struct RoomsWorldConfig {
   double furniture_probability = 0.5;  ///< per room: a desk-like block in its middle
 };
 
+/// Cost-map inflation (m) for start/goal sampling and routes in rooms worlds: the
+/// paper's 1 m would close every door narrower than about 2 m; this keeps the default
+/// 1.6 m ones open (as the built-in worlds' `planning_inflation` does).
+inline constexpr double kRoomsPlanningInflation = 0.5;
+
 /// Origin (0, 0) at the lower-left corner. Throws std::invalid_argument on an
 /// inconsistent config (e.g. a door wider than the smallest wall can hold).
 OccupancyGrid generate_rooms_world(const RoomsWorldConfig& config, Rng& rng);
