@@ -252,6 +252,38 @@ TEST(Sac, AnAnchorKeepsAFineTunedActorNearTheLoadedOne) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(Sac, ADecayingAnchorLetsGoOverItsUpdatesAndCountsOnAfterAResume) {
+  const auto dir = temp_dir("anchor_decay");
+  Sac source = trained_for_five_updates(10, 5);
+  source.save_policy(dir / "policy.pt", {});
+  const ReplayBuffer buffer = random_buffer(11);
+  SacConfig c = small_config();
+  c.anchor_weight = 4.0;
+  c.anchor_decay_updates = 10;
+  Sac tuned(kObs, 2, c, 7);
+  tuned.load_actor(dir / "policy.pt");
+  Rng rng(8);
+  for (int i = 0; i < 3; ++i) (void)tuned.update(buffer.sample(32, rng), rng, false);  // critics alone
+  EXPECT_EQ(tuned.actor_updates(), 0);
+  EXPECT_DOUBLE_EQ(tuned.current_anchor_weight(), 4.0);  // the critics' updates do not count
+  UpdateMetrics m;
+  for (int i = 0; i < 5; ++i) m = tuned.update(buffer.sample(32, rng), rng);
+  EXPECT_GT(m.anchor_loss, 0.0);  // (0 at the first, where the actor is still the anchor)
+  EXPECT_EQ(tuned.actor_updates(), 5);
+  EXPECT_DOUBLE_EQ(tuned.current_anchor_weight(), 2.0);
+  tuned.save(dir / "ckpt.pt", {});
+  Sac resumed(kObs, 2, c, 9);
+  resumed.load(dir / "ckpt.pt");
+  EXPECT_EQ(resumed.actor_updates(), 5);
+  EXPECT_EQ(resumed.updates(), 8);
+  for (int i = 0; i < 5; ++i) (void)resumed.update(buffer.sample(32, rng), rng);
+  EXPECT_DOUBLE_EQ(resumed.current_anchor_weight(), 0.0);
+  EXPECT_EQ(resumed.update(buffer.sample(32, rng), rng).anchor_loss, 0.0);
+  resumed.update(buffer.sample(32, rng), rng);
+  EXPECT_DOUBLE_EQ(resumed.current_anchor_weight(), 0.0);  // stays at 0, never negative
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Sac, CorruptOrMismatchedCheckpointsAreClearErrors) {
   const auto dir = temp_dir("bad");
   Sac sac(kObs, 2, small_config(), 1);

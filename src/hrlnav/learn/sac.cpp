@@ -1,5 +1,6 @@
 #include "hrlnav/learn/sac.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -37,9 +38,9 @@ Sac::Sac(ObservationShape obs, int action_dim, SacConfig config, std::uint64_t s
       critic_(2, obs, obs.feature_dim + action_dim, 1, config.network),
       target_critic_(2, obs, obs.feature_dim + action_dim, 1, config.network) {
   if (config.batch_size < 1 || config.gamma < 0 || config.gamma > 1 || config.tau <= 0 || config.tau > 1 ||
-      config.initial_alpha <= 0 || config.anchor_weight < 0) {
+      config.initial_alpha <= 0 || config.anchor_weight < 0 || config.anchor_decay_updates < 0) {
     throw std::invalid_argument(
-        "SAC: batch_size >= 1, gamma in [0, 1], tau in (0, 1], initial_alpha > 0, anchor_weight >= 0 required");
+        "SAC: batch_size >= 1, gamma in [0, 1], tau in (0, 1], initial_alpha > 0, anchor_weight >= 0, anchor_decay_updates >= 0 required");
   }
   Rng rng(seed);
   actor_->initialise(rng);
@@ -113,7 +114,8 @@ UpdateMetrics Sac::update(const TransitionBatch& host_batch, Rng& rng, bool trai
   const torch::Tensor q_pi =
       std::get<0>(critic_->head(encoded.detach(), torch::cat({b.features, pi.action}, 1), true).squeeze(2).min(0));
   torch::Tensor anchor_loss = torch::zeros({}, q_pi.options());
-  if (!anchor_.is_empty() && config_.anchor_weight > 0.0) {
+  const double anchor_weight = current_anchor_weight();
+  if (!anchor_.is_empty() && anchor_weight > 0.0) {
     torch::Tensor anchor_action;
     {
       torch::NoGradGuard no_grad;
@@ -121,7 +123,7 @@ UpdateMetrics Sac::update(const TransitionBatch& host_batch, Rng& rng, bool trai
           split_actor_output(anchor_->forward(b.signal, b.features).squeeze(0), action_dim_, config_.log_std_min,
                              config_.log_std_max).first);
     }
-    anchor_loss = config_.anchor_weight * q_pi.abs().mean().detach() *
+    anchor_loss = anchor_weight * q_pi.abs().mean().detach() *
                   (torch::tanh(mean) - anchor_action).pow(2).sum(1).mean();
   }
   const torch::Tensor actor_loss = (alpha * pi.log_prob - q_pi).mean() + anchor_loss;
@@ -138,6 +140,7 @@ UpdateMetrics Sac::update(const TransitionBatch& host_batch, Rng& rng, bool trai
   if (config_.auto_entropy) alpha_optim_->step();
   polyak_update(*target_critic_, *critic_, config_.tau);
   ++updates_;
+  ++actor_updates_;
 
   m.critic_loss = critic_loss.item<double>();
   m.actor_loss = actor_loss.item<double>();
@@ -181,6 +184,7 @@ void Sac::save(const std::filesystem::path& path, const nlohmann::json& state) c
   sub("alpha_optim", [&](auto& a) { alpha_optim_->save(a); });
   archive.write("log_alpha", log_alpha_.detach());
   archive.write("updates", c10::IValue(updates_));
+  archive.write("actor_updates", c10::IValue(actor_updates_));
   save_archive_atomically(archive, path);
 }
 
@@ -222,10 +226,12 @@ nlohmann::json Sac::load(const std::filesystem::path& path) {
   load_optim(*critic_optim_, "critic_optim");
   load_optim(*alpha_optim_, "alpha_optim");
   torch::Tensor log_alpha;
-  c10::IValue updates;
+  c10::IValue updates, actor_updates;
+  bool has_actor_updates = false;
   try {
     if (!archive.try_read("log_alpha", log_alpha) || log_alpha.numel() != 1) throw InputError(source, "log_alpha", "missing");
     if (!archive.try_read("updates", updates) || !updates.isInt()) throw InputError(source, "updates", "missing");
+    has_actor_updates = archive.try_read("actor_updates", actor_updates) && actor_updates.isInt();
   } catch (const c10::Error&) {
     throw InputError(source, "log_alpha", "unreadable");
   }
@@ -234,6 +240,8 @@ nlohmann::json Sac::load(const std::filesystem::path& path) {
     log_alpha_.copy_(log_alpha.reshape({1}));
   }
   updates_ = updates.toInt();
+  // Checkpoints from before the count was kept had trained the actor in every update.
+  actor_updates_ = has_actor_updates ? actor_updates.toInt() : updates_;
   return state;
 }
 
@@ -248,6 +256,12 @@ nlohmann::json Sac::load_actor(const std::filesystem::path& path) {
     copy_parameters(*anchor_, *actor_);
   }
   return info;
+}
+
+double Sac::current_anchor_weight() const noexcept {
+  if (config_.anchor_decay_updates <= 0) return config_.anchor_weight;
+  const double left = 1.0 - static_cast<double>(actor_updates_) / static_cast<double>(config_.anchor_decay_updates);
+  return config_.anchor_weight * std::max(0.0, left);
 }
 
 void Sac::make_anchor() {

@@ -38,6 +38,10 @@ struct SacConfig {
   /// (a frozen copy, the anchor), so that fresh critics cannot drag the actor far
   /// from what it knew (as TD3+BC anchors to data actions). 0: no anchor.
   double anchor_weight = 0.0;
+  /// With > 0, the anchor's weight falls linearly from anchor_weight to 0 over this
+  /// many actor updates, so that the actor is held while the critics are still wrong
+  /// and free once they have learnt the new worlds. 0: the weight stays.
+  std::int64_t anchor_decay_updates = 0;
 };
 
 struct UpdateMetrics {
@@ -78,6 +82,10 @@ class Sac {
   void save_policy(const std::filesystem::path& path, const nlohmann::json& info) const;
 
   std::int64_t updates() const noexcept { return updates_; }
+  /// Updates that trained the actor (the rest trained the critics alone).
+  std::int64_t actor_updates() const noexcept { return actor_updates_; }
+  /// The anchor's weight for the next actor update (anchor_weight, decayed).
+  double current_anchor_weight() const noexcept;
   double alpha() const;
   const SacConfig& config() const noexcept { return config_; }
   ObservationShape observation() const noexcept { return obs_; }
@@ -108,6 +116,7 @@ class Sac {
   torch::Tensor log_alpha_;
   std::unique_ptr<torch::optim::Adam> actor_optim_, critic_optim_, alpha_optim_;
   std::int64_t updates_ = 0;
+  std::int64_t actor_updates_ = 0;
 };
 
 /// Splits actor output [B, 2A] into mean and clamped log-std.

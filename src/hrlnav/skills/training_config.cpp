@@ -45,7 +45,7 @@ TrainingConfig parse_training_config(const std::string& yaml_text, const std::st
   if (const YAML::Node n = root["sac"]) {
     r.only_keys(n, "sac", {"actor_lr", "critic_lr", "alpha_lr", "tau", "gamma", "batch_size", "initial_alpha",
                            "auto_entropy", "target_entropy", "channels", "encoder_hidden", "hidden",
-                           "encoder_precision", "anchor_weight"});
+                           "encoder_precision", "anchor_weight", "anchor_decay_updates"});
     learn::SacConfig& s = c.sac;
     if (n["actor_lr"]) s.actor_lr = in_range(n["actor_lr"], "sac.actor_lr", 1e-8, 1.0);
     if (n["critic_lr"]) s.critic_lr = in_range(n["critic_lr"], "sac.critic_lr", 1e-8, 1.0);
@@ -60,6 +60,7 @@ TrainingConfig parse_training_config(const std::string& yaml_text, const std::st
     if (n["encoder_hidden"]) s.network.encoder_hidden = positive(n["encoder_hidden"], "sac.encoder_hidden");
     if (n["hidden"]) s.network.hidden = positive(n["hidden"], "sac.hidden");
     if (n["anchor_weight"]) s.anchor_weight = in_range(n["anchor_weight"], "sac.anchor_weight", 0.0, 1e6);
+    if (n["anchor_decay_updates"]) s.anchor_decay_updates = positive(n["anchor_decay_updates"], "sac.anchor_decay_updates");
     if (n["encoder_precision"]) {
       const std::string text = r.text(n["encoder_precision"], "sac.encoder_precision");
       try {
