@@ -6,7 +6,7 @@
 # with 1.6-2.6 m doors), but the actor learns at the preset's rate and the anchor lets
 # go: its weight falls from 1 to 0 over the first 20,000 actor updates
 # (sac.anchor_decay_updates). The fixed anchor of the narrow run held the actor where it
-# started. About 45 min on a 2-core CPU alone.
+# started. About 50 min on a 2-core CPU alone (3013 s measured, docs/TRAINING.md).
 sac: {actor_lr: 1.0e-4, critic_lr: 3.0e-4, alpha_lr: 3.0e-5, tau: 5.0e-3, gamma: 0.99, batch_size: 128, initial_alpha: 0.04, anchor_weight: 1.0, anchor_decay_updates: 20000}
 schedule: {epochs: 50, steps_per_epoch: 5000, updates_per_epoch: 1000, warmup_steps: 30000, critic_warmup_updates: 12000}
 replay: {capacity: 1000000, save_with_checkpoint: false}

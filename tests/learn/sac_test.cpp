@@ -279,7 +279,7 @@ TEST(Sac, ADecayingAnchorLetsGoOverItsUpdatesAndCountsOnAfterAResume) {
   for (int i = 0; i < 5; ++i) (void)resumed.update(buffer.sample(32, rng), rng);
   EXPECT_DOUBLE_EQ(resumed.current_anchor_weight(), 0.0);
   EXPECT_EQ(resumed.update(buffer.sample(32, rng), rng).anchor_loss, 0.0);
-  resumed.update(buffer.sample(32, rng), rng);
+  (void)resumed.update(buffer.sample(32, rng), rng);
   EXPECT_DOUBLE_EQ(resumed.current_anchor_weight(), 0.0);  // stays at 0, never negative
   std::filesystem::remove_all(dir);
 }
