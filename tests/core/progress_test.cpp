@@ -38,6 +38,21 @@ TEST(ProgressLine, PlainLogGetsOneFinalLineWithCountsAndNoEta) {
   EXPECT_NE(text.find("ETA 0 s"), std::string::npos) << text;
 }
 
+TEST(ProgressLine, AJobEndingShortOfItsTotalSaysStoppedNotEtaZero) {
+  std::FILE* log = std::tmpfile();
+  ASSERT_NE(log, nullptr);
+  {
+    ProgressLine progress("job", 10, "epochs", log);
+    for (int i = 0; i < 4; ++i) progress.advance();
+    progress.finish();  // an interrupted run
+  }
+  const std::string text = contents(log);
+  std::fclose(log);
+  EXPECT_NE(text.find("[job] 4/10 epochs"), std::string::npos) << text;
+  EXPECT_NE(text.find("stopped\n"), std::string::npos) << text;
+  EXPECT_EQ(text.find("ETA"), std::string::npos) << text;
+}
+
 TEST(ProgressLine, FinishDoesNotRepeatALineAlreadyPrinted) {
   std::FILE* log = std::tmpfile();
   ASSERT_NE(log, nullptr);

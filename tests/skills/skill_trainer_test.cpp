@@ -2,9 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <thread>
 
 #include "hrlnav/learn/policy.hpp"
 #include "hrlnav/learn/sac.hpp"
@@ -118,9 +121,31 @@ TEST(SkillTrainer, StopRequestSavesAndReturns) {
   const TrainSummary s = train_skills(tiny(5), small_room(), o);
   EXPECT_TRUE(s.interrupted);
   EXPECT_LT(s.epochs_done, 5);
+  EXPECT_EQ(csv_rows(o.out / "metrics.csv"), s.epochs_done) << "no row for the epoch the stop cut short";
   o.stop = nullptr;
   o.resume = true;
   EXPECT_EQ(train_skills(tiny(2), small_room(), o).epochs_done, 2);
+  std::filesystem::remove_all(o.out);
+}
+
+TEST(SkillTrainer, AStopInsideAnEpochLeavesNoMetricsRowForIt) {
+  TrainOptions o;
+  o.out = fresh_dir("stop_inside");
+  o.progress = false;
+  TrainingConfig c = tiny(4);
+  c.steps_per_epoch = 4000;  // long enough epochs that the stop lands inside the second
+  std::atomic<bool> stop{false}, done{false};
+  o.stop = &stop;
+  std::thread watcher([&] {
+    while (!done && csv_rows(o.out / "metrics.csv") < 1) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    stop = true;
+  });
+  const TrainSummary s = train_skills(c, small_room(), o);
+  done = true;
+  watcher.join();
+  ASSERT_TRUE(s.interrupted);
+  EXPECT_EQ(s.epochs_done, 1);
+  EXPECT_EQ(csv_rows(o.out / "metrics.csv"), s.epochs_done) << "the rows match the checkpoint's complete epochs";
   std::filesystem::remove_all(o.out);
 }
 

@@ -48,9 +48,11 @@ void ProgressLine::print(bool final_line) {
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   const double rate = elapsed > 0 ? static_cast<double>(done_ - done_before_) / elapsed : 0.0;
   const double eta = rate > 0 ? static_cast<double>(total_ - done_) / rate : 0.0;
-  std::fprintf(out_, "%s[%s] %ld/%ld %s  %.2f %s/s  elapsed %.0f s  ETA %.0f s%s", tty_ ? "\r" : "", label_.c_str(),
-               done_, total_, unit_.c_str(), rate, unit_.c_str(), elapsed, final_line ? 0.0 : eta,
-               tty_ && !final_line ? "   " : "\n");
+  // A job that ends short of its total (interrupted) says so instead of "ETA 0 s".
+  char tail[32] = "stopped";
+  if (!final_line || done_ >= total_) std::snprintf(tail, sizeof tail, "ETA %.0f s", final_line ? 0.0 : eta);
+  std::fprintf(out_, "%s[%s] %ld/%ld %s  %.2f %s/s  elapsed %.0f s  %s%s", tty_ ? "\r" : "", label_.c_str(), done_,
+               total_, unit_.c_str(), rate, unit_.c_str(), elapsed, tail, tty_ && !final_line ? "   " : "\n");
   std::fflush(out_);
 }
 

@@ -248,6 +248,12 @@ TrainSummary run_training(TrainingTask& task, const TrainingConfig& config, cons
     summary.wall_time_s = wall_before + seconds_since(start);
     summary.updates_per_s = updates_timed > 0 ? static_cast<double>(updates_timed) / update_seconds : 0;
     summary.env_steps_per_s = steps_timed > 0 ? static_cast<double>(steps_timed) / collect_seconds : 0;
+    if (interrupted) {
+      // The checkpoint counts complete epochs only and a resume redoes this one:
+      // neither metrics.csv nor the progress line gets a row for its part.
+      summary.interrupted = true;
+      break;
+    }
     metrics.append(epoch + 1, summary.env_steps, summary.updates, stats, sac.alpha(), summary.updates_per_s,
                    summary.env_steps_per_s, eval_success, eval_crash, summary.wall_time_s);
     metrics.plot(options.out);
@@ -260,10 +266,6 @@ TrainSummary run_training(TrainingTask& task, const TrainingConfig& config, cons
                  config.goal_curriculum.epochs > 0 ? fmt::format(", goals {:.1f}-{:.1f} m", goal_lo, goal_hi) : "");
     }
     progress.advance();
-    if (interrupted) {
-      summary.interrupted = true;
-      break;
-    }
   }
   progress.finish();
   metrics.plot(options.out);  // also after a resume with nothing left to do
