@@ -144,7 +144,7 @@ TEST(SkillTrainer, AStopInsideAnEpochLeavesNoMetricsRowForIt) {
   done = true;
   watcher.join();
   ASSERT_TRUE(s.interrupted);
-  EXPECT_EQ(s.epochs_done, 1);
+  EXPECT_GE(s.epochs_done, 1);  // 1 unless the watcher slept through the whole second epoch
   EXPECT_EQ(csv_rows(o.out / "metrics.csv"), s.epochs_done) << "the rows match the checkpoint's complete epochs";
   std::filesystem::remove_all(o.out);
 }
