@@ -170,16 +170,12 @@ TrainSummary run_training(TrainingTask& task, const TrainingConfig& config, cons
   }
 
   for (int epoch = first_epoch; epoch < config.epochs; ++epoch) {
-    if (options.stop && options.stop->load()) {
-      save_all(summary.epochs_done);
-      summary.interrupted = true;
-      break;
-    }
     if (epoch > first_epoch) apply_goal_range(epoch);
     EpochStats stats;
     const auto collect_start = Clock::now();
     const int rounds = (config.steps_per_epoch + config.envs - 1) / config.envs;
-    for (int round = 0; round < rounds && !(options.stop && options.stop->load()); ++round) {
+    int round = 0;
+    for (; round < rounds && !(options.stop && options.stop->load()); ++round) {
       const torch::Tensor s = torch::from_blob(signal.data(), {config.envs, rays}, torch::kFloat);
       const torch::Tensor f = torch::from_blob(features.data(), {config.envs, features_n}, torch::kFloat);
       torch::Tensor actions;
@@ -216,7 +212,7 @@ TrainSummary run_training(TrainingTask& task, const TrainingConfig& config, cons
       summary.env_steps += config.envs;
     }
     collect_seconds += seconds_since(collect_start);
-    steps_timed += static_cast<std::int64_t>(rounds) * config.envs;
+    steps_timed += static_cast<std::int64_t>(round) * config.envs;  // a stop cuts the rounds short
 
     const auto update_start = Clock::now();
     if (summary.env_steps >= config.warmup_steps) {
@@ -249,8 +245,9 @@ TrainSummary run_training(TrainingTask& task, const TrainingConfig& config, cons
     summary.updates_per_s = updates_timed > 0 ? static_cast<double>(updates_timed) / update_seconds : 0;
     summary.env_steps_per_s = steps_timed > 0 ? static_cast<double>(steps_timed) / collect_seconds : 0;
     if (interrupted) {
-      // The checkpoint counts complete epochs only and a resume redoes this one:
-      // neither metrics.csv nor the progress line gets a row for its part.
+      // The checkpoint counts complete epochs only and a resume redoes this one
+      // (a stop before it began collected nothing): neither metrics.csv nor the
+      // progress line gets a row for its part.
       summary.interrupted = true;
       break;
     }
