@@ -36,6 +36,10 @@ void report(const TrainSummary& s, const std::string& out) {
              "policy in {}/policy.pt\n",
              s.interrupted ? "interrupted" : "done", s.epochs_done, s.env_steps, s.updates, s.wall_time_s,
              s.updates_per_s, s.env_steps_per_s, out);
+  if (s.best_eval_epoch > 0) {
+    fmt::print("best evaluation: epoch {}, success {:.0f} %; its policy in {}/policy_best.pt\n", s.best_eval_epoch,
+               100 * s.best_eval_success, out);
+  }
 }
 
 void add_common(CLI::App* cmd, TrainArgs& a) {

@@ -2,12 +2,15 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <thread>
+#include <vector>
 
 #include "hrlnav/learn/policy.hpp"
 #include "hrlnav/learn/sac.hpp"
@@ -187,6 +190,84 @@ TEST(SkillTrainer, FineTuningStartsFromAPolicyAndTrainsItsCriticsFirst) {
   testing::expect_input_error([&] { (void)train_skills(wider, small_room(), bad); }, policy_file.string(), "hidden",
                               "another architecture");
   for (const auto& dir : {source.out, o.out, bad.out}) std::filesystem::remove_all(dir);
+}
+
+/// The evaluation rows of a metrics file: (epoch, success, collision).
+std::vector<std::array<double, 3>> evaluations(const std::filesystem::path& metrics) {
+  std::ifstream in(metrics);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> names;
+  for (std::stringstream header(line); std::getline(header, line, ',');) names.push_back(line);
+  const auto column = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin());
+  };
+  std::vector<std::array<double, 3>> rows;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    for (std::stringstream row(line); std::getline(row, line, ',');) cells.push_back(line);
+    cells.resize(names.size());
+    if (cells[column("eval_success")].empty()) continue;
+    rows.push_back({std::stod(cells[0]), std::stod(cells[column("eval_success")]), std::stod(cells[column("eval_crash")])});
+  }
+  return rows;
+}
+
+/// What policy_best.pt must hold for these evaluations: the most successful, then the
+/// fewest collisions, then the earliest.
+std::array<double, 3> best_of(const std::vector<std::array<double, 3>>& rows) {
+  std::array<double, 3> best = rows.at(0);
+  for (const auto& r : rows) {
+    if (r[1] > best[1] || (r[1] == best[1] && r[2] < best[2])) best = r;
+  }
+  return best;
+}
+
+TEST(SkillTrainer, KeepsThePolicyOfItsBestEvaluationAcrossResumes) {
+  TrainOptions o;
+  o.out = fresh_dir("best");
+  o.progress = false;
+  TrainingConfig c = tiny(4);
+  c.eval_every = 1;
+  c.eval_episodes = 4;
+  const TrainSummary s = train_skills(c, small_room(), o);
+  const std::filesystem::path best_file = o.out / "policy_best.pt";
+  const auto check = [&](const TrainSummary& summary, std::size_t evaluations_expected) {
+    const auto rows = evaluations(o.out / "metrics.csv");
+    ASSERT_EQ(rows.size(), evaluations_expected);
+    const std::array<double, 3> expected = best_of(rows);
+    const nlohmann::json e = learn::Policy::load(best_file).info().at("evaluation");
+    EXPECT_EQ(e.at("epoch").get<int>(), static_cast<int>(expected[0]));
+    EXPECT_DOUBLE_EQ(e.at("success").get<double>(), expected[1]);
+    EXPECT_DOUBLE_EQ(e.at("collision").get<double>(), expected[2]);
+    EXPECT_EQ(e.at("episodes").get<int>(), 4);
+    EXPECT_EQ(summary.best_eval_epoch, static_cast<int>(expected[0]));
+  };
+  check(s, 4);
+  if (s.best_eval_epoch == 4) {
+    EXPECT_EQ(learn::Policy::load(best_file).fingerprint(), learn::Policy::load(o.out / "policy.pt").fingerprint());
+  }
+  // Resumed, the comparison goes on from the file's evaluation, over all eight epochs.
+  o.resume = true;
+  c.epochs = 8;
+  check(train_skills(c, small_room(), o), 8);
+
+  // It is a policy like policy.pt: a fine-tuning run starts from it.
+  TrainOptions tune;
+  tune.out = fresh_dir("best_tune");
+  tune.progress = false;
+  tune.init_policy = best_file;
+  EXPECT_EQ(train_skills(testing::tiny_training(1), small_room(), tune).epochs_done, 1);
+
+  // A damaged one is named on resume; a fresh run without evaluations leaves none behind.
+  { std::ofstream(best_file) << "not a policy"; }
+  c.epochs = 9;
+  testing::expect_input_error([&] { (void)train_skills(c, small_room(), o); }, best_file.string(), "file", "garbage");
+  o.resume = false;
+  c.eval_every = 0;
+  EXPECT_EQ(train_skills(c, small_room(), o).best_eval_epoch, 0);
+  EXPECT_FALSE(std::filesystem::exists(best_file)) << "a previous run's best is not this run's";
+  for (const auto& dir : {o.out, tune.out}) std::filesystem::remove_all(dir);
 }
 
 TEST(SkillTrainer, ResumeWithoutOrWithAForeignCheckpointIsAnError) {

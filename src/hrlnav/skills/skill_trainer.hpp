@@ -3,8 +3,10 @@
 // skills. Each episode draws a skill vector from U[0, 0.2]^5; the reward is the
 // skill-weighted sum of the environment's terms; the skill is part of the input.
 //
-// Output folder: checkpoint.pt (resume), policy.pt (deployable actor),
-// metrics.csv (one row per epoch), learning_curve.png, learning_returns.png.
+// Output folder: checkpoint.pt (resume), policy.pt (deployable actor, the latest),
+// policy_best.pt (the actor of the best evaluation so far: success, then fewer
+// collisions; its info says which), metrics.csv (one row per epoch),
+// learning_curve.png, learning_returns.png.
 #include <atomic>
 #include <cstdint>
 #include <filesystem>
@@ -36,6 +38,8 @@ struct TrainSummary {
   double updates_per_s = 0;     ///< during update phases
   double env_steps_per_s = 0;   ///< during collection phases
   double last_eval_success = -1;  ///< -1 if never evaluated
+  int best_eval_epoch = 0;         ///< the epoch of policy_best.pt; 0 if never evaluated
+  double best_eval_success = -1;   ///< its evaluation's success rate
   bool interrupted = false;
 };
 

@@ -12,6 +12,7 @@
 #include "hrlnav/core/error.hpp"
 #include "hrlnav/core/progress.hpp"
 #include "hrlnav/eval/evaluation.hpp"
+#include "hrlnav/learn/policy.hpp"
 #include "hrlnav/learn/runtime.hpp"
 #include "hrlnav/report/report.hpp"
 #include "hrlnav/sim/vec_env.hpp"
@@ -50,6 +51,27 @@ Rng rng_from_json(const nlohmann::json& j, const std::string& source) {
   }
 }
 
+/// The best evaluation of a run so far, the one policy_best.pt holds: a higher
+/// success rate wins, then fewer collisions; a tie keeps the earlier epoch.
+struct BestEvaluation {
+  int epoch = 0;  ///< 0: none yet
+  double success = -1, collision = 1;
+  bool beaten_by(double s, double c) const { return s > success || (s == success && c < collision); }
+};
+
+/// The evaluation saved in a best-policy file's info (a resume continues the
+/// comparison from it); none when the file does not exist.
+BestEvaluation read_best(const std::filesystem::path& file) {
+  if (!std::filesystem::exists(file)) return {};
+  const learn::Policy policy = learn::Policy::load(file);
+  try {
+    const nlohmann::json& e = policy.info().at("evaluation");
+    return {e.at("epoch").get<int>(), e.at("success").get<double>(), e.at("collision").get<double>()};
+  } catch (const nlohmann::json::exception&) {
+    throw InputError(file.string(), "info.evaluation", "missing or malformed");
+  }
+}
+
 }  // namespace
 
 std::vector<Twist> twists_from_actions(const ObservationEncoding& encoding, const torch::Tensor& actions) {
@@ -68,6 +90,7 @@ TrainSummary run_training(TrainingTask& task, const TrainingConfig& config, cons
   const std::filesystem::path checkpoint = options.out / "checkpoint.pt";
   const std::filesystem::path replay_file = options.out / "replay.bin";
   const std::filesystem::path policy_file = options.out / "policy.pt";
+  const std::filesystem::path best_file = options.out / "policy_best.pt";
 
   const NavEnv prototype = scenario.make_env();
   const int rays = prototype.config().lidar.rays;
@@ -98,8 +121,11 @@ TrainSummary run_training(TrainingTask& task, const TrainingConfig& config, cons
     if (state.value("replay_saved", false) && config.save_replay) buffer.load(replay_file);
     metrics.keep_rows_before(first_epoch);
   } else {
+    std::filesystem::remove(best_file);  // a previous run's: this run has not been evaluated yet
     if (!options.init_policy.empty()) {
-      if (sac.load_actor(options.init_policy) != task.policy_info()) {
+      nlohmann::json loaded = sac.load_actor(options.init_policy);
+      loaded.erase("evaluation");  // a best-policy file says how it scored; the task is the same
+      if (loaded != task.policy_info()) {
         throw InputError(options.init_policy.string(), "info", "the policy was trained for another phase or robot than this run");
       }
       init_policy = options.init_policy.string();
@@ -109,6 +135,9 @@ TrainSummary run_training(TrainingTask& task, const TrainingConfig& config, cons
   summary.epochs_done = first_epoch;
   summary.updates = sac.updates();
   summary.wall_time_s = wall_before;
+  BestEvaluation best = options.resume ? read_best(best_file) : BestEvaluation{};
+  summary.best_eval_epoch = best.epoch;
+  summary.best_eval_success = best.success;
 
   const nlohmann::json policy_info = task.policy_info();
   const auto save_all = [&](int epochs_done) {
@@ -240,6 +269,15 @@ TrainSummary run_training(TrainingTask& task, const TrainingConfig& config, cons
       eval_success = es.success.value;
       eval_crash = es.collision.value;
       summary.last_eval_success = eval_success;
+      if (best.beaten_by(eval_success, eval_crash)) {
+        best = {epoch + 1, eval_success, eval_crash};
+        nlohmann::json info = policy_info;
+        info["evaluation"] = {{"epoch", best.epoch}, {"success", best.success}, {"collision", best.collision},
+                              {"episodes", config.eval_episodes}};
+        sac.save_policy(best_file, info);  // the weights policy.pt got this epoch
+        summary.best_eval_epoch = best.epoch;
+        summary.best_eval_success = best.success;
+      }
     }
     summary.wall_time_s = wall_before + seconds_since(start);
     summary.updates_per_s = updates_timed > 0 ? static_cast<double>(updates_timed) / update_seconds : 0;
