@@ -88,6 +88,15 @@ add_test(NAME cli.shipped_long_pair_reaches_goals COMMAND hrlnav eval --scenario
   --jobs 2 --quiet --agent hrl:${PROJECT_SOURCE_DIR}/models/high_long.pt:${PROJECT_SOURCE_DIR}/models/skills_long.pt
   --out ${CMAKE_CURRENT_BINARY_DIR}/cli_shipped_long_pair)
 set_tests_properties(cli.shipped_long_pair_reaches_goals PROPERTIES PASS_REGULAR_EXPRESSION "success +[1-9][0-9.]* %")
+# The pair trained on the worlds with doors crosses the paper-scale building along a
+# route (docs/RESULTS.md: 97 % of 100 episodes): at least two of four here (at that
+# rate one or none with ~0.01 % chance).
+add_test(NAME cli.shipped_doors_pair_crosses_building_wide COMMAND hrlnav eval --scenario building-wide --episodes 4
+  --seed 1 --jobs 2 --quiet --route-guide
+  --agent hrl:${PROJECT_SOURCE_DIR}/models/high_doors.pt:${PROJECT_SOURCE_DIR}/models/skills_doors.pt
+  --out ${CMAKE_CURRENT_BINARY_DIR}/cli_shipped_doors_pair)
+set_tests_properties(cli.shipped_doors_pair_crosses_building_wide PROPERTIES
+  PASS_REGULAR_EXPRESSION "success +(5[0-9]|[6-9][0-9]|100)[0-9.]* %")
 add_test(NAME cli.train_low_bad_config COMMAND hrlnav train low --config ${CMAKE_CURRENT_SOURCE_DIR}/data/train_low_bad.yaml
   --out ${CMAKE_CURRENT_BINARY_DIR}/cli_train_bad)
 set_tests_properties(cli.train_low_bad_config PROPERTIES PASS_REGULAR_EXPRESSION "train_low_bad.yaml: schedule.updates_per_epoch: must not be negative")
