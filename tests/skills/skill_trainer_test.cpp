@@ -252,22 +252,22 @@ TEST(SkillTrainer, KeepsThePolicyOfItsBestEvaluationAcrossResumes) {
   c.epochs = 8;
   check(train_skills(c, small_room(), o), 8);
 
-  // It is a policy like policy.pt: a fine-tuning run starts from it.
-  TrainOptions tune;
-  tune.out = fresh_dir("best_tune");
-  tune.progress = false;
-  tune.init_policy = best_file;
-  EXPECT_EQ(train_skills(testing::tiny_training(1), small_room(), tune).epochs_done, 1);
-
-  // A damaged one is named on resume; a fresh run without evaluations leaves none behind.
+  // A damaged one is named on resume.
+  const std::filesystem::path kept = o.out / "kept_best.pt";
+  std::filesystem::copy_file(best_file, kept);
   { std::ofstream(best_file) << "not a policy"; }
   c.epochs = 9;
   testing::expect_input_error([&] { (void)train_skills(c, small_room(), o); }, best_file.string(), "file", "garbage");
-  o.resume = false;
-  c.eval_every = 0;
-  EXPECT_EQ(train_skills(c, small_room(), o).best_eval_epoch, 0);
+
+  // It is a policy like policy.pt: a fine-tuning run starts from it, also in its own
+  // folder, and a fresh run without evaluations leaves no previous run's best behind.
+  std::filesystem::copy_file(kept, best_file, std::filesystem::copy_options::overwrite_existing);
+  TrainOptions tune = o;
+  tune.resume = false;
+  tune.init_policy = best_file;
+  EXPECT_EQ(train_skills(testing::tiny_training(1), small_room(), tune).best_eval_epoch, 0);
   EXPECT_FALSE(std::filesystem::exists(best_file)) << "a previous run's best is not this run's";
-  for (const auto& dir : {o.out, tune.out}) std::filesystem::remove_all(dir);
+  std::filesystem::remove_all(o.out);
 }
 
 TEST(SkillTrainer, ResumeWithoutOrWithAForeignCheckpointIsAnError) {

@@ -121,7 +121,6 @@ TrainSummary run_training(TrainingTask& task, const TrainingConfig& config, cons
     if (state.value("replay_saved", false) && config.save_replay) buffer.load(replay_file);
     metrics.keep_rows_before(first_epoch);
   } else {
-    std::filesystem::remove(best_file);  // a previous run's: this run has not been evaluated yet
     if (!options.init_policy.empty()) {
       nlohmann::json loaded = sac.load_actor(options.init_policy);
       loaded.erase("evaluation");  // a best-policy file says how it scored; the task is the same
@@ -130,6 +129,9 @@ TrainSummary run_training(TrainingTask& task, const TrainingConfig& config, cons
       }
       init_policy = options.init_policy.string();
     }
+    // A previous run's (after the init above, which may have been read from it): this
+    // run has not been evaluated yet.
+    std::filesystem::remove(best_file);
     metrics.start_new();
   }
   summary.epochs_done = first_epoch;
