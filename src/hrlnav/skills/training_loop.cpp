@@ -138,8 +138,6 @@ TrainSummary run_training(TrainingTask& task, const TrainingConfig& config, cons
   summary.updates = sac.updates();
   summary.wall_time_s = wall_before;
   BestEvaluation best = options.resume ? read_best(best_file) : BestEvaluation{};
-  summary.best_eval_epoch = best.epoch;
-  summary.best_eval_success = best.success;
 
   const nlohmann::json policy_info = task.policy_info();
   const auto save_all = [&](int epochs_done) {
@@ -277,8 +275,6 @@ TrainSummary run_training(TrainingTask& task, const TrainingConfig& config, cons
         info["evaluation"] = {{"epoch", best.epoch}, {"success", best.success}, {"collision", best.collision},
                               {"episodes", config.eval_episodes}};
         sac.save_policy(best_file, info);  // the weights policy.pt got this epoch
-        summary.best_eval_epoch = best.epoch;
-        summary.best_eval_success = best.success;
       }
     }
     summary.wall_time_s = wall_before + seconds_since(start);
@@ -306,6 +302,8 @@ TrainSummary run_training(TrainingTask& task, const TrainingConfig& config, cons
   }
   progress.finish();
   metrics.plot(options.out);  // also after a resume with nothing left to do
+  summary.best_eval_epoch = best.epoch;
+  summary.best_eval_success = best.success;
   return summary;
 }
 
