@@ -50,6 +50,22 @@ TEST(Scenario, BuiltInWorldsLoadWithTheirCrowds) {
   EXPECT_LT(distance(corridor.env.start->position(), *corridor.env.goal), 10.0);
 }
 
+TEST(Scenario, BuiltInWorldsLeaveRoomBesideTheRobotAllTheWay) {
+  // Every passage between start and goal is wider than the collision footprint by at
+  // least 0.25 m either side (5 sigma of the worst scan noise), so a robot in its
+  // middle is not counted as crashing by the noise alone. The corridor's pillar once
+  // left 1.3 m and 1.4 m beside it for the 1.2 m footprint, and no agent got through.
+  constexpr double kMargin = 0.25;
+  for (const char* name : {"corridor", "building", "mall", "corridor-wide", "building-wide"}) {
+    const Scenario s = resolve_scenario(name);
+    ASSERT_TRUE(s.env.fixed_map && s.env.start && s.env.goal) << name;
+    const double half_width = 0.5 * (s.env.robot.collision.y_max - s.env.robot.collision.y_min);
+    const CostMap roomy(*s.env.fixed_map, {s.env.fixed_map->resolution(), half_width + kMargin});
+    GridPlanner planner(roomy, Connectivity::kEight);
+    EXPECT_TRUE(planner.plan(s.env.start->position(), *s.env.goal)) << name;
+  }
+}
+
 TEST(Scenario, AnEmptyListOfHumansIsAnEmptyWorld) {
   // Not the random 5-15 pedestrians that a crowd without a list would draw.
   const Scenario s = parse_scenario(outdoor("humans: []\n"), "empty.yaml", kData);
