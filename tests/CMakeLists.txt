@@ -97,6 +97,15 @@ add_test(NAME cli.shipped_doors_pair_crosses_building_wide COMMAND hrlnav eval -
   --out ${CMAKE_CURRENT_BINARY_DIR}/cli_shipped_doors_pair)
 set_tests_properties(cli.shipped_doors_pair_crosses_building_wide PROPERTIES
   PASS_REGULAR_EXPRESSION "success +(5[0-9]|[6-9][0-9]|100)[0-9.]* %")
+# The high level trained on far goals crosses the built-in corridor along a route
+# behind the safety shield (docs/RESULTS.md: 95 % of 100 episodes, no collision): at
+# least two of four here.
+add_test(NAME cli.shipped_far_pair_crosses_corridor COMMAND hrlnav eval --scenario corridor --episodes 4
+  --seed 1 --jobs 2 --quiet --route-guide --shield
+  --agent hrl:${PROJECT_SOURCE_DIR}/models/high_doors_far.pt:${PROJECT_SOURCE_DIR}/models/skills_doors.pt
+  --out ${CMAKE_CURRENT_BINARY_DIR}/cli_shipped_far_pair)
+set_tests_properties(cli.shipped_far_pair_crosses_corridor PROPERTIES
+  PASS_REGULAR_EXPRESSION "success +(5[0-9]|[6-9][0-9]|100)[0-9.]* %")
 add_test(NAME cli.train_low_bad_config COMMAND hrlnav train low --config ${CMAKE_CURRENT_SOURCE_DIR}/data/train_low_bad.yaml
   --out ${CMAKE_CURRENT_BINARY_DIR}/cli_train_bad)
 set_tests_properties(cli.train_low_bad_config PROPERTIES PASS_REGULAR_EXPRESSION "train_low_bad.yaml: schedule.updates_per_epoch: must not be negative")
