@@ -104,8 +104,8 @@ Canvas corridor() {
   c.block(22.0, 12.5, 23.0, 13.0);  // a cabinet
   // A pillar in the connection, leaving a 2.3 m passage beside the long wall's end: the
   // collision footprint is 1.2 m wide and the scan noise reaches ~0.15 m (3 sigma), so
-  // a gap of 1.3-1.4 m either side of it (as it stood until 2026-12-18) was one a
-  // robot driving dead straight through its middle crashed in most of the time.
+  // in the 1.3-1.4 m gaps either side of it (as it stood until 2026-12-18) a robot
+  // driving dead straight through the middle crashed most of the time.
   c.block(32.5, 6.5, 33.3, 7.3);
   c.border();
   return c;
