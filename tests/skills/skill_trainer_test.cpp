@@ -265,7 +265,9 @@ TEST(SkillTrainer, KeepsThePolicyOfItsBestEvaluationAcrossResumes) {
   TrainOptions tune = o;
   tune.resume = false;
   tune.init_policy = best_file;
-  EXPECT_EQ(train_skills(testing::tiny_training(1), small_room(), tune).best_eval_epoch, 0);
+  const TrainSummary tuned = train_skills(testing::tiny_training(1), small_room(), tune);
+  EXPECT_EQ(tuned.epochs_done, 1);
+  EXPECT_EQ(tuned.best_eval_epoch, 0);
   EXPECT_FALSE(std::filesystem::exists(best_file)) << "a previous run's best is not this run's";
   std::filesystem::remove_all(o.out);
 }
