@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "hrlnav/agents/rotation_shim.hpp"
 #include "hrlnav/agents/safety_shield.hpp"
 #include "hrlnav/hierarchy/hrl_agent.hpp"
 #include "hrlnav/planning/route_guide.hpp"
@@ -24,15 +25,24 @@ struct EpisodeOptions {
   RouteGuideConfig route;
   bool shield = false;
   SafetyShieldConfig shield_config;
+  bool rotation_shim = false;
+  RotationShimConfig rotation_shim_config;
 
   std::optional<RouteGuideConfig> route_or_none() const {
     return route_guide ? std::optional<RouteGuideConfig>(route) : std::nullopt;
   }
 
-  /// The agent, made for the scenario's robot and sensor (behind the safety shield with --shield).
+  /// The agent, made for the scenario's robot and sensor (with --rotation-shim in
+  /// front of it; behind the safety shield with --shield, which vets the turns too).
   std::unique_ptr<Agent> make_agent_for(const Scenario& s) const {
     const AgentContext context{s.env.robot, s.env.lidar};
     std::unique_ptr<Agent> a = make_navigation_agent(agent, context);
+    if (rotation_shim) {
+      // Behind the shield the turns keep its margin: a turn it would veto is none.
+      RotationShimConfig shim = rotation_shim_config;
+      if (shield) shim.margin_m = shield_config.margin_m;
+      a = std::make_unique<RotationShimAgent>(std::move(a), shim, context);
+    }
     if (shield) a = std::make_unique<ShieldedAgent>(std::move(a), shield_config, context);
     return a;
   }
@@ -56,6 +66,13 @@ inline void add_episode_options(CLI::App* cmd, EpisodeOptions& o) {
       ->check(CLI::NonNegativeNumber)->capture_default_str();
   cmd->add_option("--shield-horizon", o.shield_config.horizon_s, "safety shield: seconds each command is rolled out")
       ->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_flag("--rotation-shim", o.rotation_shim,
+                "turn in place towards the goal (or the route's waypoint) while it lies more than "
+                "--shim-angle rad to the side, where the scan leaves room, before the agent drives (as Nav2's "
+                "rotation shim; off: the paper's protocol)");
+  cmd->add_option("--shim-angle", o.rotation_shim_config.start_angle_rad,
+                  "rotation shim: goal bearing (rad) beyond which the robot turns in place first")
+      ->check(CLI::Range(0.3, 3.14159))->capture_default_str();
 }
 
 }  // namespace hrlnav::cli

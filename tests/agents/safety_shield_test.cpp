@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "hrlnav/eval/episode.hpp"
+#include "support/box_scans.hpp"
 #include "support/test_worlds.hpp"
 
 namespace hrlnav {
@@ -15,22 +16,7 @@ namespace {
 const RobotConfig kRobot{};
 const LidarConfig kLidar{};
 
-/// The scan of a robot at the origin (heading +x) inside the rectangle `walls`
-/// (robot frame): every ray ends on the rectangle's boundary.
-std::vector<float> scan_inside(const Rect& walls) {
-  const Lidar lidar(kLidar);
-  std::vector<float> scan(static_cast<std::size_t>(lidar.rays()));
-  for (int i = 0; i < lidar.rays(); ++i) {
-    const double c = std::cos(lidar.angle(i)), s = std::sin(lidar.angle(i));
-    double t = std::numeric_limits<double>::infinity();
-    if (c > 1e-12) t = std::min(t, walls.x_max / c);
-    if (c < -1e-12) t = std::min(t, walls.x_min / c);
-    if (s > 1e-12) t = std::min(t, walls.y_max / s);
-    if (s < -1e-12) t = std::min(t, walls.y_min / s);
-    scan[static_cast<std::size_t>(i)] = static_cast<float>(std::min(t, kLidar.max_range));
-  }
-  return scan;
-}
+using testing::scan_inside;
 
 double rollout_clearance(const std::vector<float>& scan, Twist cmd, double horizon) {
   FootprintRollout rollout(kRobot, kLidar);

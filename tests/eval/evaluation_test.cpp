@@ -189,6 +189,37 @@ TEST(Evaluate, AShieldedAgentStopsShortOfAStandingPedestrianAndItIsRecorded) {
   EXPECT_TRUE(nlohmann::json::parse(summary_json(bare, summarize(bare))).at("safety_shield").is_null());
 }
 
+TEST(Evaluate, ARotationShimTurnsInPlaceFirstAndItIsRecorded) {
+  // Goal 8 m behind the robot in the open, the pedestrian standing far off: behind
+  // the shield, the shim turns the robot in place before the agent drives.
+  const OccupancyGrid open(GridGeometry{400, 200, 0.05, {0, 0}});
+  const AgentContext context;
+  const ShieldedAgent agent(
+      std::make_unique<RotationShimAgent>(std::make_unique<testing::ExplainingAgent>(), RotationShimConfig{}, context),
+      {}, context);
+  const EvalRun run = one_episode(open, {12, 5, 0}, {4, 5}, {18.0, 8.0}, agent);
+  const EpisodeRecord& e = run.episodes[0];
+  EXPECT_EQ(e.result.outcome, Outcome::kSuccess);
+  // Turning pi - 0.3 rad at 0.5 rad/s takes 28 steps of 0.2 s.
+  EXPECT_GE(e.result.shim_turns, 25);
+  EXPECT_LE(e.result.shim_turns, 32);
+  ASSERT_TRUE(run.rotation_shim.has_value());
+  ASSERT_TRUE(run.shield.has_value()) << "both layers are found";
+  const nlohmann::json j = nlohmann::json::parse(summary_json(run, summarize(run)));
+  EXPECT_NEAR(j.at("rotation_shim").at("share_of_steps_turning").get<double>(),
+              static_cast<double>(e.result.shim_turns) / e.result.steps, 1e-12);
+  EXPECT_DOUBLE_EQ(j.at("rotation_shim").at("start_angle_rad").get<double>(), RotationShimConfig{}.start_angle_rad);
+  const fs::path dir = fs::temp_directory_path() / "hrlnav_eval_shim";
+  fs::remove_all(dir);
+  write_eval(run, summarize(run), dir);
+  const std::string csv = slurp(dir / "episodes.csv");
+  EXPECT_NE(csv.substr(0, csv.find('\n')).find(",shim_turns"), std::string::npos);
+  fs::remove_all(dir);
+  const EvalRun bare = one_episode(open, {12, 5, 0}, {4, 5}, {18.0, 8.0});
+  EXPECT_TRUE(nlohmann::json::parse(summary_json(bare, summarize(bare))).at("rotation_shim").is_null());
+  EXPECT_EQ(bare.episodes[0].result.shim_turns, 0);
+}
+
 TEST(Evaluate, EveryPoseRecordsItsSurroundings) {
   // A 4 m wide, 20 m long free corridor with walls along y = 0 and y = 4, the
   // robot driving along its centre line towards a goal 12 m ahead, a pedestrian

@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <queue>
+#include <stdexcept>
 
 #include "hrlnav/core/random.hpp"
 
@@ -138,6 +140,47 @@ TEST(GridPlanner, ServesOnlyTheMapItWasMadeFor) {
   const GridPlanner planner(a);
   EXPECT_TRUE(planner.serves(a));
   EXPECT_FALSE(planner.serves(b));
+}
+
+TEST(GridPlanner, WeightedCellsAreCrossedOnlyWhereTheDetourCostsMore) {
+  // An open 40 x 20 grid; a band of cells x = 10..29 along y = 0..9 costs 5x.
+  const OccupancyGrid grid(GridGeometry{40, 20, 1.0, {0, 0}});
+  const CostMap cost = as_cost_map(grid);
+  GridPlanner planner(cost, Connectivity::kFour);
+  std::vector<float> weights(cost.geometry().size(), 1.0F);
+  for (int y = 0; y < 10; ++y) {
+    for (int x = 10; x < 30; ++x) weights[cost.geometry().index({x, y})] = 5.0F;
+  }
+  planner.set_cell_weights(weights);
+  // Along y = 5 through the band would cost 20 * 5; round it (up to y = 10 and back) 40.
+  const auto around = planner.plan(CellIndex{0, 5}, CellIndex{39, 5});
+  ASSERT_TRUE(around);
+  for (const CellIndex c : around->cells) EXPECT_FALSE(c.x >= 10 && c.x < 30 && c.y < 10) << c.x << ", " << c.y;
+  EXPECT_DOUBLE_EQ(around->length_m, 49.0);  // unweighted length: 39 along, 5 up, 5 down
+  // Into the band's middle there is no way round: it is entered from above, where it is
+  // thinnest (5 weighted cells down from y = 10) rather than from its side (10 cells in).
+  const auto into = planner.plan(CellIndex{0, 5}, CellIndex{20, 5});
+  ASSERT_TRUE(into);
+  int weighted = 0;
+  for (const CellIndex c : into->cells) weighted += (c.x >= 10 && c.x < 30 && c.y < 10) ? 1 : 0;
+  EXPECT_EQ(weighted, 5);
+  // Without weights the straight line again.
+  planner.set_cell_weights({});
+  EXPECT_DOUBLE_EQ(planner.plan(CellIndex{0, 5}, CellIndex{39, 5})->length_m, 39.0);
+}
+
+TEST(GridPlanner, RefusesCellWeightsOfTheWrongSizeOrBelowOne) {
+  const OccupancyGrid grid(GridGeometry{10, 10, 1.0, {0, 0}});
+  const CostMap cost = as_cost_map(grid);
+  GridPlanner planner(cost);
+  EXPECT_THROW(planner.set_cell_weights(std::vector<float>(99, 1.0F)), std::invalid_argument);
+  std::vector<float> w(100, 1.0F);
+  w[3] = 0.5F;
+  EXPECT_THROW(planner.set_cell_weights(w), std::invalid_argument);
+  w[3] = std::numeric_limits<float>::infinity();
+  EXPECT_THROW(planner.set_cell_weights(w), std::invalid_argument);
+  w[3] = 2.0F;
+  EXPECT_NO_THROW(planner.set_cell_weights(w));
 }
 
 }  // namespace

@@ -144,6 +144,26 @@ TEST(RouteGuide, SqueezesThroughANarrowGapOnlyWhenThereIsNoOtherWay) {
   double max_x = 0.0;
   for (const Vec2 p : guide.route()) max_x = std::max(max_x, p.x);
   EXPECT_GT(max_x, 18.5);
+  // It threads the gap's middle (x = 19.2 m) and keeps the full 1 m from the walls
+  // everywhere else, where the 2.4 m wide halves of the room leave room for it.
+  const Vec2 gap{19.2, 5.0};
+  const CostMap wide_map(grid, {0.25, 0.99});
+  for (const Vec2 p : guide.route()) {
+    if (p.y > 4.8 && p.y < 5.2) EXPECT_NEAR(p.x, gap.x, 0.15) << "in the gap at y = " << p.y;
+    const bool near_an_end = distance(p, guide.route().front()) < 1.0 || distance(p, guide.route().back()) < 1.0;
+    if (distance(p, gap) > 1.5 && !near_an_end) {
+      EXPECT_FALSE(wide_map.is_blocked(wide_map.geometry().world_to_cell(p))) << p.x << ", " << p.y;
+    }
+  }
+  // At weight 1 (the half inflation everywhere) it cuts a corner inside the 1 m.
+  RouteGuide hugging(grid, {.inflation_m = 1.0, .near_wall_weight = 1.0});
+  ASSERT_TRUE(hugging.reset({2.0, 2.5}, {2.0, 7.5}));
+  int near_walls = 0;
+  for (const Vec2 p : hugging.route()) {
+    const bool near_an_end = distance(p, hugging.route().front()) < 1.0 || distance(p, hugging.route().back()) < 1.0;
+    if (distance(p, gap) > 1.5 && !near_an_end) near_walls += wide_map.is_blocked(wide_map.geometry().world_to_cell(p));
+  }
+  EXPECT_GE(near_walls, 1);
   // In the open the route keeps the full inflation from the walls.
   RouteGuide open(u_turn_room(), {.inflation_m = 1.0});
   ASSERT_TRUE(open.reset({2.0, 2.5}, {2.0, 7.5}));
@@ -167,6 +187,12 @@ TEST(RouteGuide, RejectsBadConfigurationsNamingTheField) {
   EXPECT_THROW(validate({.replan_distance_m = 0.0}), std::invalid_argument);
   EXPECT_THROW(validate({.snap_radius_m = -1.0}), std::invalid_argument);
   EXPECT_THROW(validate({.clearance_m = -0.1}), std::invalid_argument);
+  try {
+    validate({.near_wall_weight = 0.5});
+    FAIL() << "a weight below 1 was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("near_wall_weight"), std::string::npos) << e.what();
+  }
   EXPECT_NO_THROW(validate({}));
 }
 

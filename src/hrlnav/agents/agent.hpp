@@ -30,7 +30,18 @@ class Agent {
   virtual std::optional<Explanation> explanation() const { return std::nullopt; }
   /// An independent copy (parallel evaluation runs one per worker).
   virtual std::unique_ptr<Agent> clone() const = 0;
+  /// The agent this one wraps (a shield, a shim), or null.
+  virtual const Agent* wrapped() const noexcept { return nullptr; }
 };
+
+/// `agent` itself or the first agent it wraps, directly or not, that is a `Layer`; null if none.
+template <class Layer>
+const Layer* find_layer(const Agent& agent) {
+  for (const Agent* a = &agent; a != nullptr; a = a->wrapped()) {
+    if (const auto* layer = dynamic_cast<const Layer*>(a)) return layer;
+  }
+  return nullptr;
+}
 
 /// What an agent may know about the robot it drives: its limits and footprints, and
 /// where its LiDAR's rays point. (Nothing about the world beyond the sensor.)

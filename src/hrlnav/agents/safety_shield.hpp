@@ -61,6 +61,7 @@ class ShieldedAgent : public Agent {
   Twist act(const Observation& observation) override;
   std::optional<Explanation> explanation() const override { return agent_->explanation(); }
   std::unique_ptr<Agent> clone() const override { return std::make_unique<ShieldedAgent>(*this); }
+  const Agent* wrapped() const noexcept override { return agent_.get(); }
 
   int interventions() const noexcept { return interventions_; }
   bool last_intervened() const noexcept { return shield_.intervened(); }  ///< in the last act()

@@ -23,6 +23,7 @@ struct EpisodeResult {
   int collisions = 0;  ///< crash steps (more than one only when crashes do not end episodes)
   int route_replans = 0;  ///< with a route guide: times the robot left its route
   int shield_interventions = 0;  ///< behind a safety shield (ShieldedAgent): commands it changed
+  int shim_turns = 0;  ///< with a rotation shim (RotationShimAgent): steps it turned in place
 };
 
 /// Called after reset (step 0) and after every step, e.g. to record frames.

@@ -129,7 +129,8 @@ EvalRun evaluate(const Scenario& scenario, const Agent& agent, const EvalOptions
   probe->reset(0);
   probe->act(env.reset(derive_seed(options.seed, 0, 0)));
   if (auto ex = probe->explanation()) run.explanation_names = ex->names;
-  if (const auto* shielded = dynamic_cast<const ShieldedAgent*>(&agent)) run.shield = shielded->config();
+  if (const auto* shielded = find_layer<ShieldedAgent>(agent)) run.shield = shielded->config();
+  if (const auto* shim = find_layer<RotationShimAgent>(agent)) run.rotation_shim = shim->config();
   return run;
 }
 
@@ -231,6 +232,21 @@ std::string summary_json(const EvalRun& run, const EvalSummary& s) {
   } else {
     j["safety_shield"] = nullptr;
   }
+  if (run.rotation_shim) {
+    double steps = 0.0, turned = 0.0;
+    for (const EpisodeRecord& e : run.episodes) {
+      steps += e.result.steps;
+      turned += e.result.shim_turns;
+    }
+    j["rotation_shim"] = {{"start_angle_rad", run.rotation_shim->start_angle_rad},
+                          {"stop_angle_rad", run.rotation_shim->stop_angle_rad},
+                          {"turn_when_blocked", run.rotation_shim->turn_when_blocked},
+                          {"margin_m", run.rotation_shim->margin_m},
+                          {"turn_rate_rad_s", run.rotation_shim->turn_rate},
+                          {"share_of_steps_turning", steps > 0.0 ? turned / steps : 0.0}};
+  } else {
+    j["rotation_shim"] = nullptr;
+  }
   j["wall_time_s"] = run.wall_time_s;
   j["success_rate"] = to_json(s.success);
   j["collision_rate"] = to_json(s.collision);
@@ -261,13 +277,13 @@ void write_eval(const EvalRun& run, const EvalSummary& summary, const std::files
   ep.precision(10);
   ep << "episode,seed,outcome,steps,time_s,path_length_m,collisions,min_pedestrian_distance_m,"
         "personal_space_intrusions,discomfort_time_s,min_clearance_m,mean_abs_turn_rad_s,goal_alignment,route_replans,"
-        "shield_interventions,collision_while_stopped\n";
+        "shield_interventions,collision_while_stopped,shim_turns\n";
   for (const EpisodeRecord& e : run.episodes) {
     ep << e.episode << ',' << e.result.seed << ',' << to_string(e.result.outcome) << ',' << e.result.steps << ','
        << e.result.time_s << ',' << e.result.path_length_m << ',' << e.result.collisions << ','
        << e.min_pedestrian_distance_m << ',' << e.personal_space_intrusions << ',' << e.discomfort_time_s << ','
        << e.min_clearance_m << ',' << e.mean_abs_turn_rad_s << ',' << e.goal_alignment << ','
-       << e.result.route_replans << ',' << e.result.shield_interventions << ',' << (e.collision_while_stopped ? 1 : 0)
+       << e.result.route_replans << ',' << e.result.shield_interventions << ',' << (e.collision_while_stopped ? 1 : 0) << ',' << e.result.shim_turns
        << '\n';
   }
   write_file_atomically(dir / "episodes.csv", ep.str());

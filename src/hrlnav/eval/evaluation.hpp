@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "hrlnav/agents/rotation_shim.hpp"
 #include "hrlnav/agents/safety_shield.hpp"
 #include "hrlnav/eval/episode.hpp"
 #include "hrlnav/scenario/scenario.hpp"
@@ -60,6 +61,7 @@ struct EvalRun {
   EvalOptions options;
   std::vector<std::string> explanation_names;  ///< empty if the agent does not explain
   std::optional<SafetyShieldConfig> shield;    ///< the agent's safety shield, if it has one
+  std::optional<RotationShimConfig> rotation_shim;  ///< its rotation shim, if it has one
   std::vector<EpisodeRecord> episodes;
   double wall_time_s = 0.0;
 };

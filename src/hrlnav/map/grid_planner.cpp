@@ -4,6 +4,7 @@
 #include <cmath>
 #include <queue>
 #include <stdexcept>
+#include <string>
 
 namespace hrlnav {
 
@@ -13,6 +14,18 @@ GridPlanner::GridPlanner(const CostMap& cost_map, Connectivity connectivity)
   g_.resize(n);
   parent_.resize(n);
   visit_.assign(n, 0);
+}
+
+void GridPlanner::set_cell_weights(std::vector<float> weights) {
+  if (!weights.empty() && weights.size() != map_->geometry().size()) {
+    throw std::invalid_argument("GridPlanner: " + std::to_string(weights.size()) + " cell weights for " +
+                                std::to_string(map_->geometry().size()) + " cells");
+  }
+  for (const float w : weights) {
+    // >= 1 keeps the octile-distance heuristic admissible (the paths optimal).
+    if (!(w >= 1.0F) || !std::isfinite(w)) throw std::invalid_argument("GridPlanner: cell weights must be finite and >= 1");
+  }
+  weights_ = std::move(weights);
 }
 
 std::optional<GridPath> GridPlanner::plan(Vec2 start, Vec2 goal) {
@@ -68,7 +81,7 @@ std::optional<GridPath> GridPlanner::plan(CellIndex start, CellIndex goal) {
         continue;  // no corner cutting
       }
       const auto ni = static_cast<std::uint32_t>(geo.index(nb));
-      const double step = k < 4 ? 1.0 : std::numbers::sqrt2;
+      const double step = (k < 4 ? 1.0 : std::numbers::sqrt2) * (weights_.empty() ? 1.0 : weights_[ni]);
       const double gn = gc + step;
       if (visit_[ni] == generation_ && g_[ni] <= gn + 1e-9) continue;
       visit_[ni] = generation_;

@@ -13,12 +13,18 @@ enum class Connectivity { kFour, kEight };
 
 struct GridPath {
   std::vector<CellIndex> cells;  ///< start to goal, inclusive
-  double length_m = 0.0;         ///< along the cell centres
+  double length_m = 0.0;         ///< along the cell centres (unweighted)
 };
 
 class GridPlanner {
  public:
   explicit GridPlanner(const CostMap& cost_map, Connectivity connectivity = Connectivity::kFour);
+
+  /// Makes entering cell i cost `weights[i]` times its length (each weight >= 1, one
+  /// per cell of the cost map; empty: every cell costs its length). Plans then find the
+  /// cheapest path, e.g. one that keeps out of a band along the walls where it can.
+  /// Throws std::invalid_argument if the size or a weight is wrong.
+  void set_cell_weights(std::vector<float> weights);
 
   /// Shortest path between two free cells, or nullopt if none exists (or an end is blocked).
   std::optional<GridPath> plan(CellIndex start, CellIndex goal);
@@ -35,6 +41,7 @@ class GridPlanner {
  private:
   const CostMap* map_;
   Connectivity connectivity_;
+  std::vector<float> weights_;  ///< per cell, >= 1; empty: all 1
   std::vector<double> g_;  ///< double: float sums of sqrt(2) steps drift past the stale-entry tolerance
   std::vector<std::uint32_t> parent_;
   std::vector<std::uint32_t> visit_;  ///< generation stamp: avoids clearing g_ per query

@@ -17,6 +17,9 @@ void validate(const RouteGuideConfig& config) {
   positive(config.inflation_m, "inflation_m");
   positive(config.lookahead_m, "lookahead_m");
   positive(config.replan_distance_m, "replan_distance_m");
+  if (!(config.near_wall_weight >= 1.0) || !std::isfinite(config.near_wall_weight)) {
+    throw std::invalid_argument("route guide: near_wall_weight must be a number >= 1");
+  }
   if (!(config.snap_radius_m >= 0.0) || !std::isfinite(config.snap_radius_m)) {
     throw std::invalid_argument("route guide: snap_radius_m must be >= 0 m");
   }
@@ -41,7 +44,18 @@ RouteGuide::RouteGuide(const OccupancyGrid& map, const RouteGuideConfig& config)
       wide_(map, inflated(config_, 1.0)),
       narrow_(map, inflated(config_, 0.5)),
       wide_planner_(wide_, Connectivity::kEight),
-      narrow_planner_(narrow_, Connectivity::kEight) {}
+      narrow_planner_(narrow_, Connectivity::kEight) {
+  // Rising from 1 at the full inflation to near_wall_weight at half of it, so that
+  // a route through a door keeps to its middle.
+  std::vector<float> weights(narrow_.geometry().size(), 1.0F);
+  const double full = config_.inflation_m;
+  for (std::size_t i = 0; i < weights.size(); ++i) {
+    const double c = narrow_.clearance(narrow_.geometry().cell_of(static_cast<std::uint32_t>(i)));
+    const double depth = std::clamp((full - c) / (0.5 * full), 0.0, 1.0);
+    weights[i] = static_cast<float>(1.0 + (config_.near_wall_weight - 1.0) * depth);
+  }
+  narrow_planner_.set_cell_weights(std::move(weights));
+}
 
 bool RouteGuide::reset(Vec2 start, Vec2 goal) {
   goal_ = goal;

@@ -18,6 +18,11 @@ struct RouteGuideConfig {
   /// radius: routes keep the robot clear of walls); where that closes every way
   /// (a narrow door), by half of it.
   double inflation_m = 1.0;
+  /// On such a route a cell costs up to this many times its length the closer it is to
+  /// an obstacle (1 at inflation_m, this at half of it): the route squeezes through the
+  /// door's middle and keeps the full clearance everywhere else it can (at 1 it would
+  /// hug every wall at half of it).
+  double near_wall_weight = 10.0;
   double lookahead_m = 3.0;        ///< arc length from the robot's route point to the carrot
   double replan_distance_m = 1.5;  ///< replan when the robot is farther than this from the route
   double snap_radius_m = 2.0;      ///< how far to look for a free cell when an end lies in the inflation

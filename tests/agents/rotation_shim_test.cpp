@@ -1,0 +1,152 @@
+#include "hrlnav/agents/rotation_shim.hpp"
+
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+#include "hrlnav/agents/safety_shield.hpp"
+#include "support/box_scans.hpp"
+
+namespace hrlnav {
+namespace {
+
+using testing::scan_inside;
+
+const RobotConfig kRobot{};
+const LidarConfig kLidar{};
+const AgentContext kContext{kRobot, kLidar};
+
+/// Always proposes the same command, counts its calls and explains itself with them.
+class ConstantAgent : public Agent {
+ public:
+  explicit ConstantAgent(Twist cmd) : cmd_(cmd) {}
+  std::string spec() const override { return "constant"; }
+  Twist act(const Observation&) override {
+    ++calls_;
+    return cmd_;
+  }
+  std::optional<Explanation> explanation() const override { return Explanation{{"calls"}, {double(calls_)}}; }
+  std::unique_ptr<Agent> clone() const override { return std::make_unique<ConstantAgent>(*this); }
+
+ private:
+  Twist cmd_;
+  int calls_ = 0;
+};
+
+Observation seeing(const std::vector<float>& scan, double goal_distance, double goal_angle) {
+  Observation o;
+  o.scan = scan;
+  o.goal_distance = goal_distance;
+  o.goal_angle = goal_angle;
+  return o;
+}
+
+const std::vector<float> kOpen(static_cast<std::size_t>(kLidar.rays), static_cast<float>(kLidar.max_range));
+
+RotationShimAgent shimmed(Twist proposal, const RotationShimConfig& config = {}) {
+  return RotationShimAgent(std::make_unique<ConstantAgent>(proposal), config, kContext);
+}
+
+TEST(RotationShim, TurnsInPlaceTowardsAGoalBehindAndHandsBackOnceFacingIt) {
+  RotationShimAgent agent = shimmed({0.5, 0.0});
+  // Goal 2 rad to the left, then to the right: a turn in place its way.
+  Twist cmd = agent.act(seeing(kOpen, 5.0, 2.0));
+  EXPECT_EQ(cmd.v, 0.0);
+  EXPECT_GT(cmd.w, 0.0);
+  EXPECT_TRUE(agent.turning());
+  cmd = agent.act(seeing(kOpen, 5.0, -2.0));
+  EXPECT_EQ(cmd.v, 0.0);
+  EXPECT_LT(cmd.w, 0.0);
+  // Hysteresis: between the stop and start angles it keeps turning ...
+  cmd = agent.act(seeing(kOpen, 5.0, -0.6));
+  EXPECT_LT(cmd.w, 0.0);
+  // ... until the goal is within the stop angle; then the policy drives.
+  cmd = agent.act(seeing(kOpen, 5.0, -0.2));
+  EXPECT_EQ(cmd, (Twist{0.5, 0.0}));
+  EXPECT_FALSE(agent.turning());
+  // And a goal between the two angles does not start a turn.
+  cmd = agent.act(seeing(kOpen, 5.0, 0.6));
+  EXPECT_EQ(cmd, (Twist{0.5, 0.0}));
+  EXPECT_EQ(agent.turns(), 3);
+  // The wrapped agent was asked every step (its explanation is of the last one).
+  ASSERT_TRUE(agent.explanation());
+  EXPECT_EQ(agent.explanation()->values.at(0), 5.0);
+}
+
+TEST(RotationShim, LeavesTheGoalNearbyToThePolicy) {
+  RotationShimAgent agent = shimmed({0.3, 0.1});
+  EXPECT_EQ(agent.act(seeing(kOpen, 0.3, 3.0)), (Twist{0.3, 0.1}));
+  EXPECT_EQ(agent.turns(), 0);
+}
+
+TEST(RotationShim, DoesNotTurnWhereTheFootprintWouldSwingIntoAWall) {
+  // Walls 5 cm beside the collision footprint's sides and behind it: a turn in place
+  // swings its corners into them, so the policy's (straight) command goes through.
+  const std::vector<float> scan = scan_inside({kRobot.collision.x_min - 0.05, 10.0, kRobot.collision.y_min - 0.05,
+                                               kRobot.collision.y_max + 0.05});
+  RotationShimAgent agent = shimmed({0.4, 0.0});
+  EXPECT_EQ(agent.act(seeing(scan, 5.0, std::numbers::pi - 0.1)), (Twist{0.4, 0.0}));
+  EXPECT_FALSE(agent.turning());
+}
+
+TEST(RotationShim, TurnsTowardsTheGoalWhenThePolicyIsBlockedFacingPastIt) {
+  // A wall 0.45 m beyond the footprint's front, room on the sides and behind: a
+  // second at full speed would hit it, a turn in place keeps 0.15 m from it (the
+  // front corners swing out to 0.9 m). The goal lies 0.6 rad to the right, inside
+  // the start angle: the shim turns (only with turn_when_blocked).
+  const std::vector<float> scan = scan_inside({-5.0, kRobot.collision.x_max + 0.45, -5.0, 5.0});
+  RotationShimAgent agent = shimmed({0.5, 0.0});
+  const Twist cmd = agent.act(seeing(scan, 4.0, -0.6));
+  EXPECT_EQ(cmd.v, 0.0);
+  EXPECT_LT(cmd.w, 0.0);
+  RotationShimAgent plain = shimmed({0.5, 0.0}, {.turn_when_blocked = false});
+  EXPECT_EQ(plain.act(seeing(scan, 4.0, -0.6)), (Twist{0.5, 0.0}));
+  // Unblocked, the same bearing is left to the policy.
+  RotationShimAgent fresh = shimmed({0.5, 0.0});
+  EXPECT_EQ(fresh.act(seeing(kOpen, 4.0, -0.6)), (Twist{0.5, 0.0}));
+}
+
+TEST(RotationShim, IsFoundBehindAShieldAndResetsItsCount) {
+  ShieldedAgent agent(std::make_unique<RotationShimAgent>(std::make_unique<ConstantAgent>(Twist{0.5, 0.0}),
+                                                          RotationShimConfig{}, kContext),
+                      SafetyShieldConfig{}, kContext);
+  const auto* shim = find_layer<RotationShimAgent>(agent);
+  ASSERT_NE(shim, nullptr);
+  EXPECT_EQ(find_layer<ShieldedAgent>(agent), &agent);
+  EXPECT_EQ(find_layer<ConstantAgent>(agent)->spec(), "constant");
+  agent.act(seeing(kOpen, 5.0, 2.5));
+  EXPECT_EQ(shim->turns(), 1);
+  const std::unique_ptr<Agent> copy = agent.clone();
+  ASSERT_NE(find_layer<RotationShimAgent>(*copy), nullptr);
+  EXPECT_EQ(find_layer<RotationShimAgent>(*copy)->turns(), 1);
+  agent.reset(7);
+  EXPECT_EQ(shim->turns(), 0);
+  EXPECT_EQ(find_layer<RotationShimAgent>(*copy)->turns(), 1) << "the copy is independent";
+}
+
+TEST(RotationShim, RefusesAMalformedConfigNamingTheField) {
+  const auto field_of = [](const RotationShimConfig& c) -> std::string {
+    try {
+      validate(c);
+    } catch (const std::invalid_argument& e) {
+      return e.what();
+    }
+    return "accepted";
+  };
+  EXPECT_NE(field_of({.start_angle_rad = 0.2, .stop_angle_rad = 0.3}).find("start_angle_rad"), std::string::npos);
+  EXPECT_NE(field_of({.stop_angle_rad = -0.1}).find("stop_angle_rad"), std::string::npos);
+  EXPECT_NE(field_of({.turn_rate = 0.0}).find("turn_rate"), std::string::npos);
+  EXPECT_NE(field_of({.margin_m = std::numeric_limits<double>::quiet_NaN()}).find("margin_m"), std::string::npos);
+  EXPECT_NE(field_of({.horizon_s = -1.0}).find("horizon_s"), std::string::npos);
+  EXPECT_EQ(field_of({}), "accepted");
+  EXPECT_THROW(RotationShimAgent(nullptr, {}, kContext), std::invalid_argument);
+  EXPECT_THROW(RotationShimAgent(std::make_unique<ConstantAgent>(Twist{}), {.turn_rate = -1.0}, kContext),
+               std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace hrlnav
