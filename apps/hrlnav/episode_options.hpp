@@ -72,7 +72,10 @@ inline void add_episode_options(CLI::App* cmd, EpisodeOptions& o) {
                 "rotation shim; off: the paper's protocol)");
   cmd->add_option("--shim-angle", o.rotation_shim_config.start_angle_rad,
                   "rotation shim: goal bearing (rad) beyond which the robot turns in place first")
-      ->check(CLI::Range(0.3, 3.14159))->capture_default_str();
+      ->check(CLI::Range(0.0, 3.14159))->capture_default_str();
+  cmd->add_option("--shim-stop-angle", o.rotation_shim_config.stop_angle_rad,
+                  "rotation shim: goal bearing (rad) within which the agent drives again")
+      ->check(CLI::Range(0.0, 3.14159))->capture_default_str();
 }
 
 }  // namespace hrlnav::cli

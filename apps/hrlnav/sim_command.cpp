@@ -28,15 +28,23 @@ void add_sim_command(CLI::App& app) {
     int gif_every = 2;
     double scale = 0.0;
     int max_steps = 0;
+    int record = 0;
   };
   auto args = std::make_shared<Args>();
   add_episode_options(cmd, *args);
-  cmd->add_option("--gif", args->gif, "animated GIF of the first episode");
-  cmd->add_option("--png", args->png, "final frame of the first episode");
+  cmd->add_option("--gif", args->gif, "animated GIF of one episode (--record)");
+  cmd->add_option("--png", args->png, "final frame of that episode");
+  cmd->add_option("--record", args->record,
+                  "which episode the GIF and PNG show (0 = the first; the same seeds as `eval` with the same --seed)")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
   cmd->add_option("--gif-every", args->gif_every, "record every K-th step")->check(CLI::PositiveNumber)->capture_default_str();
   cmd->add_option("--scale", args->scale, "pixels per metre (default: fit about 800 px)");
   cmd->add_option("--max-steps", args->max_steps, "override the scenario's step limit")->check(CLI::PositiveNumber);
   cmd->callback([args] {
+    if (args->record >= args->episodes && (!args->gif.empty() || !args->png.empty())) {
+      throw CLI::ValidationError("--record", "episode " + std::to_string(args->record) + " is not among the " +
+                                                 std::to_string(args->episodes) + " run (--episodes)");
+    }
     Scenario scenario = resolve_scenario(args->scenario);
     if (args->max_steps > 0) scenario.env.max_steps = args->max_steps;
     NavEnv env = scenario.make_env();
@@ -49,7 +57,7 @@ void add_sim_command(CLI::App& app) {
       std::unique_ptr<GifWriter> gif;
       RenderOptions options;
       StepObserver observer;
-      if (k == 0 && !args->gif.empty()) {
+      if (k == args->record && !args->gif.empty()) {
         observer = [&](const NavEnv& e, const StepResult* last) {
           const bool final_step = last != nullptr && (last->terminated || last->truncated);
           if (e.steps() % args->gif_every != 0 && !final_step) return;
@@ -71,7 +79,7 @@ void add_sim_command(CLI::App& app) {
         gif->finish();
         fmt::print("wrote {} ({} frames)\n", args->gif, gif->frames());
       }
-      if (k == 0 && !args->png.empty()) {
+      if (k == args->record && !args->png.empty()) {
         RenderOptions png_options;
         png_options.pixels_per_metre = args->scale > 0.0 ? args->scale : fit_pixels_per_metre(env.world().map->geometry(), 1000.0);
         render_png(scene_of(env), png_options, args->png);

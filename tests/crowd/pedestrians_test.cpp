@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <numbers>
+
 #include <cmath>
 #include <memory>
 
@@ -158,6 +160,37 @@ TEST(Pedestrians, NeverStepIntoAStandingRobotsCollisionFootprintAndGetPastIt) {
   EXPECT_GT(polite.farthest_y, 8.0) << "slid round the robot instead of waiting in front of it";
   // Without the rule the crowd model alone grazes the footprint's corner.
   EXPECT_LT(walk_past_a_standing_robot(false).min_gap, 0.0);
+}
+
+/// A person walking along a 1.8 m corridor (as wide as a door) towards a robot that
+/// stands in it, blocking it: the y of where they are after 60 s.
+double blocked_in_a_narrow_corridor(bool turn_back) {
+  OccupancyGrid g(GridGeometry{400, 100, 0.05, {0, 0}});
+  g.fill_rect({0, 0}, {399, 31}, OccupancyGrid::kOccupied);   // walls below y = 1.6 m
+  g.fill_rect({0, 68}, {399, 99}, OccupancyGrid::kOccupied);  // and above y = 3.4 m
+  auto world = std::make_shared<const World>(std::make_shared<const OccupancyGrid>(g), CostMapConfig{0.25, 0.3});
+  PedestrianConfig pc;
+  pc.scripted = {{{2.0, 2.5}, {18.0, 2.5}, 0.5}};
+  pc.turn_back_when_stuck = turn_back;
+  pc.preferred_jitter = 0.0;
+  Pedestrians peds(pc);
+  Rng rng(1);
+  const Pose2 robot{10.0, 2.5, std::numbers::pi};  // facing them, in the middle of the corridor
+  peds.reset(*world, robot, rng);
+  double x_min_after_blocked = 1e9;
+  for (int s = 0; s < 300; ++s) {
+    peds.step(*world, robot, 0.2, rng);
+    if (s > 150) x_min_after_blocked = std::min(x_min_after_blocked, peds.people()[0].position.x);
+  }
+  return x_min_after_blocked;
+}
+
+TEST(Pedestrians, AScriptedPersonBlockedForGoodTurnsBackInsteadOfStandingThere) {
+  // The robot stands at x = 10 m; the person gets within a metre or so of it, waits
+  // the stuck time (8 s) and walks back towards x = 2 m.
+  EXPECT_LT(blocked_in_a_narrow_corridor(true), 5.0);
+  // Before 2026-12-18 they planned the same route again and stood in front of it.
+  EXPECT_GT(blocked_in_a_narrow_corridor(false), 7.0);
 }
 
 TEST(Pedestrians, BadConfigIsRejected) {

@@ -83,3 +83,35 @@ TEST(AimAt, GivesTheTargetsDistanceAndBearingInTheRobotFrame) {
 
 }  // namespace
 }  // namespace hrlnav
+
+namespace hrlnav {
+namespace {
+
+/// The poses of the robot and the people over an episode of `agent` with `seed`.
+std::vector<Vec2> course(NavEnv& env, Agent& agent, std::uint64_t seed) {
+  std::vector<Vec2> out;
+  run_episode(env, agent, seed, [&](const NavEnv& e, const StepResult*) {
+    out.push_back(e.pose().position());
+    for (const Circle& b : e.population()->bodies()) out.push_back(b.center);
+  });
+  return out;
+}
+
+TEST(RunEpisode, AnEpisodeDoesNotDependOnTheOneBeforeItInTheSameEnvironment) {
+  // Walking people and a robot that drives at them: an episode in a reused
+  // environment is the one a fresh environment gives for its seed, however long
+  // the episode before it ran.
+  PedestrianConfig pc;
+  pc.scripted = {{{12.0, 2.0}, {12.0, 8.0}, 0.4}, {{6.0, 8.0}, {14.0, 2.0}, 0.5}, {{16.0, 5.0}, {4.0, 5.0}, 0.3}};
+  StraightAgent agent{RobotConfig{}};
+  for (const int steps : {5, 40, 150}) {
+    const NavEnvConfig config = testing::fixed_episode(testing::walled_room(400, 200), {2, 5, 0}, {18, 5}, steps);
+    NavEnv fresh(config, std::make_unique<Pedestrians>(pc));
+    NavEnv reused(config, std::make_unique<Pedestrians>(pc));
+    course(reused, agent, 3);
+    EXPECT_EQ(course(reused, agent, 11), course(fresh, agent, 11)) << "episodes of up to " << steps << " steps";
+  }
+}
+
+}  // namespace
+}  // namespace hrlnav

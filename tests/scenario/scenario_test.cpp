@@ -159,6 +159,8 @@ TEST(Scenario, PedestriansKeepOutOfTheRobotsCollisionFootprintUnlessTheScenarioS
   };
   EXPECT_TRUE(parse("").humans.keep_out_of_robot);
   EXPECT_FALSE(parse("human_keep_out_of_robot: false\n").humans.keep_out_of_robot);
+  EXPECT_TRUE(parse("").humans.turn_back_when_stuck);
+  EXPECT_FALSE(parse("human_turn_back_when_stuck: false\n").humans.turn_back_when_stuck);
 }
 
 TEST(Scenario, ValidationErrorsNameTheKey) {
@@ -197,6 +199,7 @@ TEST(Scenario, ValidationErrorsNameTheKey) {
   expect_error(outdoor("human_robot_clearance: -0.1\n"), "human_robot_clearance");
   expect_error(outdoor("human_robot_clearance: far\n"), "human_robot_clearance");
   expect_error(outdoor("human_keep_out_of_robot: sometimes\n"), "human_keep_out_of_robot");
+  expect_error(outdoor("human_turn_back_when_stuck: 3\n"), "human_turn_back_when_stuck");
   expect_error(outdoor("max_steps: 0\n"), "max_steps");
   expect_error(outdoor("end_on_crash: maybe\n"), "end_on_crash");
   expect_error("map: {generate: {type: indoor}}\nrobot: [\n", "yaml");

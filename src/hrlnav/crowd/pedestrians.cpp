@@ -220,7 +220,11 @@ void Pedestrians::step(const World& world, const Pose2& robot, double dt, Rng& r
       p.stuck_timer = 0.0;
       p.stuck_anchor = p.position;
     } else if (p.stuck_timer > config_.stuck_time && p.speed > 0.05) {
-      if (p.scripted) {
+      if (p.scripted && config_.turn_back_when_stuck) {
+        const Vec2 target = p.home;
+        p.home = p.route_goal;
+        plan_route(p, world, target);
+      } else if (p.scripted) {
         plan_route(p, world, p.route_goal);
       } else {
         random_route(p, world, rng);

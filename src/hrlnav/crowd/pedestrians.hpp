@@ -37,6 +37,11 @@ struct PedestrianConfig {
   double waypoint_spacing = 2.0;
   double waypoint_reached = 0.5;  ///< m: move on to the next waypoint within this
   double stuck_time = 8.0;        ///< s without 0.5 m of progress: pick a new route
+  /// Scripted people stuck that long turn back to the other end of their route (they
+  /// give way, as people do in a blocked door) instead of planning the same route
+  /// again and standing there for good. Off: the crowd of the results measured before
+  /// 2026-12-18 (scenario `human_turn_back_when_stuck`).
+  bool turn_back_when_stuck = true;
   /// m/s of random noise on the preferred velocity: breaks the symmetric jams that
   /// reciprocal avoidance can settle into (as the RVO2 examples do).
   double preferred_jitter = 0.05;

@@ -220,7 +220,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source,
   }
   if (!root.IsMap()) r.fail("", "a scenario must be a mapping of keys to values");
   r.only_keys(root, "", {"name", "map", "robot", "humans", "human_speed", "human_robot_clearance",
-                         "human_keep_out_of_robot", "max_steps",
+                         "human_keep_out_of_robot", "human_turn_back_when_stuck", "max_steps",
                          "end_on_crash", "planning_inflation"});
   Scenario s;
   s.source = source;
@@ -248,6 +248,9 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source,
   }
   if (root["human_keep_out_of_robot"]) {
     s.humans.keep_out_of_robot = r.boolean(root["human_keep_out_of_robot"], "human_keep_out_of_robot");
+  }
+  if (root["human_turn_back_when_stuck"]) {
+    s.humans.turn_back_when_stuck = r.boolean(root["human_turn_back_when_stuck"], "human_turn_back_when_stuck");
   }
   if (root["max_steps"]) {
     s.env.max_steps = r.integer(root["max_steps"], "max_steps");
