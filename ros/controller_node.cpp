@@ -5,7 +5,8 @@
 // subscribes map (nav_msgs/OccupancyGrid), keeps the goal in the map frame, follows
 // a route planned on the map (map -> odom from tf) and publishes it on ~route
 // (nav_msgs/Path) and its waypoint on ~waypoint (geometry_msgs/PointStamped). With
-// ~shield a safety shield vets every command against the scan before cmd_vel.
+// ~shield a safety shield vets every command against the scan before cmd_vel; with
+// ~rotation_shim the robot first turns in place towards a goal far to its side.
 // All decisions live in hrlnav::ros_bridge::ControllerCore; this file converts messages.
 #include <geometry_msgs/PointStamped.h>
 #include <geometry_msgs/PoseStamped.h>
@@ -62,6 +63,8 @@ int main(int argc, char** argv) {
   pnh.param("shield", settings.shield, false);
   pnh.param("shield_margin", settings.shield_margin_m, 0.2);
   pnh.param("shield_horizon", settings.shield_horizon_s, 1.0);
+  pnh.param("rotation_shim", settings.rotation_shim, false);
+  pnh.param("shim_angle", settings.shim_angle_rad, 1.0);
   pnh.param<std::string>("map_frame", map_frame, "map");
   if (!(rate_hz > 0.0)) {
     ROS_FATAL("~rate must be positive, got %f", rate_hz);

@@ -189,7 +189,7 @@ TEST(Pedestrians, AScriptedPersonBlockedForGoodTurnsBackInsteadOfStandingThere) 
   // The robot stands at x = 10 m; the person gets within a metre or so of it, waits
   // the stuck time (8 s) and walks back towards x = 2 m.
   EXPECT_LT(blocked_in_a_narrow_corridor(true), 5.0);
-  // Before 2026-12-18 they planned the same route again and stood in front of it.
+  // By default they plan the same route again and stand in front of it.
   EXPECT_GT(blocked_in_a_narrow_corridor(false), 7.0);
 }
 

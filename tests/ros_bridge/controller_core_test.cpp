@@ -145,6 +145,25 @@ TEST(Controller, TheShieldSlowsAStraightAgentBeforeAnObstacleAhead) {
   EXPECT_THROW(ControllerCore{settings}, std::invalid_argument);
 }
 
+TEST(Controller, TheRotationShimTurnsInPlaceTowardsAGoalBehind) {
+  // Open all round, the goal 5 m behind the robot: "straight" would drive off in an
+  // arc; behind the shim the robot turns on the spot first, and says so.
+  ControllerSettings settings{"dwa", 0.5, 0.5};
+  settings.rotation_shim = true;
+  settings.shield = true;
+  ControllerCore shimmed(settings);
+  shimmed.set_goal(-5.0, 0.0);
+  shimmed.on_scan(full_scan(512, 10.0F, 0.0));
+  shimmed.on_odom(OdomData{0.0, 0.0, 0.0, 0.0, 0.0, 0.0});
+  const ControlOutput c = shimmed.update(0.1);
+  EXPECT_TRUE(c.driving);
+  EXPECT_TRUE(c.shim_turning);
+  EXPECT_EQ(c.v, 0.0);
+  EXPECT_GT(std::abs(c.w), 0.1);
+  settings.shim_angle_rad = -1.0;
+  EXPECT_THROW(ControllerCore{settings}, std::invalid_argument);
+}
+
 TEST_F(ControllerTest, NeverNanAlwaysWithinLimits) {
   controller.set_goal(3.0, 2.0);
   for (int i = 0; i < 50; ++i) {

@@ -159,8 +159,8 @@ TEST(Scenario, PedestriansKeepOutOfTheRobotsCollisionFootprintUnlessTheScenarioS
   };
   EXPECT_TRUE(parse("").humans.keep_out_of_robot);
   EXPECT_FALSE(parse("human_keep_out_of_robot: false\n").humans.keep_out_of_robot);
-  EXPECT_TRUE(parse("").humans.turn_back_when_stuck);
-  EXPECT_FALSE(parse("human_turn_back_when_stuck: false\n").humans.turn_back_when_stuck);
+  EXPECT_FALSE(parse("").humans.turn_back_when_stuck);
+  EXPECT_TRUE(parse("human_turn_back_when_stuck: true\n").humans.turn_back_when_stuck);
 }
 
 TEST(Scenario, ValidationErrorsNameTheKey) {

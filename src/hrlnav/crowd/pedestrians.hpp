@@ -39,9 +39,9 @@ struct PedestrianConfig {
   double stuck_time = 8.0;        ///< s without 0.5 m of progress: pick a new route
   /// Scripted people stuck that long turn back to the other end of their route (they
   /// give way, as people do in a blocked door) instead of planning the same route
-  /// again and standing there for good. Off: the crowd of the results measured before
-  /// 2026-12-18 (scenario `human_turn_back_when_stuck`).
-  bool turn_back_when_stuck = true;
+  /// again (scenario `human_turn_back_when_stuck`). Off by default: in the built-in
+  /// corridor they then walk ahead of the robot the whole way (docs/CROWD.md).
+  bool turn_back_when_stuck = false;
   /// m/s of random noise on the preferred velocity: breaks the symmetric jams that
   /// reciprocal avoidance can settle into (as the RVO2 examples do).
   double preferred_jitter = 0.05;

@@ -53,6 +53,11 @@ struct ControllerSettings {
   bool shield = false;
   double shield_margin_m = 0.2;
   double shield_horizon_s = 1.0;
+  /// Put hrlnav::RotationShimAgent in front of the agent: turn in place towards the
+  /// goal or waypoint while it lies more than `shim_angle_rad` to the side (as
+  /// `hrlnav eval --rotation-shim`; behind the shield its turns keep the shield's margin).
+  bool rotation_shim = false;
+  double shim_angle_rad = 1.0;
 };
 
 struct ControlOutput {
@@ -64,6 +69,7 @@ struct ControlOutput {
   /// "no map pose" (no map -> odom transform), "no route to goal".
   std::string reason;
   bool shield_intervened = false;  ///< with the shield: it changed the agent's command
+  bool shim_turning = false;       ///< with the rotation shim: it turned the robot in place
   std::vector<std::string> explanation_names;
   std::vector<double> explanation;
   /// With the route guide: where the agent is heading (map frame), and the whole
