@@ -3,10 +3,12 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <memory>
 #include <utility>
 #include <vector>
 
 #include "hrlnav/agents/dwa.hpp"
+#include "hrlnav/agents/rotation_shim.hpp"
 #include "hrlnav/agents/safety_shield.hpp"
 #include "hrlnav/planning/route_guide.hpp"
 #include "hrlnav/scenario/scenario.hpp"
@@ -76,26 +78,45 @@ void BM_ShieldVeto(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
 }
 
-/// The mall's first episode and a route guide on its map (the cost maps are built
-/// once, as in an episode).
-struct MallRoute {
-  Scenario mall = resolve_scenario("mall");
-  NavEnv env = mall.make_env();
+/// A built-in world's first episode and a route guide on its map (the cost maps are
+/// built once, as in an episode).
+struct WorldRoute {
+  explicit WorldRoute(const char* world = "mall") : scenario(resolve_scenario(world)) {}
+  Scenario scenario;
+  NavEnv env = scenario.make_env();
   Vec2 start = (env.reset(1), env.pose().position());
   Vec2 goal = env.goal();
   RouteGuide guide{*env.world().map};
 };
 
-/// One A* route across the mall, start to goal: what a (re)plan costs.
-void BM_RoutePlan(benchmark::State& state) {
-  MallRoute m;
+/// One A* route start to goal: what a (re)plan costs. In the mall the plan keeps
+/// the full inflation; in the building it has to take the doors, so it is the second
+/// search, on the weighted cost map, after the first found no way.
+void BM_RoutePlan(benchmark::State& state, const char* world) {
+  WorldRoute m(world);
   for (auto _ : state) benchmark::DoNotOptimize(m.guide.reset(m.start, m.goal));
+  if (!m.guide.has_route()) state.SkipWithError("no route");
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
+}
+
+/// The rotation shim deciding to turn in place (the goal behind, open all round):
+/// the proposal's rollout and the turn's, on top of the wrapped agent's act().
+void BM_ShimTurn(benchmark::State& state) {
+  const LidarConfig lidar;
+  const std::vector<float> open(static_cast<std::size_t>(Lidar(lidar).rays()), static_cast<float>(lidar.max_range));
+  RotationShimAgent shim(std::make_unique<IdleAgent>(), {}, {RobotConfig{}, lidar});
+  Observation obs;
+  obs.scan = open;
+  obs.goal_distance = 5.0;
+  obs.goal_angle = 2.5;
+  for (auto _ : state) benchmark::DoNotOptimize(shim.act(obs));
+  if (!shim.turning()) state.SkipWithError("the shim did not turn");
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
 }
 
 /// The per-step cost: the waypoint for robot positions along that route.
 void BM_RouteTarget(benchmark::State& state) {
-  MallRoute m;
+  WorldRoute m("mall");
   m.guide.reset(m.start, m.goal);
   const std::vector<Vec2> route = m.guide.route();
   std::size_t k = 0;
@@ -117,7 +138,9 @@ void register_agent_benchmarks() {
   benchmark::RegisterBenchmark("agent/dwa", BM_DwaAct)->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("shield/pass_mall", BM_ShieldPass)->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("shield/veto_wall", BM_ShieldVeto)->Unit(benchmark::kMicrosecond);
-  benchmark::RegisterBenchmark("route/plan_mall", BM_RoutePlan)->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("route/plan_mall", BM_RoutePlan, "mall")->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("route/plan_building", BM_RoutePlan, "building")->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("shim/turn", BM_ShimTurn)->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("route/target_mall", BM_RouteTarget)->Unit(benchmark::kMicrosecond);
 }
 
