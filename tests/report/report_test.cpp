@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "../eval/explaining_agent.hpp"
+#include "hrlnav/agents/rotation_shim.hpp"
 #include "hrlnav/core/atomic_file.hpp"
 #include "hrlnav/core/error.hpp"
 #include "hrlnav/eval/evaluation.hpp"
@@ -75,6 +76,15 @@ TEST(Report, AShieldedRunIsLabelledApart) {
   fs::remove_all(out);
   (void)make_report(runs, out);
   EXPECT_NE(read_file(out / "results.md").find("| mall | straight+shield | 3 |"), std::string::npos);
+}
+
+TEST(Report, ARunBehindARotationShimAndAShieldIsLabelledSo) {
+  const AgentContext context;
+  const ShieldedAgent agent(
+      std::make_unique<RotationShimAgent>(std::make_unique<StraightAgent>(RobotConfig{}), RotationShimConfig{}, context),
+      {}, context);
+  const std::vector<EvalData> runs = {load_eval_dir(eval_to("mall", agent, "mall_straight_shim_shield"))};
+  EXPECT_EQ(runs[0].agent, "straight+shield+shim");
 }
 
 TEST(Report, AgentLabelsKeepTheSpecButShortenFiles) {
