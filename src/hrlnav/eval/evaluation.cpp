@@ -220,30 +220,31 @@ std::string summary_json(const EvalRun& run, const EvalSummary& s) {
   } else {
     j["route_guide"] = nullptr;
   }
-  if (run.shield) {
-    double steps = 0.0, changed = 0.0;
+  // The share of all steps of the run at which a layer acted (count() per episode).
+  const auto share_of_steps = [&](auto count) {
+    double steps = 0.0, acted = 0.0;
     for (const EpisodeRecord& e : run.episodes) {
       steps += e.result.steps;
-      changed += e.result.shield_interventions;
+      acted += count(e.result);
     }
-    j["safety_shield"] = {{"horizon_s", run.shield->horizon_s},
-                          {"margin_m", run.shield->margin_m},
-                          {"intervention_rate", steps > 0.0 ? changed / steps : 0.0}};
+    return steps > 0.0 ? acted / steps : 0.0;
+  };
+  if (run.shield) {
+    j["safety_shield"] = {
+        {"horizon_s", run.shield->horizon_s},
+        {"margin_m", run.shield->margin_m},
+        {"intervention_rate", share_of_steps([](const EpisodeResult& r) { return r.shield_interventions; })}};
   } else {
     j["safety_shield"] = nullptr;
   }
   if (run.rotation_shim) {
-    double steps = 0.0, turned = 0.0;
-    for (const EpisodeRecord& e : run.episodes) {
-      steps += e.result.steps;
-      turned += e.result.shim_turns;
-    }
-    j["rotation_shim"] = {{"start_angle_rad", run.rotation_shim->start_angle_rad},
-                          {"stop_angle_rad", run.rotation_shim->stop_angle_rad},
-                          {"turn_when_blocked", run.rotation_shim->turn_when_blocked},
-                          {"margin_m", run.rotation_shim->margin_m},
-                          {"turn_rate_rad_s", run.rotation_shim->turn_rate},
-                          {"share_of_steps_turning", steps > 0.0 ? turned / steps : 0.0}};
+    j["rotation_shim"] = {
+        {"start_angle_rad", run.rotation_shim->start_angle_rad},
+        {"stop_angle_rad", run.rotation_shim->stop_angle_rad},
+        {"turn_when_blocked", run.rotation_shim->turn_when_blocked},
+        {"margin_m", run.rotation_shim->margin_m},
+        {"turn_rate_rad_s", run.rotation_shim->turn_rate},
+        {"share_of_steps_turning", share_of_steps([](const EpisodeResult& r) { return r.shim_turns; })}};
   } else {
     j["rotation_shim"] = nullptr;
   }
