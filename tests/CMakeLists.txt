@@ -106,6 +106,14 @@ add_test(NAME cli.shipped_far_pair_crosses_corridor COMMAND hrlnav eval --scenar
   --out ${CMAKE_CURRENT_BINARY_DIR}/cli_shipped_far_pair)
 set_tests_properties(cli.shipped_far_pair_crosses_corridor PROPERTIES
   PASS_REGULAR_EXPRESSION "success +(5[0-9]|[6-9][0-9]|100)[0-9.]* %")
+# The doors pair behind the deployment stack in the built-in building (docs/RESULTS.md,
+# "The deployment stack": 57 % of 100 episodes); at least 3 of these 6 must arrive (4 here).
+add_test(NAME cli.shipped_doors_pair_crosses_building_behind_the_stack COMMAND hrlnav eval --scenario building
+  --episodes 6 --seed 1 --jobs 2 --quiet --route-guide --rotation-shim --shield --shield-margin 0.1
+  --agent hrl:${PROJECT_SOURCE_DIR}/models/high_doors.pt:${PROJECT_SOURCE_DIR}/models/skills_doors.pt
+  --out ${CMAKE_CURRENT_BINARY_DIR}/cli_shipped_doors_pair_stack)
+set_tests_properties(cli.shipped_doors_pair_crosses_building_behind_the_stack PROPERTIES
+  PASS_REGULAR_EXPRESSION "success +(5[0-9]|[6-9][0-9]|100)[0-9.]* %")
 add_test(NAME cli.train_low_bad_config COMMAND hrlnav train low --config ${CMAKE_CURRENT_SOURCE_DIR}/data/train_low_bad.yaml
   --out ${CMAKE_CURRENT_BINARY_DIR}/cli_train_bad)
 set_tests_properties(cli.train_low_bad_config PROPERTIES PASS_REGULAR_EXPRESSION "train_low_bad.yaml: schedule.updates_per_epoch: must not be negative")
