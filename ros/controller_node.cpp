@@ -195,6 +195,7 @@ int main(int argc, char** argv) {
     cmd.angular.z = out.w;
     cmd_pub.publish(cmd);
     if (out.shield_intervened) ROS_INFO_THROTTLE(5.0, "hrlnav_controller: the safety shield changed the command");
+    if (out.shim_turning) ROS_DEBUG_THROTTLE(5.0, "hrlnav_controller: the rotation shim turns the robot in place");
     if (out.reason != last_reason) {
       std_msgs::String st;
       st.data = out.reason;
