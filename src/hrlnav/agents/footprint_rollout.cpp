@@ -42,6 +42,17 @@ double FootprintRollout::clearance_at(const Pose2& pose, const Rect& footprint) 
 
 double FootprintRollout::clearance_here(const Rect& footprint) const { return clearance_at({}, footprint); }
 
+double FootprintRollout::required_clearance(const Rect& footprint, double margin) const {
+  const double here = clearance_here(footprint);
+  return here < 0.0 ? 0.0 : std::min(margin, here - 1e-3);
+}
+
+bool FootprintRollout::keeps_clear(Twist cmd, double duration, double step, const Rect& footprint,
+                                   double required) const {
+  const double c = clearance(cmd, duration, step, footprint);
+  return c >= 0.0 && c >= required;
+}
+
 double FootprintRollout::clearance(Twist cmd, double duration, double step, const Rect& footprint, Pose2* end) const {
   RobotConfig kinematics = robot_;
   kinematics.dt = step;

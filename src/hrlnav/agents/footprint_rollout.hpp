@@ -32,6 +32,12 @@ class FootprintRollout {
   double clearance(Twist cmd, double duration, double step, const Rect& footprint, Pose2* end = nullptr) const;
   /// The same at the current pose (the robot frame's origin).
   double clearance_here(const Rect& footprint) const;
+  /// The clearance a command must keep to be safe here: `margin`, or, where the robot
+  /// is already closer than that (a narrow door), no less than now; 0 if the scan is
+  /// inside the footprint already.
+  double required_clearance(const Rect& footprint, double margin) const;
+  /// Whether driving `cmd` for `duration` (poses every `step`) keeps `required` from the points.
+  bool keeps_clear(Twist cmd, double duration, double step, const Rect& footprint, double required) const;
 
  private:
   /// Distance from `footprint` at `pose` to the nearest point; -1 if one is inside.

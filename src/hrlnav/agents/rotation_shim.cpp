@@ -65,13 +65,9 @@ Twist RotationShimAgent::act(const Observation& observation) {
     return proposal;
   }
   rollout_.set_scan(observation.scan, config_.scan_range_m);
-  // Where the robot is already inside the margin (a narrow door), a command may go
-  // on as long as it gets no closer.
-  const double here = rollout_.clearance_here(robot_.collision);
-  const double required = here < 0.0 ? 0.0 : std::min(config_.margin_m, here - 1e-3);
+  const double required = rollout_.required_clearance(robot_.collision, config_.margin_m);
   const auto keeps_clear = [&](const Twist& cmd) {
-    const double c = rollout_.clearance(cmd, config_.horizon_s, robot_.dt, robot_.collision);
-    return c >= 0.0 && c >= required;
+    return rollout_.keeps_clear(cmd, config_.horizon_s, robot_.dt, robot_.collision, required);
   };
   // Engaged far off the goal's bearing, and also nearer to it when the policy's own
   // command is blocked (it would stand at a door jamb, facing past the door).

@@ -24,16 +24,14 @@ SafetyShield::SafetyShield(const SafetyShieldConfig& config, const RobotConfig& 
 }
 
 bool SafetyShield::safe(const Twist& cmd, double required) const {
-  const double c = rollout_.clearance(cmd, config_.horizon_s, robot_.dt, robot_.collision);
-  return c >= 0.0 && c >= required;
+  return rollout_.keeps_clear(cmd, config_.horizon_s, robot_.dt, robot_.collision, required);
 }
 
 Twist SafetyShield::filter(const std::vector<float>& scan, const Twist& proposal) {
   rollout_.set_scan(scan, config_.scan_range_m);
   // Where the robot is already inside the margin (a narrow door), it may go on as
   // long as it gets no closer; otherwise it keeps the margin.
-  const double here = rollout_.clearance_here(robot_.collision);
-  const double required = here < 0.0 ? 0.0 : std::min(config_.margin_m, here - 1e-3);
+  const double required = rollout_.required_clearance(robot_.collision, config_.margin_m);
   intervened_ = false;
   if (safe(proposal, required)) return proposal;
   intervened_ = true;
