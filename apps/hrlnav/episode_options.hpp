@@ -8,8 +8,7 @@
 #include <optional>
 #include <string>
 
-#include "hrlnav/agents/rotation_shim.hpp"
-#include "hrlnav/agents/safety_shield.hpp"
+#include "hrlnav/agents/deployment_layers.hpp"
 #include "hrlnav/hierarchy/hrl_agent.hpp"
 #include "hrlnav/planning/route_guide.hpp"
 #include "hrlnav/scenario/scenario.hpp"
@@ -36,15 +35,10 @@ struct EpisodeOptions {
   /// front of it; behind the safety shield with --shield, which vets the turns too).
   std::unique_ptr<Agent> make_agent_for(const Scenario& s) const {
     const AgentContext context{s.env.robot, s.env.lidar};
-    std::unique_ptr<Agent> a = make_navigation_agent(agent, context);
-    if (rotation_shim) {
-      // Behind the shield the turns keep its margin: a turn it would veto is none.
-      RotationShimConfig shim = rotation_shim_config;
-      if (shield) shim.margin_m = shield_config.margin_m;
-      a = std::make_unique<RotationShimAgent>(std::move(a), shim, context);
-    }
-    if (shield) a = std::make_unique<ShieldedAgent>(std::move(a), shield_config, context);
-    return a;
+    DeploymentLayers layers;
+    if (rotation_shim) layers.rotation_shim = rotation_shim_config;
+    if (shield) layers.shield = shield_config;
+    return with_layers(make_navigation_agent(agent, context), layers, context);
   }
 };
 

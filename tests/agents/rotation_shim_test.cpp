@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "hrlnav/agents/deployment_layers.hpp"
 #include "hrlnav/agents/safety_shield.hpp"
 #include "support/box_scans.hpp"
 
@@ -126,6 +127,26 @@ TEST(RotationShim, IsFoundBehindAShieldAndResetsItsCount) {
   agent.reset(7);
   EXPECT_EQ(shim->turns(), 0);
   EXPECT_EQ(find_layer<RotationShimAgent>(*copy)->turns(), 1) << "the copy is independent";
+}
+
+TEST(DeploymentLayers, PutTheShimInsideTheShieldWithTheShieldsMargin) {
+  const std::unique_ptr<Agent> bare = with_layers(std::make_unique<ConstantAgent>(Twist{0.5, 0.0}), {}, kContext);
+  EXPECT_EQ(bare->wrapped(), nullptr) << "no layers: the agent itself";
+  const std::unique_ptr<Agent> both = with_layers(std::make_unique<ConstantAgent>(Twist{0.5, 0.0}),
+                                                  {RotationShimConfig{.margin_m = 0.05}, SafetyShieldConfig{.margin_m = 0.15}},
+                                                  kContext);
+  const auto* shield = dynamic_cast<const ShieldedAgent*>(both.get());
+  ASSERT_NE(shield, nullptr) << "the shield is outermost: it vets the shim's turns";
+  const auto* shim = dynamic_cast<const RotationShimAgent*>(shield->wrapped());
+  ASSERT_NE(shim, nullptr);
+  EXPECT_DOUBLE_EQ(shim->config().margin_m, 0.15);
+  EXPECT_EQ(shim->wrapped()->spec(), "constant");
+  const std::unique_ptr<Agent> shim_only =
+      with_layers(std::make_unique<ConstantAgent>(Twist{}), {RotationShimConfig{.margin_m = 0.05}, std::nullopt}, kContext);
+  EXPECT_DOUBLE_EQ(find_layer<RotationShimAgent>(*shim_only)->config().margin_m, 0.05);
+  EXPECT_THROW(with_layers(std::make_unique<ConstantAgent>(Twist{}), {std::nullopt, SafetyShieldConfig{.margin_m = -1.0}},
+                           kContext),
+               std::invalid_argument);
 }
 
 TEST(RotationShim, RefusesAMalformedConfigNamingTheField) {

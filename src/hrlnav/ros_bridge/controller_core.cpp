@@ -6,8 +6,7 @@
 #include <optional>
 #include <stdexcept>
 
-#include "hrlnav/agents/rotation_shim.hpp"
-#include "hrlnav/agents/safety_shield.hpp"
+#include "hrlnav/agents/deployment_layers.hpp"
 #include "hrlnav/hierarchy/hrl_agent.hpp"
 #include "hrlnav/planning/route_guide.hpp"
 
@@ -96,17 +95,16 @@ ControllerCore::ControllerCore(const ControllerSettings& settings) : impl_(std::
     }
   }
   impl_->settings = settings;
-  impl_->agent = make_navigation_agent(settings.agent, impl_->context);
+  DeploymentLayers layers;
   if (settings.rotation_shim) {
     RotationShimConfig shim{.start_angle_rad = settings.shim_angle_rad};
-    if (settings.shield) shim.margin_m = settings.shield_margin_m;
     shim.stop_angle_rad = std::min(shim.stop_angle_rad, shim.start_angle_rad);
-    impl_->agent = std::make_unique<RotationShimAgent>(std::move(impl_->agent), shim, impl_->context);
+    layers.rotation_shim = shim;
   }
   if (settings.shield) {
-    const SafetyShieldConfig shield{.horizon_s = settings.shield_horizon_s, .margin_m = settings.shield_margin_m};
-    impl_->agent = std::make_unique<ShieldedAgent>(std::move(impl_->agent), shield, impl_->context);
+    layers.shield = SafetyShieldConfig{.horizon_s = settings.shield_horizon_s, .margin_m = settings.shield_margin_m};
   }
+  impl_->agent = with_layers(make_navigation_agent(settings.agent, impl_->context), layers, impl_->context);
   impl_->agent->reset(0);
 }
 
@@ -211,7 +209,7 @@ ControlOutput ControllerCore::update(double now) {
   out.driving = true;
   out.reason = "driving";
   if (const auto* shim = find_layer<RotationShimAgent>(*s.agent)) out.shim_turning = shim->turning();
-  if (const auto* shielded = dynamic_cast<const ShieldedAgent*>(s.agent.get())) {
+  if (const auto* shielded = find_layer<ShieldedAgent>(*s.agent)) {
     out.shield_intervened = shielded->last_intervened();
   }
   if (const auto ex = s.agent->explanation()) {
