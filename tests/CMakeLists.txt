@@ -41,6 +41,14 @@ add_test(NAME cli.sim_corridor_random COMMAND hrlnav sim --scenario corridor --a
 set_tests_properties(cli.sim_corridor_random PROPERTIES PASS_REGULAR_EXPRESSION "corridor: 2 episodes of 'random'")
 add_test(NAME cli.sim_unknown_scenario COMMAND hrlnav sim --scenario atlantis)
 set_tests_properties(cli.sim_unknown_scenario PROPERTIES PASS_REGULAR_EXPRESSION "atlantis: scenario: no built-in world")
+add_test(NAME cli.sim_record_beyond_the_episodes COMMAND hrlnav sim --scenario mall --agent straight --episodes 2
+  --record 3 --png ${CMAKE_CURRENT_BINARY_DIR}/cli_record_beyond.png)
+set_tests_properties(cli.sim_record_beyond_the_episodes PROPERTIES
+  PASS_REGULAR_EXPRESSION "--record: episode 3 is not among the 2 run")
+add_test(NAME cli.sim_shim_angle_below_its_stop_angle COMMAND hrlnav sim --scenario mall --agent straight --episodes 1
+  --rotation-shim --shim-angle 0.1)
+set_tests_properties(cli.sim_shim_angle_below_its_stop_angle PROPERTIES
+  PASS_REGULAR_EXPRESSION "rotation shim: start_angle_rad must be in \\[stop_angle_rad, pi\\]")
 hrlnav_test(ros_bridge SOURCES ros_bridge/controller_core_test.cpp DEPS hrlnav::ros_bridge)
 hrlnav_test(learn SOURCES learn/tanh_gaussian_test.cpp learn/networks_test.cpp learn/replay_buffer_test.cpp
   learn/sac_test.cpp DEPS hrlnav::learn)
