@@ -6,7 +6,8 @@
 // a route planned on the map (map -> odom from tf) and publishes it on ~route
 // (nav_msgs/Path) and its waypoint on ~waypoint (geometry_msgs/PointStamped). With
 // ~shield a safety shield vets every command against the scan before cmd_vel; with
-// ~rotation_shim the robot first turns in place towards a goal far to its side.
+// ~rotation_shim the robot first turns in place towards a goal far to its side; with
+// ~back_up it backs up a little after standing still for ~back_up_after seconds.
 // All decisions live in hrlnav::ros_bridge::ControllerCore; this file converts messages.
 #include <geometry_msgs/PointStamped.h>
 #include <geometry_msgs/PoseStamped.h>
@@ -65,6 +66,10 @@ int main(int argc, char** argv) {
   pnh.param("shield_horizon", settings.shield_horizon_s, 1.0);
   pnh.param("rotation_shim", settings.rotation_shim, false);
   pnh.param("shim_angle", settings.shim_angle_rad, 1.0);
+  pnh.param("back_up", settings.back_up, false);
+  pnh.param("back_up_after", settings.back_up_after_s, 2.0);
+  pnh.param("back_up_distance", settings.back_up_distance_m, 0.5);
+  pnh.param("back_up_speed", settings.back_up_speed, 0.2);
   pnh.param<std::string>("map_frame", map_frame, "map");
   if (!(rate_hz > 0.0)) {
     ROS_FATAL("~rate must be positive, got %f", rate_hz);
@@ -196,6 +201,7 @@ int main(int argc, char** argv) {
     cmd_pub.publish(cmd);
     if (out.shield_intervened) ROS_INFO_THROTTLE(5.0, "hrlnav_controller: the safety shield changed the command");
     if (out.shim_turning) ROS_DEBUG_THROTTLE(5.0, "hrlnav_controller: the rotation shim turns the robot in place");
+    if (out.backing_up) ROS_INFO_THROTTLE(5.0, "hrlnav_controller: stuck, backing up");
     if (out.reason != last_reason) {
       std_msgs::String st;
       st.data = out.reason;

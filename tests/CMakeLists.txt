@@ -32,7 +32,7 @@ set_tests_properties(cli.render_outdoor PROPERTIES PASS_REGULAR_EXPRESSION "wrot
 
 hrlnav_test(crowd SOURCES crowd/orca_test.cpp crowd/pedestrians_test.cpp DEPS hrlnav::crowd)
 hrlnav_test(scenario SOURCES scenario/scenario_test.cpp DEPS hrlnav::scenario)
-hrlnav_test(agents SOURCES agents/agent_test.cpp agents/dwa_test.cpp agents/safety_shield_test.cpp agents/rotation_shim_test.cpp DEPS hrlnav::agents hrlnav::eval)
+hrlnav_test(agents SOURCES agents/agent_test.cpp agents/dwa_test.cpp agents/safety_shield_test.cpp agents/rotation_shim_test.cpp agents/back_up_recovery_test.cpp DEPS hrlnav::agents hrlnav::eval)
 hrlnav_test(eval SOURCES eval/episode_test.cpp eval/evaluation_test.cpp DEPS hrlnav::eval hrlnav::crowd nlohmann_json::nlohmann_json)
 hrlnav_test(report SOURCES report/report_test.cpp report/notable_moments_test.cpp DEPS hrlnav::report hrlnav::eval)
 

@@ -3,6 +3,7 @@
 // scenario, which agent, how many episodes, which seed.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -26,18 +27,29 @@ struct EpisodeOptions {
   SafetyShieldConfig shield_config;
   bool rotation_shim = false;
   RotationShimConfig rotation_shim_config;
+  bool back_up = false;
+  BackUpConfig back_up_config;
+
+  /// The scenario; with --back-up its robot may drive backwards at the recovery's speed.
+  Scenario load_scenario() const {
+    Scenario s = resolve_scenario(scenario);
+    if (back_up) s.env.robot.reverse_max = std::max(s.env.robot.reverse_max, back_up_config.speed);
+    return s;
+  }
 
   std::optional<RouteGuideConfig> route_or_none() const {
     return route_guide ? std::optional<RouteGuideConfig>(route) : std::nullopt;
   }
 
   /// The agent, made for the scenario's robot and sensor (with --rotation-shim in
-  /// front of it; behind the safety shield with --shield, which vets the turns too).
+  /// front of it; behind the safety shield with --shield, which vets the turns too;
+  /// with --back-up, a recovery round all of them).
   std::unique_ptr<Agent> make_agent_for(const Scenario& s) const {
     const AgentContext context{s.env.robot, s.env.lidar};
     DeploymentLayers layers;
     if (rotation_shim) layers.rotation_shim = rotation_shim_config;
     if (shield) layers.shield = shield_config;
+    if (back_up) layers.back_up = back_up_config;
     return with_layers(make_navigation_agent(agent, context), layers, context);
   }
 };
@@ -70,6 +82,16 @@ inline void add_episode_options(CLI::App* cmd, EpisodeOptions& o) {
   cmd->add_option("--shim-stop-angle", o.rotation_shim_config.stop_angle_rad,
                   "rotation shim: goal bearing (rad) within which the agent drives again")
       ->check(CLI::Range(0.0, 3.14159))->capture_default_str();
+  cmd->add_flag("--back-up", o.back_up,
+                "when the robot has stood still for --back-up-after seconds (wedged at a door jamb, face to face "
+                "with someone), back up --back-up-distance metres, turning towards the goal, where the scan "
+                "leaves room behind (as Nav2's BackUp recovery; off: the paper's protocol, which never reverses)");
+  cmd->add_option("--back-up-after", o.back_up_config.stuck_time_s, "back-up recovery: seconds standing still before it backs up")
+      ->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--back-up-distance", o.back_up_config.distance_m, "back-up recovery: metres backed up each time")
+      ->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--back-up-speed", o.back_up_config.speed, "back-up recovery: m/s backwards")
+      ->check(CLI::PositiveNumber)->capture_default_str();
 }
 
 }  // namespace hrlnav::cli

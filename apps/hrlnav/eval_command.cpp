@@ -30,7 +30,7 @@ void add_eval_command(CLI::App& app) {
   cmd->add_flag("--json", args->json, "print the summary as JSON");
   cmd->add_flag("--quiet", args->quiet, "no progress line");
   cmd->callback([args] {
-    const Scenario scenario = resolve_scenario(args->scenario);
+    const Scenario scenario = args->load_scenario();
     const std::unique_ptr<Agent> agent = args->make_agent_for(scenario);
     EvalOptions options;
     options.episodes = args->episodes;

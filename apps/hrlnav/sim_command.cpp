@@ -45,7 +45,7 @@ void add_sim_command(CLI::App& app) {
       throw CLI::ValidationError("--record", "episode " + std::to_string(args->record) + " is not among the " +
                                                  std::to_string(args->episodes) + " run (--episodes)");
     }
-    Scenario scenario = resolve_scenario(args->scenario);
+    Scenario scenario = args->load_scenario();
     if (args->max_steps > 0) scenario.env.max_steps = args->max_steps;
     NavEnv env = scenario.make_env();
     const std::unique_ptr<Agent> agent = args->make_agent_for(scenario);

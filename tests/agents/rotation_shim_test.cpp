@@ -11,40 +11,18 @@
 #include "hrlnav/agents/deployment_layers.hpp"
 #include "hrlnav/agents/safety_shield.hpp"
 #include "support/box_scans.hpp"
+#include "support/constant_agent.hpp"
 
 namespace hrlnav {
 namespace {
 
+using testing::ConstantAgent;
 using testing::scan_inside;
+using testing::seeing;
 
 const RobotConfig kRobot{};
 const LidarConfig kLidar{};
 const AgentContext kContext{kRobot, kLidar};
-
-/// Always proposes the same command, counts its calls and explains itself with them.
-class ConstantAgent : public Agent {
- public:
-  explicit ConstantAgent(Twist cmd) : cmd_(cmd) {}
-  std::string spec() const override { return "constant"; }
-  Twist act(const Observation&) override {
-    ++calls_;
-    return cmd_;
-  }
-  std::optional<Explanation> explanation() const override { return Explanation{{"calls"}, {double(calls_)}}; }
-  std::unique_ptr<Agent> clone() const override { return std::make_unique<ConstantAgent>(*this); }
-
- private:
-  Twist cmd_;
-  int calls_ = 0;
-};
-
-Observation seeing(const std::vector<float>& scan, double goal_distance, double goal_angle) {
-  Observation o;
-  o.scan = scan;
-  o.goal_distance = goal_distance;
-  o.goal_angle = goal_angle;
-  return o;
-}
 
 const std::vector<float> kOpen(static_cast<std::size_t>(kLidar.rays), static_cast<float>(kLidar.max_range));
 

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "explaining_agent.hpp"
+#include "hrlnav/agents/deployment_layers.hpp"
 #include "hrlnav/core/atomic_file.hpp"
 
 namespace hrlnav {
@@ -218,6 +219,56 @@ TEST(Evaluate, ARotationShimTurnsInPlaceFirstAndItIsRecorded) {
   const EvalRun bare = one_episode(open, {12, 5, 0}, {4, 5}, {18.0, 8.0});
   EXPECT_TRUE(nlohmann::json::parse(summary_json(bare, summarize(bare))).at("rotation_shim").is_null());
   EXPECT_EQ(bare.episodes[0].result.shim_turns, 0);
+}
+
+TEST(Evaluate, ABackUpRecoveryBacksAwayFromAStandingPedestrianAndItIsRecorded) {
+  // As the shielded run above: the agent stops short of the person standing in its
+  // way. With a base that may back up, the recovery backs it away after 2 s of
+  // standing, again and again (the agent drives up once more each time), never
+  // touching anything.
+  Scenario s;
+  s.name = "fixed";
+  s.env.world = WorldKind::kFixedMap;
+  s.env.fixed_map = std::make_shared<const OccupancyGrid>(OccupancyGrid(GridGeometry{400, 200, 0.05, {0, 0}}));
+  s.env.start = Pose2{2, 5, 0};
+  s.env.goal = Vec2{18, 5};
+  s.env.noise_std_max = 0.0;
+  s.env.max_steps = 300;
+  s.env.robot.reverse_max = 0.2;
+  s.has_humans = true;
+  s.humans.scripted = {{{8.0, 5.0}, {8.0, 5.0}, 0.0}};
+  const AgentContext context{s.env.robot, s.env.lidar};
+  DeploymentLayers layers;
+  layers.shield = SafetyShieldConfig{};
+  layers.back_up = BackUpConfig{};
+  const std::unique_ptr<Agent> agent = with_layers(std::make_unique<testing::ExplainingAgent>(), layers, context);
+  EvalOptions o;
+  o.episodes = 1;
+  o.progress = false;
+  const EvalRun run = evaluate(s, *agent, o);
+  const EpisodeRecord& e = run.episodes[0];
+  EXPECT_EQ(e.result.outcome, Outcome::kTimeout);
+  EXPECT_EQ(e.result.collisions, 0);
+  EXPECT_GE(e.result.back_ups, 3);
+  EXPECT_GE(e.result.back_up_steps, 13 * (e.result.back_ups - 1)) << "0.5 m at 0.2 m/s each, the last cut short";
+  // The robot did go backwards: some step moved it towards its start.
+  bool backed = false;
+  for (std::size_t i = 1; i < e.trajectory.size(); ++i) backed = backed || e.trajectory[i].x < e.trajectory[i - 1].x - 0.03;
+  EXPECT_TRUE(backed);
+  ASSERT_TRUE(run.back_up.has_value());
+  ASSERT_TRUE(run.shield.has_value());
+  const nlohmann::json j = nlohmann::json::parse(summary_json(run, summarize(run)));
+  EXPECT_DOUBLE_EQ(j.at("back_up").at("back_ups_per_episode").get<double>(), e.result.back_ups);
+  EXPECT_NEAR(j.at("back_up").at("share_of_steps_backing").get<double>(),
+              static_cast<double>(e.result.back_up_steps) / e.result.steps, 1e-12);
+  const fs::path dir = fs::temp_directory_path() / "hrlnav_eval_back_up";
+  fs::remove_all(dir);
+  write_eval(run, summarize(run), dir);
+  const std::string csv = slurp(dir / "episodes.csv");
+  EXPECT_NE(csv.substr(0, csv.find('\n')).find(",back_ups,back_up_steps"), std::string::npos);
+  fs::remove_all(dir);
+  const EvalRun bare = one_episode(OccupancyGrid(GridGeometry{400, 200, 0.05, {0, 0}}), {2, 5, 0}, {18, 5}, {8.0, 5.0});
+  EXPECT_TRUE(nlohmann::json::parse(summary_json(bare, summarize(bare))).at("back_up").is_null());
 }
 
 TEST(Evaluate, EveryPoseRecordsItsSurroundings) {

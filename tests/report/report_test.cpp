@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "../eval/explaining_agent.hpp"
+#include "hrlnav/agents/back_up_recovery.hpp"
 #include "hrlnav/agents/rotation_shim.hpp"
 #include "hrlnav/core/atomic_file.hpp"
 #include "hrlnav/core/error.hpp"
@@ -85,6 +86,11 @@ TEST(Report, ARunBehindARotationShimAndAShieldIsLabelledSo) {
       {}, context);
   const std::vector<EvalData> runs = {load_eval_dir(eval_to("mall", agent, "mall_straight_shim_shield"))};
   EXPECT_EQ(runs[0].agent, "straight+shield+shim");
+  // With the back-up recovery round it (a base that may back up).
+  AgentContext reversing;
+  reversing.robot.reverse_max = 0.2;
+  const BackUpRecoveryAgent recovering(agent.clone(), BackUpConfig{}, reversing);
+  EXPECT_EQ(load_eval_dir(eval_to("mall", recovering, "mall_straight_all_layers")).agent, "straight+shield+shim+backup");
 }
 
 TEST(Report, AgentLabelsKeepTheSpecButShortenFiles) {

@@ -63,5 +63,19 @@ TEST(Robot, ClipsOutOfRangeAndRejectsNonFinite) {
   EXPECT_THROW(clip_twist({0.0, std::numeric_limits<double>::infinity()}, rc), std::invalid_argument);
 }
 
+TEST(Robot, BacksUpOnlyWhereTheBaseAllowsIt) {
+  RobotConfig rc;
+  EXPECT_EQ(clip_twist({-0.1, 0.0}, rc).twist.v, 0.0) << "the paper's robot never reverses";
+  rc.reverse_max = 0.2;
+  EXPECT_EQ(lowest_speed(rc), -0.2);
+  EXPECT_FALSE(clip_twist({-0.1, 0.0}, rc).clipped);
+  EXPECT_EQ(clip_twist({-0.5, 0.0}, rc).twist.v, -0.2);
+  // Backing up straight from the origin, heading +x: the base moves to -x.
+  rc.dt = 1.0;
+  const Pose2 p = integrate({}, {-0.2, 0.0}, rc);
+  EXPECT_NEAR(p.x, -0.2, 1e-12);
+  EXPECT_NEAR(p.y, 0.0, 1e-12);
+}
+
 }  // namespace
 }  // namespace hrlnav

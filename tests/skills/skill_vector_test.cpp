@@ -85,6 +85,11 @@ TEST(ObservationEncoding, NormalisesAsTheReference) {
   EXPECT_FLOAT_EQ(f[5], 0.0F);
   EXPECT_FLOAT_EQ(f[6], 0.5F);
   EXPECT_FLOAT_EQ(f[7], -0.25F);
+  // A robot backing up (a recovery, below v_min) is shown at the range's end, as
+  // standing: the networks never saw a speed outside [v_min, v_max].
+  o.velocity = {-0.2, 0.0};
+  e.encode_features(o, std::nullopt, f);
+  EXPECT_FLOAT_EQ(f[2], -0.5F);
 }
 
 TEST(ObservationEncoding, ActionsMapOntoTheRobotLimitsAndBack) {

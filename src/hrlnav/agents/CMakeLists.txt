@@ -1,1 +1,1 @@
-hrlnav_library(agents SOURCES agent.cpp deployment_layers.cpp dwa.cpp footprint_rollout.cpp rotation_shim.cpp safety_shield.cpp DEPS hrlnav::sim)
+hrlnav_library(agents SOURCES agent.cpp back_up_recovery.cpp deployment_layers.cpp dwa.cpp footprint_rollout.cpp rotation_shim.cpp safety_shield.cpp DEPS hrlnav::sim)

@@ -1,5 +1,6 @@
 #include "hrlnav/eval/episode.hpp"
 
+#include "hrlnav/agents/back_up_recovery.hpp"
 #include "hrlnav/agents/rotation_shim.hpp"
 #include "hrlnav/agents/safety_shield.hpp"
 #include "hrlnav/map/grid_planner.hpp"
@@ -43,6 +44,10 @@ EpisodeResult run_episode(NavEnv& env, Agent& agent, std::uint64_t seed, const S
   if (guide) result.route_replans = guide->replans();
   if (const auto* shielded = find_layer<ShieldedAgent>(agent)) result.shield_interventions = shielded->interventions();
   if (const auto* shim = find_layer<RotationShimAgent>(agent)) result.shim_turns = shim->turns();
+  if (const auto* back_up = find_layer<BackUpRecoveryAgent>(agent)) {
+    result.back_ups = back_up->recoveries();
+    result.back_up_steps = back_up->backing_steps();
+  }
   result.time_s = env.steps() * env.config().robot.dt;
   result.path_length_m = polyline_length(env.trail());
   return result;

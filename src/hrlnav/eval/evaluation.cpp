@@ -131,6 +131,7 @@ EvalRun evaluate(const Scenario& scenario, const Agent& agent, const EvalOptions
   if (auto ex = probe->explanation()) run.explanation_names = ex->names;
   if (const auto* shielded = find_layer<ShieldedAgent>(agent)) run.shield = shielded->config();
   if (const auto* shim = find_layer<RotationShimAgent>(agent)) run.rotation_shim = shim->config();
+  if (const auto* back_up = find_layer<BackUpRecoveryAgent>(agent)) run.back_up = back_up->config();
   return run;
 }
 
@@ -248,6 +249,19 @@ std::string summary_json(const EvalRun& run, const EvalSummary& s) {
   } else {
     j["rotation_shim"] = nullptr;
   }
+  if (run.back_up) {
+    int back_ups = 0;
+    for (const EpisodeRecord& e : run.episodes) back_ups += e.result.back_ups;
+    j["back_up"] = {
+        {"stuck_time_s", run.back_up->stuck_time_s},
+        {"distance_m", run.back_up->distance_m},
+        {"speed_m_s", run.back_up->speed},
+        {"margin_m", run.back_up->margin_m},
+        {"back_ups_per_episode", run.episodes.empty() ? 0.0 : static_cast<double>(back_ups) / run.episodes.size()},
+        {"share_of_steps_backing", share_of_steps([](const EpisodeResult& r) { return r.back_up_steps; })}};
+  } else {
+    j["back_up"] = nullptr;
+  }
   j["wall_time_s"] = run.wall_time_s;
   j["success_rate"] = to_json(s.success);
   j["collision_rate"] = to_json(s.collision);
@@ -278,14 +292,14 @@ void write_eval(const EvalRun& run, const EvalSummary& summary, const std::files
   ep.precision(10);
   ep << "episode,seed,outcome,steps,time_s,path_length_m,collisions,min_pedestrian_distance_m,"
         "personal_space_intrusions,discomfort_time_s,min_clearance_m,mean_abs_turn_rad_s,goal_alignment,route_replans,"
-        "shield_interventions,collision_while_stopped,shim_turns\n";
+        "shield_interventions,collision_while_stopped,shim_turns,back_ups,back_up_steps\n";
   for (const EpisodeRecord& e : run.episodes) {
     ep << e.episode << ',' << e.result.seed << ',' << to_string(e.result.outcome) << ',' << e.result.steps << ','
        << e.result.time_s << ',' << e.result.path_length_m << ',' << e.result.collisions << ','
        << e.min_pedestrian_distance_m << ',' << e.personal_space_intrusions << ',' << e.discomfort_time_s << ','
        << e.min_clearance_m << ',' << e.mean_abs_turn_rad_s << ',' << e.goal_alignment << ','
        << e.result.route_replans << ',' << e.result.shield_interventions << ',' << (e.collision_while_stopped ? 1 : 0) << ',' << e.result.shim_turns
-       << '\n';
+       << ',' << e.result.back_ups << ',' << e.result.back_up_steps << '\n';
   }
   write_file_atomically(dir / "episodes.csv", ep.str());
 

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "hrlnav/agents/back_up_recovery.hpp"
 #include "hrlnav/agents/rotation_shim.hpp"
 #include "hrlnav/agents/safety_shield.hpp"
 #include "hrlnav/eval/episode.hpp"
@@ -62,6 +63,7 @@ struct EvalRun {
   std::vector<std::string> explanation_names;  ///< empty if the agent does not explain
   std::optional<SafetyShieldConfig> shield;    ///< the agent's safety shield, if it has one
   std::optional<RotationShimConfig> rotation_shim;  ///< its rotation shim, if it has one
+  std::optional<BackUpConfig> back_up;              ///< its back-up recovery, if it has one
   std::vector<EpisodeRecord> episodes;
   double wall_time_s = 0.0;
 };

@@ -197,6 +197,7 @@ EvalData load_eval_dir(const std::filesystem::path& dir) {
     if (j.contains("route_guide") && !j.at("route_guide").is_null()) d.agent += "+route";
     if (j.contains("safety_shield") && !j.at("safety_shield").is_null()) d.agent += "+shield";
     if (j.contains("rotation_shim") && !j.at("rotation_shim").is_null()) d.agent += "+shim";
+    if (j.contains("back_up") && !j.at("back_up").is_null()) d.agent += "+backup";
     d.scenario = j.at("scenario").get<std::string>();
     d.scenario_source = j.value("scenario_source", std::string());
     d.episodes = j.at("episodes").get<int>();

@@ -104,6 +104,12 @@ ControllerCore::ControllerCore(const ControllerSettings& settings) : impl_(std::
   if (settings.shield) {
     layers.shield = SafetyShieldConfig{.horizon_s = settings.shield_horizon_s, .margin_m = settings.shield_margin_m};
   }
+  if (settings.back_up) {
+    layers.back_up = BackUpConfig{.stuck_time_s = settings.back_up_after_s,
+                                  .speed = settings.back_up_speed,
+                                  .distance_m = settings.back_up_distance_m};
+    impl_->context.robot.reverse_max = std::max(impl_->context.robot.reverse_max, settings.back_up_speed);
+  }
   impl_->agent = with_layers(make_navigation_agent(settings.agent, impl_->context), layers, impl_->context);
   impl_->agent->reset(0);
 }
@@ -201,7 +207,7 @@ ControlOutput ControllerCore::update(double now) {
   }
   if (!std::isfinite(cmd.v) || !std::isfinite(cmd.w)) return stop("agent error: non-finite command");
   const RobotConfig& rc = s.context.robot;
-  cmd.v = std::clamp(cmd.v, rc.v_min, rc.v_max);
+  cmd.v = std::clamp(cmd.v, lowest_speed(rc), rc.v_max);
   cmd.w = std::clamp(cmd.w, -rc.w_max, rc.w_max);
   s.last_command = cmd;
   out.v = cmd.v;
@@ -209,6 +215,7 @@ ControlOutput ControllerCore::update(double now) {
   out.driving = true;
   out.reason = "driving";
   if (const auto* shim = find_layer<RotationShimAgent>(*s.agent)) out.shim_turning = shim->turning();
+  if (const auto* back_up = find_layer<BackUpRecoveryAgent>(*s.agent)) out.backing_up = back_up->backing();
   if (const auto* shielded = find_layer<ShieldedAgent>(*s.agent)) {
     out.shield_intervened = shielded->last_intervened();
   }

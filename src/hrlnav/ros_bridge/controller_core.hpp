@@ -58,6 +58,13 @@ struct ControllerSettings {
   /// `hrlnav eval --rotation-shim`; behind the shield its turns keep the shield's margin).
   bool rotation_shim = false;
   double shim_angle_rad = 1.0;
+  /// Put hrlnav::BackUpRecoveryAgent round it all: after `back_up_after_s` of standing
+  /// still, back up `back_up_distance_m` at `back_up_speed` m/s where the scan leaves
+  /// room behind (as `hrlnav eval --back-up`; cmd_vel then carries negative speeds).
+  bool back_up = false;
+  double back_up_after_s = 2.0;
+  double back_up_distance_m = 0.5;
+  double back_up_speed = 0.2;
 };
 
 struct ControlOutput {
@@ -70,6 +77,7 @@ struct ControlOutput {
   std::string reason;
   bool shield_intervened = false;  ///< with the shield: it changed the agent's command
   bool shim_turning = false;       ///< with the rotation shim: it turned the robot in place
+  bool backing_up = false;         ///< with the back-up recovery: it backed the robot up
   std::vector<std::string> explanation_names;
   std::vector<double> explanation;
   /// With the route guide: where the agent is heading (map frame), and the whole

@@ -13,7 +13,7 @@ ClippedTwist clip_twist(const Twist& cmd, const RobotConfig& config) {
                                 " w=" + std::to_string(cmd.w));
   }
   ClippedTwist out;
-  out.twist.v = std::clamp(cmd.v, config.v_min, config.v_max);
+  out.twist.v = std::clamp(cmd.v, std::min(lowest_speed(config), config.v_max), config.v_max);
   out.twist.w = std::clamp(cmd.w, -config.w_max, config.w_max);
   out.clipped = out.twist != cmd;
   return out;

@@ -19,6 +19,10 @@ struct RobotConfig {
   double v_min = 0.0;
   double v_max = 0.5;
   double w_max = 0.64;  ///< |w| limit
+  /// How fast the base may back up (m/s). 0, the paper's robot: the policies' action
+  /// space starts at v_min = 0 and they never ask for it; a recovery layer may
+  /// (BackUpRecoveryAgent), where the deployment allows it.
+  double reverse_max = 0.0;
   double dt = 0.2;      ///< control period (s)
   /// The centre of rotation lies this far ahead of the base origin along the heading.
   double rotation_center_offset = 0.14474;
@@ -33,7 +37,12 @@ struct ClippedTwist {
   bool clipped = false;  ///< true if either component was outside its range
 };
 
-/// Clips to [v_min, v_max] x [-w_max, w_max]. Throws std::invalid_argument on NaN or
+/// The lowest linear speed the base accepts: v_min, or -reverse_max where it may back up.
+inline double lowest_speed(const RobotConfig& config) noexcept {
+  return config.v_min < -config.reverse_max ? config.v_min : -config.reverse_max;
+}
+
+/// Clips to [lowest_speed, v_max] x [-w_max, w_max]. Throws std::invalid_argument on NaN or
 /// infinite components: such a command is a bug upstream, never something to drive.
 ClippedTwist clip_twist(const Twist& cmd, const RobotConfig& config);
 

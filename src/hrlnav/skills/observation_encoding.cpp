@@ -6,8 +6,10 @@ namespace hrlnav {
 
 namespace {
 
-/// [lo, hi] -> [-0.5, 0.5]
-float min_max(double x, double lo, double hi) { return static_cast<float>((x - lo) / (hi - lo) - 0.5); }
+/// [lo, hi] -> [-0.5, 0.5]; outside it (a robot backing up below v_min), the nearest end.
+float min_max(double x, double lo, double hi) {
+  return static_cast<float>(std::clamp((x - lo) / (hi - lo), 0.0, 1.0) - 0.5);
+}
 
 }  // namespace
 

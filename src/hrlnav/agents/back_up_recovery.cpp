@@ -1,0 +1,122 @@
+#include "hrlnav/agents/back_up_recovery.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace hrlnav {
+
+void validate(const BackUpConfig& c) {
+  auto fail = [](const std::string& field, const std::string& why) {
+    throw std::invalid_argument("back-up recovery: " + field + " " + why);
+  };
+  auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
+  auto non_negative = [](double v) { return std::isfinite(v) && v >= 0.0; };
+  if (!positive(c.stuck_time_s)) fail("stuck_time_s", "must be a positive number of seconds");
+  if (!non_negative(c.stuck_distance_m)) fail("stuck_distance_m", "must be a non-negative number of metres");
+  if (!non_negative(c.stuck_turn_rad)) fail("stuck_turn_rad", "must be a non-negative number of radians");
+  if (!positive(c.speed)) fail("speed", "must be a positive number of m/s (backwards)");
+  if (!positive(c.distance_m)) fail("distance_m", "must be a positive number of metres");
+  if (!non_negative(c.turn_rate)) fail("turn_rate", "must be a non-negative number of rad/s");
+  if (!non_negative(c.margin_m)) fail("margin_m", "must be a non-negative number of metres");
+  if (!positive(c.horizon_s)) fail("horizon_s", "must be a positive number of seconds");
+  if (!positive(c.scan_range_m)) fail("scan_range_m", "must be a positive number of metres");
+}
+
+namespace {
+
+const BackUpConfig& validated(const BackUpConfig& c, const RobotConfig& robot) {
+  validate(c);
+  if (c.speed > robot.reverse_max + 1e-9) {
+    throw std::invalid_argument("back-up recovery: speed " + std::to_string(c.speed) +
+                                " m/s exceeds the robot's reverse_max (" + std::to_string(robot.reverse_max) +
+                                " m/s): this base may not back up that fast");
+  }
+  return c;
+}
+
+}  // namespace
+
+BackUpRecoveryAgent::BackUpRecoveryAgent(std::unique_ptr<Agent> agent, const BackUpConfig& config,
+                                         const AgentContext& context)
+    : agent_(std::move(agent)),
+      config_(validated(config, context.robot)),
+      robot_(context.robot),
+      rollout_(context.robot, context.lidar) {
+  if (!agent_) throw std::invalid_argument("BackUpRecoveryAgent: no agent to wrap");
+}
+
+BackUpRecoveryAgent::BackUpRecoveryAgent(const BackUpRecoveryAgent& other)
+    : agent_(other.agent_->clone()),
+      config_(other.config_),
+      robot_(other.robot_),
+      rollout_(other.rollout_),
+      applied_(other.applied_),
+      left_m_(other.left_m_),
+      backing_(other.backing_),
+      recoveries_(other.recoveries_),
+      steps_(other.steps_) {}
+
+void BackUpRecoveryAgent::reset(std::uint64_t seed) {
+  agent_->reset(seed);
+  applied_.clear();
+  left_m_ = 0.0;
+  backing_ = false;
+  recoveries_ = 0;
+  steps_ = 0;
+}
+
+std::size_t BackUpRecoveryAgent::window() const {
+  return static_cast<std::size_t>(std::max(1L, std::lround(config_.stuck_time_s / robot_.dt)));
+}
+
+bool BackUpRecoveryAgent::stuck() const {
+  if (applied_.size() < window()) return false;
+  double moved = 0.0;
+  double turned = 0.0;
+  for (const Twist& t : applied_) {
+    moved += std::abs(t.v) * robot_.dt;
+    turned += std::abs(t.w) * robot_.dt;
+  }
+  return moved < config_.stuck_distance_m && turned < config_.stuck_turn_rad;
+}
+
+Twist BackUpRecoveryAgent::act(const Observation& observation) {
+  const Twist proposal = agent_->act(observation);
+  applied_.push_back(observation.velocity);
+  while (applied_.size() > window()) applied_.pop_front();
+
+  if (left_m_ <= 0.0 && stuck()) {
+    left_m_ = config_.distance_m;
+    ++recoveries_;
+  }
+  backing_ = false;
+  if (left_m_ <= 0.0) return proposal;
+
+  rollout_.set_scan(observation.scan, config_.scan_range_m);
+  const double required = rollout_.required_clearance(robot_.collision, config_.margin_m);
+  const auto keeps_clear = [&](const Twist& cmd) {
+    return rollout_.keeps_clear(cmd, config_.horizon_s, robot_.dt, robot_.collision, required);
+  };
+  // Turning while backing swings the nose towards the goal; straight back if that
+  // does not keep clear; and the recovery ends where neither does.
+  const Twist turning{-config_.speed, std::clamp(observation.goal_angle, -config_.turn_rate, config_.turn_rate)};
+  const Twist straight{-config_.speed, 0.0};
+  Twist cmd;
+  if (keeps_clear(turning)) {
+    cmd = turning;
+  } else if (keeps_clear(straight)) {
+    cmd = straight;
+  } else {
+    left_m_ = 0.0;
+    applied_.clear();  // stuck again only after another full window
+    return proposal;
+  }
+  left_m_ -= config_.speed * robot_.dt;
+  if (left_m_ <= 0.0) applied_.clear();
+  backing_ = true;
+  ++steps_;
+  return cmd;
+}
+
+}  // namespace hrlnav
