@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "hrlnav/agents/back_up_recovery.hpp"
 #include "hrlnav/agents/dwa.hpp"
 #include "hrlnav/agents/rotation_shim.hpp"
 #include "hrlnav/agents/safety_shield.hpp"
@@ -114,6 +115,25 @@ void BM_ShimTurn(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
 }
 
+/// The back-up recovery's per-step cost for a robot that stays stuck in the open:
+/// 2 s of watching (10 steps), then 0.5 m of backing (13 steps, a rollout or two
+/// each), and again; on top of the wrapped agent's act().
+void BM_BackUpCycle(benchmark::State& state) {
+  const LidarConfig lidar;
+  RobotConfig robot;
+  robot.reverse_max = 0.2;
+  const std::vector<float> open(static_cast<std::size_t>(Lidar(lidar).rays()), static_cast<float>(lidar.max_range));
+  BackUpRecoveryAgent back_up(std::make_unique<IdleAgent>(), {}, {robot, lidar});
+  Observation obs;
+  obs.scan = open;
+  obs.goal_distance = 5.0;
+  obs.goal_angle = 0.5;
+  for (int i = 0; i < 11; ++i) back_up.act(obs);  // into the first back-up
+  for (auto _ : state) benchmark::DoNotOptimize(back_up.act(obs));
+  if (back_up.backing_steps() == 0) state.SkipWithError("it never backed up");
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
+}
+
 /// The per-step cost: the waypoint for robot positions along that route.
 void BM_RouteTarget(benchmark::State& state) {
   WorldRoute m("mall");
@@ -141,6 +161,7 @@ void register_agent_benchmarks() {
   benchmark::RegisterBenchmark("route/plan_mall", BM_RoutePlan, "mall")->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("route/plan_building", BM_RoutePlan, "building")->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("shim/turn", BM_ShimTurn)->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("backup/stuck_cycle", BM_BackUpCycle)->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("route/target_mall", BM_RouteTarget)->Unit(benchmark::kMicrosecond);
 }
 
