@@ -116,6 +116,31 @@ TEST(BackUpRecovery, DoesNotBackIntoAWallBehind) {
   EXPECT_TRUE(roomy.backing());
 }
 
+TEST(BackUpRecovery, TurnsTheOtherWayWhereTurningTowardsTheGoalOrStraightBackIsBlocked) {
+  // A post 0.25 m behind the footprint's rear edge, left of its middle, the goal to
+  // the left: backing straight or turning left brings the rear edge within the
+  // margin of it; backing while turning right swings it clear.
+  const Lidar lidar(kLidar);
+  const Vec2 post{-0.95, 0.45};
+  std::vector<float> scan = kOpen;
+  const double bearing = std::atan2(post.y, post.x);
+  int nearest = 0;
+  for (int i = 0; i < lidar.rays(); ++i) {
+    if (std::abs(wrap_angle(lidar.angle(i) - bearing)) < std::abs(wrap_angle(lidar.angle(nearest) - bearing))) nearest = i;
+  }
+  scan[static_cast<std::size_t>(nearest)] = static_cast<float>(std::hypot(post.x, post.y));
+  FootprintRollout rollout(kContext.robot, kLidar);
+  rollout.set_scan(scan, 3.0);
+  const RobotConfig& rc = kContext.robot;
+  const double required = rollout.required_clearance(rc.collision, 0.1);
+  ASSERT_FALSE(rollout.keeps_clear({-0.2, 0.0}, 1.0, rc.dt, rc.collision, required));
+  ASSERT_FALSE(rollout.keeps_clear({-0.2, 0.3}, 1.0, rc.dt, rc.collision, required));
+  ASSERT_TRUE(rollout.keeps_clear({-0.2, -0.3}, 1.0, rc.dt, rc.collision, required));
+  BackUpRecoveryAgent agent = recovering({0.0, 0.0});
+  stand(agent, 9, scan, 1.0);
+  EXPECT_EQ(agent.act(seeing(scan, 5.0, 1.0)), (Twist{-0.2, -0.3}));
+}
+
 TEST(BackUpRecovery, NeedsABaseThatMayBackUp) {
   const AgentContext paper_robot{RobotConfig{}, kLidar};
   try {

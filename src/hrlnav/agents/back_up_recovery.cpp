@@ -99,14 +99,18 @@ Twist BackUpRecoveryAgent::act(const Observation& observation) {
     return rollout_.keeps_clear(cmd, config_.horizon_s, robot_.dt, robot_.collision, required);
   };
   // Turning while backing swings the nose towards the goal; straight back if that
-  // does not keep clear; and the recovery ends where neither does.
-  const Twist turning{-config_.speed, std::clamp(observation.goal_angle, -config_.turn_rate, config_.turn_rate)};
+  // does not keep clear, then turning the other way; the recovery ends where none does.
+  const double w = std::clamp(observation.goal_angle, -config_.turn_rate, config_.turn_rate);
+  const Twist turning{-config_.speed, w};
   const Twist straight{-config_.speed, 0.0};
+  const Twist away{-config_.speed, w >= 0.0 ? -config_.turn_rate : config_.turn_rate};
   Twist cmd;
   if (keeps_clear(turning)) {
     cmd = turning;
   } else if (keeps_clear(straight)) {
     cmd = straight;
+  } else if (keeps_clear(away)) {
+    cmd = away;
   } else {
     left_m_ = 0.0;
     applied_.clear();  // stuck again only after another full window

@@ -26,8 +26,9 @@ struct BackUpConfig {
   double stuck_turn_rad = 0.1;
   double speed = 0.2;       ///< m/s backwards (at most the robot's reverse_max)
   double distance_m = 0.5;  ///< how far to back up each time
-  /// While backing, turn towards the goal at up to this rate (0: straight back), so
-  /// that the robot faces its way when it hands back.
+  /// While backing, turn towards the goal at up to this rate, so that the robot faces
+  /// its way when it hands back; where that does not keep clear, straight back, and
+  /// then turning the other way at this rate (wedged in a door by one corner).
   double turn_rate = 0.3;
   /// A backing step is made only while its rollout keeps the collision footprint this
   /// far from every scan point (or, already closer, gets no closer).
