@@ -49,6 +49,9 @@ add_test(NAME cli.sim_shim_angle_below_its_stop_angle COMMAND hrlnav sim --scena
   --rotation-shim --shim-angle 0.1)
 set_tests_properties(cli.sim_shim_angle_below_its_stop_angle PROPERTIES
   PASS_REGULAR_EXPRESSION "rotation shim: start_angle_rad must be in \\[stop_angle_rad, pi\\]")
+add_test(NAME cli.sim_back_up_speed_zero COMMAND hrlnav sim --scenario mall --agent straight --episodes 1
+  --back-up --back-up-speed 0)
+set_tests_properties(cli.sim_back_up_speed_zero PROPERTIES PASS_REGULAR_EXPRESSION "--back-up-speed: Value 0 not in range")
 hrlnav_test(ros_bridge SOURCES ros_bridge/controller_core_test.cpp DEPS hrlnav::ros_bridge)
 hrlnav_test(learn SOURCES learn/tanh_gaussian_test.cpp learn/networks_test.cpp learn/replay_buffer_test.cpp
   learn/sac_test.cpp DEPS hrlnav::learn)
@@ -115,13 +118,14 @@ add_test(NAME cli.shipped_far_pair_crosses_corridor COMMAND hrlnav eval --scenar
 set_tests_properties(cli.shipped_far_pair_crosses_corridor PROPERTIES
   PASS_REGULAR_EXPRESSION "success +(5[0-9]|[6-9][0-9]|100)[0-9.]* %")
 # The doors pair behind the deployment stack in the built-in building (docs/RESULTS.md,
-# "The deployment stack": 57 % of 100 episodes); at least 3 of these 6 must arrive (4 here).
+# "The back-up recovery": 94 % of 100 episodes with all four layers); at least 4 of
+# these 6 must arrive (5 here; 4 without the back-up recovery).
 add_test(NAME cli.shipped_doors_pair_crosses_building_behind_the_stack COMMAND hrlnav eval --scenario building
-  --episodes 6 --seed 1 --jobs 2 --quiet --route-guide --rotation-shim --shield --shield-margin 0.1
+  --episodes 6 --seed 1 --jobs 2 --quiet --route-guide --rotation-shim --shield --shield-margin 0.1 --back-up
   --agent hrl:${PROJECT_SOURCE_DIR}/models/high_doors.pt:${PROJECT_SOURCE_DIR}/models/skills_doors.pt
   --out ${CMAKE_CURRENT_BINARY_DIR}/cli_shipped_doors_pair_stack)
 set_tests_properties(cli.shipped_doors_pair_crosses_building_behind_the_stack PROPERTIES
-  PASS_REGULAR_EXPRESSION "success +(5[0-9]|[6-9][0-9]|100)[0-9.]* %")
+  PASS_REGULAR_EXPRESSION "success +(6[6-9]|[7-9][0-9]|100)[0-9.]* %")
 add_test(NAME cli.train_low_bad_config COMMAND hrlnav train low --config ${CMAKE_CURRENT_SOURCE_DIR}/data/train_low_bad.yaml
   --out ${CMAKE_CURRENT_BINARY_DIR}/cli_train_bad)
 set_tests_properties(cli.train_low_bad_config PROPERTIES PASS_REGULAR_EXPRESSION "train_low_bad.yaml: schedule.updates_per_epoch: must not be negative")

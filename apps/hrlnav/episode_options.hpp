@@ -90,8 +90,8 @@ inline void add_episode_options(CLI::App* cmd, EpisodeOptions& o) {
       ->check(CLI::PositiveNumber)->capture_default_str();
   cmd->add_option("--back-up-distance", o.back_up_config.distance_m, "back-up recovery: metres backed up each time")
       ->check(CLI::PositiveNumber)->capture_default_str();
-  cmd->add_option("--back-up-speed", o.back_up_config.speed, "back-up recovery: m/s backwards")
-      ->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--back-up-speed", o.back_up_config.speed, "back-up recovery: m/s backwards (at most the forward limit)")
+      ->check(CLI::Range(0.01, 0.5))->capture_default_str();
 }
 
 }  // namespace hrlnav::cli
