@@ -8,6 +8,10 @@
 
 namespace hrlnav {
 
+AgentLayer::AgentLayer(std::unique_ptr<Agent> agent, const std::string& layer) : inner_(std::move(agent)) {
+  if (!inner_) throw std::invalid_argument(layer + ": no agent to wrap");
+}
+
 Twist RandomAgent::act(const Observation&) {
   return {rng_.uniform(robot_.v_min, robot_.v_max), rng_.uniform(-robot_.w_max, robot_.w_max)};
 }

@@ -34,6 +34,25 @@ class Agent {
   virtual const Agent* wrapped() const noexcept { return nullptr; }
 };
 
+/// An agent in front of another (a deployment layer: shield, shim, recovery): the
+/// wrapped agent names it and explains its steps, and a copy clones the wrapped agent.
+class AgentLayer : public Agent {
+ public:
+  std::string spec() const override { return inner_->spec(); }
+  std::optional<Explanation> explanation() const override { return inner_->explanation(); }
+  const Agent* wrapped() const noexcept override { return inner_.get(); }
+
+ protected:
+  /// Throws std::invalid_argument naming `layer` if `agent` is null.
+  AgentLayer(std::unique_ptr<Agent> agent, const std::string& layer);
+  AgentLayer(const AgentLayer& other) : Agent(other), inner_(other.inner_->clone()) {}
+  AgentLayer& operator=(const AgentLayer&) = delete;
+  Agent& inner() noexcept { return *inner_; }
+
+ private:
+  std::unique_ptr<Agent> inner_;
+};
+
 /// `agent` itself or the first agent it wraps, directly or not, that is a `Layer`; null if none.
 template <class Layer>
 const Layer* find_layer(const Agent& agent) {

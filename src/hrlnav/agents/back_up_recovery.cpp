@@ -39,26 +39,13 @@ const BackUpConfig& validated(const BackUpConfig& c, const RobotConfig& robot) {
 
 BackUpRecoveryAgent::BackUpRecoveryAgent(std::unique_ptr<Agent> agent, const BackUpConfig& config,
                                          const AgentContext& context)
-    : agent_(std::move(agent)),
+    : AgentLayer(std::move(agent), "BackUpRecoveryAgent"),
       config_(validated(config, context.robot)),
       robot_(context.robot),
-      rollout_(context.robot, context.lidar) {
-  if (!agent_) throw std::invalid_argument("BackUpRecoveryAgent: no agent to wrap");
-}
-
-BackUpRecoveryAgent::BackUpRecoveryAgent(const BackUpRecoveryAgent& other)
-    : agent_(other.agent_->clone()),
-      config_(other.config_),
-      robot_(other.robot_),
-      rollout_(other.rollout_),
-      applied_(other.applied_),
-      left_m_(other.left_m_),
-      backing_(other.backing_),
-      recoveries_(other.recoveries_),
-      steps_(other.steps_) {}
+      rollout_(context.robot, context.lidar) {}
 
 void BackUpRecoveryAgent::reset(std::uint64_t seed) {
-  agent_->reset(seed);
+  inner().reset(seed);
   applied_.clear();
   left_m_ = 0.0;
   backing_ = false;
@@ -82,7 +69,7 @@ bool BackUpRecoveryAgent::stuck() const {
 }
 
 Twist BackUpRecoveryAgent::act(const Observation& observation) {
-  const Twist proposal = agent_->act(observation);
+  const Twist proposal = inner().act(observation);
   applied_.push_back(observation.velocity);
   while (applied_.size() > window()) applied_.pop_front();
 

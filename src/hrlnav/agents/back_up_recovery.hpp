@@ -44,17 +44,13 @@ void validate(const BackUpConfig& config);
 /// state and explanation follow the episode); its command is replaced while backing.
 /// Throws std::invalid_argument if the robot of `context` may not back up at
 /// `config.speed` (RobotConfig::reverse_max).
-class BackUpRecoveryAgent : public Agent {
+class BackUpRecoveryAgent : public AgentLayer {
  public:
   BackUpRecoveryAgent(std::unique_ptr<Agent> agent, const BackUpConfig& config, const AgentContext& context);
-  BackUpRecoveryAgent(const BackUpRecoveryAgent& other);
 
-  std::string spec() const override { return agent_->spec(); }
   void reset(std::uint64_t seed) override;
   Twist act(const Observation& observation) override;
-  std::optional<Explanation> explanation() const override { return agent_->explanation(); }
   std::unique_ptr<Agent> clone() const override { return std::make_unique<BackUpRecoveryAgent>(*this); }
-  const Agent* wrapped() const noexcept override { return agent_.get(); }
 
   int recoveries() const noexcept { return recoveries_; }   ///< back-ups started since reset()
   int backing_steps() const noexcept { return steps_; }      ///< steps spent backing since reset()
@@ -66,7 +62,6 @@ class BackUpRecoveryAgent : public Agent {
   /// Whether the commands applied over the last stuck_time_s left the robot where it was.
   bool stuck() const;
 
-  std::unique_ptr<Agent> agent_;
   BackUpConfig config_;
   RobotConfig robot_;
   FootprintRollout rollout_;

@@ -36,28 +36,20 @@ const RotationShimConfig& validated(const RotationShimConfig& c) {
 
 RotationShimAgent::RotationShimAgent(std::unique_ptr<Agent> agent, const RotationShimConfig& config,
                                      const AgentContext& context)
-    : agent_(std::move(agent)), config_(validated(config)), robot_(context.robot), rollout_(context.robot, context.lidar) {
-  if (!agent_) throw std::invalid_argument("RotationShimAgent: no agent to wrap");
-}
-
-RotationShimAgent::RotationShimAgent(const RotationShimAgent& other)
-    : agent_(other.agent_->clone()),
-      config_(other.config_),
-      robot_(other.robot_),
-      rollout_(other.rollout_),
-      engaged_(other.engaged_),
-      turning_(other.turning_),
-      turns_(other.turns_) {}
+    : AgentLayer(std::move(agent), "RotationShimAgent"),
+      config_(validated(config)),
+      robot_(context.robot),
+      rollout_(context.robot, context.lidar) {}
 
 void RotationShimAgent::reset(std::uint64_t seed) {
-  agent_->reset(seed);
+  inner().reset(seed);
   engaged_ = false;
   turning_ = false;
   turns_ = 0;
 }
 
 Twist RotationShimAgent::act(const Observation& observation) {
-  const Twist proposal = agent_->act(observation);
+  const Twist proposal = inner().act(observation);
   turning_ = false;
   const double bearing = std::abs(observation.goal_angle);
   if (observation.goal_distance < config_.min_goal_distance_m || bearing <= config_.stop_angle_rad) {

@@ -35,24 +35,19 @@ void validate(const RotationShimConfig& config);
 /// Any agent with a rotation shim. The wrapped agent is asked at every step (so
 /// its state and explanation follow the episode) and its command is replaced while
 /// the shim turns; `turns()` counts those steps since reset().
-class RotationShimAgent : public Agent {
+class RotationShimAgent : public AgentLayer {
  public:
   RotationShimAgent(std::unique_ptr<Agent> agent, const RotationShimConfig& config, const AgentContext& context);
-  RotationShimAgent(const RotationShimAgent& other);
 
-  std::string spec() const override { return agent_->spec(); }
   void reset(std::uint64_t seed) override;
   Twist act(const Observation& observation) override;
-  std::optional<Explanation> explanation() const override { return agent_->explanation(); }
   std::unique_ptr<Agent> clone() const override { return std::make_unique<RotationShimAgent>(*this); }
-  const Agent* wrapped() const noexcept override { return agent_.get(); }
 
   int turns() const noexcept { return turns_; }
   bool turning() const noexcept { return turning_; }  ///< whether the last act() turned in place
   const RotationShimConfig& config() const noexcept { return config_; }
 
  private:
-  std::unique_ptr<Agent> agent_;
   RotationShimConfig config_;
   RobotConfig robot_;
   FootprintRollout rollout_;

@@ -62,20 +62,15 @@ Twist SafetyShield::filter(const std::vector<float>& scan, const Twist& proposal
 }
 
 ShieldedAgent::ShieldedAgent(std::unique_ptr<Agent> agent, const SafetyShieldConfig& config, const AgentContext& context)
-    : agent_(std::move(agent)), shield_(config, context.robot, context.lidar) {
-  if (!agent_) throw std::invalid_argument("ShieldedAgent: no agent to shield");
-}
-
-ShieldedAgent::ShieldedAgent(const ShieldedAgent& other)
-    : agent_(other.agent_->clone()), shield_(other.shield_), interventions_(other.interventions_) {}
+    : AgentLayer(std::move(agent), "ShieldedAgent"), shield_(config, context.robot, context.lidar) {}
 
 void ShieldedAgent::reset(std::uint64_t seed) {
-  agent_->reset(seed);
+  inner().reset(seed);
   interventions_ = 0;
 }
 
 Twist ShieldedAgent::act(const Observation& observation) {
-  const Twist cmd = shield_.filter(observation.scan, agent_->act(observation));
+  const Twist cmd = shield_.filter(observation.scan, inner().act(observation));
   interventions_ += shield_.intervened() ? 1 : 0;
   return cmd;
 }

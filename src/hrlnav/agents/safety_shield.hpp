@@ -51,24 +51,19 @@ class SafetyShield {
 
 /// Any agent with a SafetyShield on its commands. Its explanation is the wrapped
 /// agent's; `interventions()` counts the commands changed since reset().
-class ShieldedAgent : public Agent {
+class ShieldedAgent : public AgentLayer {
  public:
   ShieldedAgent(std::unique_ptr<Agent> agent, const SafetyShieldConfig& config, const AgentContext& context);
-  ShieldedAgent(const ShieldedAgent& other);
 
-  std::string spec() const override { return agent_->spec(); }
   void reset(std::uint64_t seed) override;
   Twist act(const Observation& observation) override;
-  std::optional<Explanation> explanation() const override { return agent_->explanation(); }
   std::unique_ptr<Agent> clone() const override { return std::make_unique<ShieldedAgent>(*this); }
-  const Agent* wrapped() const noexcept override { return agent_.get(); }
 
   int interventions() const noexcept { return interventions_; }
   bool last_intervened() const noexcept { return shield_.intervened(); }  ///< in the last act()
   const SafetyShieldConfig& config() const noexcept { return shield_.config(); }
 
  private:
-  std::unique_ptr<Agent> agent_;
   SafetyShield shield_;
   int interventions_ = 0;
 };

@@ -257,7 +257,7 @@ std::string summary_json(const EvalRun& run, const EvalSummary& s) {
         {"distance_m", run.back_up->distance_m},
         {"speed_m_s", run.back_up->speed},
         {"margin_m", run.back_up->margin_m},
-        {"back_ups_per_episode", run.episodes.empty() ? 0.0 : static_cast<double>(back_ups) / run.episodes.size()},
+        {"back_ups_per_episode", run.episodes.empty() ? 0.0 : static_cast<double>(back_ups) / static_cast<double>(run.episodes.size())},
         {"share_of_steps_backing", share_of_steps([](const EpisodeResult& r) { return r.back_up_steps; })}};
   } else {
     j["back_up"] = nullptr;
