@@ -55,6 +55,7 @@ int main(int argc, char** argv) {
   pnh.param<std::string>("scenario", settings.scenario, "mall");
   pnh.param("seed", seed, 0);
   pnh.param("end_on_crash", settings.end_on_crash, false);
+  pnh.param("reverse_max", settings.reverse_max, 0.0);
   pnh.param("speed", speed, 1.0);
   pnh.param("cmd_timeout", cmd_timeout, 0.5);
   pnh.param("publish_goal", publish_goal, true);

@@ -368,6 +368,15 @@ TEST(SimCore, DrivesTheScenarioAndExposesWhatARobotPublishes) {
   EXPECT_EQ(sim.footprint().size(), 4U);
   EXPECT_DOUBLE_EQ(sim.footprint("collision")[2].first, 0.6);   // front of the collision box
   EXPECT_DOUBLE_EQ(sim.footprint("discomfort")[2].second, 1.1);
+  // The paper's base never reverses; one that may (a controller's back-up) does.
+  sim.step(-0.2, 0.0);
+  sim.pose(x, y, yaw);
+  EXPECT_NEAR(x, 3.5, 1e-6);
+  SimCore reversing(SimSettings{"corridor", 1, false, 0.2});
+  for (int i = 0; i < 5; ++i) reversing.step(-0.2, 0.0);
+  reversing.pose(x, y, yaw);
+  EXPECT_NEAR(x, 2.3, 1e-6);
+  EXPECT_THROW(SimCore(SimSettings{"corridor", 1, false, -1.0}), std::invalid_argument);
 }
 
 }  // namespace

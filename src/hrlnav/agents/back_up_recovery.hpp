@@ -52,7 +52,9 @@ class BackUpRecoveryAgent : public AgentLayer {
   Twist act(const Observation& observation) override;
   std::unique_ptr<Agent> clone() const override { return std::make_unique<BackUpRecoveryAgent>(*this); }
 
-  int recoveries() const noexcept { return recoveries_; }   ///< back-ups started since reset()
+  /// Times since reset() it found the robot stuck and began a back-up (also where no
+  /// step could be backed: no room behind either).
+  int recoveries() const noexcept { return recoveries_; }
   int backing_steps() const noexcept { return steps_; }      ///< steps spent backing since reset()
   bool backing() const noexcept { return backing_; }          ///< whether the last act() backed up
   const BackUpConfig& config() const noexcept { return config_; }

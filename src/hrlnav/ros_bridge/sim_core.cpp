@@ -1,6 +1,7 @@
 #include "hrlnav/ros_bridge/sim_core.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "hrlnav/scenario/scenario.hpp"
 
@@ -19,6 +20,10 @@ SimCore::SimCore(const SimSettings& settings) : impl_(std::make_unique<Impl>()) 
   impl_->settings = settings;
   impl_->scenario = resolve_scenario(settings.scenario);
   impl_->scenario.env.end_on_crash = settings.end_on_crash;
+  if (!(settings.reverse_max >= 0.0) || !std::isfinite(settings.reverse_max)) {
+    throw std::invalid_argument("sim: reverse_max must be a non-negative number of m/s");
+  }
+  impl_->scenario.env.robot.reverse_max = settings.reverse_max;
   impl_->env = std::make_unique<NavEnv>(impl_->scenario.make_env());
   reset();
 }

@@ -15,6 +15,9 @@ struct SimSettings {
   std::string scenario = "mall";  ///< built-in name or scenario YAML
   std::uint64_t seed = 0;
   bool end_on_crash = false;  ///< on a robot, a bump does not end the world
+  /// m/s the simulated base may back up (a controller's back-up recovery sends
+  /// negative speeds); 0: the paper's robot, which never reverses.
+  double reverse_max = 0.0;
 };
 
 struct Disc {
