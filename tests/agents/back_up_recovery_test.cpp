@@ -11,6 +11,7 @@
 #include "hrlnav/agents/deployment_layers.hpp"
 #include "support/box_scans.hpp"
 #include "support/constant_agent.hpp"
+#include "support/validation_error.hpp"
 
 namespace hrlnav {
 namespace {
@@ -156,14 +157,7 @@ TEST(BackUpRecovery, NeedsABaseThatMayBackUp) {
 }
 
 TEST(BackUpRecovery, RefusesAMalformedConfigNamingTheField) {
-  const auto field_of = [](const BackUpConfig& c) -> std::string {
-    try {
-      validate(c);
-    } catch (const std::invalid_argument& e) {
-      return e.what();
-    }
-    return "accepted";
-  };
+  const auto field_of = [](const BackUpConfig& c) { return testing::validation_error(c); };
   EXPECT_NE(field_of({.stuck_time_s = 0.0}).find("stuck_time_s"), std::string::npos);
   EXPECT_NE(field_of({.stuck_distance_m = -1.0}).find("stuck_distance_m"), std::string::npos);
   EXPECT_NE(field_of({.speed = std::numeric_limits<double>::quiet_NaN()}).find("speed"), std::string::npos);

@@ -12,6 +12,7 @@
 #include "hrlnav/agents/safety_shield.hpp"
 #include "support/box_scans.hpp"
 #include "support/constant_agent.hpp"
+#include "support/validation_error.hpp"
 
 namespace hrlnav {
 namespace {
@@ -128,14 +129,7 @@ TEST(DeploymentLayers, PutTheShimInsideTheShieldWithTheShieldsMargin) {
 }
 
 TEST(RotationShim, RefusesAMalformedConfigNamingTheField) {
-  const auto field_of = [](const RotationShimConfig& c) -> std::string {
-    try {
-      validate(c);
-    } catch (const std::invalid_argument& e) {
-      return e.what();
-    }
-    return "accepted";
-  };
+  const auto field_of = [](const RotationShimConfig& c) { return testing::validation_error(c); };
   EXPECT_NE(field_of({.start_angle_rad = 0.2, .stop_angle_rad = 0.3}).find("start_angle_rad"), std::string::npos);
   EXPECT_NE(field_of({.stop_angle_rad = -0.1}).find("stop_angle_rad"), std::string::npos);
   EXPECT_NE(field_of({.turn_rate = 0.0}).find("turn_rate"), std::string::npos);
