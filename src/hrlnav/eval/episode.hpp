@@ -24,7 +24,7 @@ struct EpisodeResult {
   int route_replans = 0;  ///< with a route guide: times the robot left its route
   int shield_interventions = 0;  ///< behind a safety shield (ShieldedAgent): commands it changed
   int shim_turns = 0;  ///< with a rotation shim (RotationShimAgent): steps it turned in place
-  int back_ups = 0;    ///< with a back-up recovery (BackUpRecoveryAgent): times it backed up
+  int back_ups = 0;    ///< with a back-up recovery (BackUpRecoveryAgent): times it found the robot stuck
   int back_up_steps = 0;  ///< and steps spent backing
 };
 

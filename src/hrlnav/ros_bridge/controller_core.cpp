@@ -206,9 +206,7 @@ ControlOutput ControllerCore::update(double now) {
     return stop(std::string("agent error: ") + e.what());
   }
   if (!std::isfinite(cmd.v) || !std::isfinite(cmd.w)) return stop("agent error: non-finite command");
-  const RobotConfig& rc = s.context.robot;
-  cmd.v = std::clamp(cmd.v, lowest_speed(rc), rc.v_max);
-  cmd.w = std::clamp(cmd.w, -rc.w_max, rc.w_max);
+  cmd = clip_twist(cmd, s.context.robot).twist;  // finite: checked above
   s.last_command = cmd;
   out.v = cmd.v;
   out.w = cmd.w;
