@@ -86,6 +86,17 @@ TEST(Rng, StateRoundTripContinuesTheSameSequence) {
   EXPECT_EQ(other(), y);
 }
 
+TEST(Rng, ReseedForgetsTheSpareNormal) {
+  Rng fresh(5);
+  const double first = fresh.normal();
+  Rng reused(9);
+  reused.normal();  // leaves a spare normal of seed 9 behind
+  reused.reseed(5);
+  EXPECT_EQ(reused.normal(), first);
+  EXPECT_EQ(reused.normal(), fresh.normal());
+  EXPECT_EQ(reused(), fresh());
+}
+
 TEST(DeriveSeed, StreamsAreDistinct) {
   std::set<std::uint64_t> seeds;
   for (std::uint64_t a = 0; a < 50; ++a) {

@@ -27,8 +27,7 @@ struct Hasher {
 /// A fixed, seed-independent action sequence.
 Twist scripted_action(int step) { return {0.25 + 0.25 * std::sin(step * 0.1), 0.6 * std::sin(step * 0.037)}; }
 
-std::uint64_t episode_hash(NavEnvConfig config, std::uint64_t seed, int steps) {
-  NavEnv env(std::move(config));
+std::uint64_t episode_hash(NavEnv& env, std::uint64_t seed, int steps) {
   Hasher h;
   Observation obs = env.reset(seed);
   for (const float r : obs.scan) h.add(r);
@@ -42,6 +41,11 @@ std::uint64_t episode_hash(NavEnvConfig config, std::uint64_t seed, int steps) {
     h.add(r.terms.discomfort);
   }
   return h.h;
+}
+
+std::uint64_t episode_hash(NavEnvConfig config, std::uint64_t seed, int steps) {
+  NavEnv env(std::move(config));
+  return episode_hash(env, seed, steps);
 }
 
 TEST(NavEnv, ResetSamplesValidStartAndGoal) {
@@ -188,6 +192,16 @@ TEST(NavEnv, DeterministicTrajectoryHash) {
   // versions. If the change is intended (new world generator, sensor model...),
   // update the constant and say so in the changelog.
   EXPECT_EQ(a, 0xc64670224d9a22dcULL) << std::hex << "actual hash 0x" << a;
+}
+
+TEST(NavEnv, AnEpisodeDependsOnItsSeedAloneNotOnTheEpisodesBefore) {
+  // `sim` runs its episodes one after another in one env, `eval` each in a fresh
+  // copy: episode k must be the same either way.
+  NavEnv reused{NavEnvConfig{}};
+  for (const std::uint64_t before : {1, 2, 3}) {
+    episode_hash(reused, before, 37);
+    EXPECT_EQ(episode_hash(reused, 7, 300), episode_hash(NavEnvConfig{}, 7, 300)) << "after an episode of seed " << before;
+  }
 }
 
 TEST(NavEnv, FixedMapWithoutRoomForGoalsIsAClearError) {

@@ -31,9 +31,15 @@ class Rng {
   using result_type = std::uint64_t;
   explicit Rng(std::uint64_t seed = 0) noexcept { reseed(seed); }
 
+  /// Restarts the sequence: afterwards every draw (normal() included) is what a
+  /// fresh Rng(seed) gives.
   void reseed(std::uint64_t seed) noexcept {
     std::uint64_t s = seed;
     for (auto& word : state_) word = splitmix64(s);
+    // The polar method's cached second deviate belongs to the old sequence: an
+    // episode after an odd number of draws would otherwise start with it.
+    has_spare_ = false;
+    spare_ = 0.0;
   }
 
   static constexpr result_type min() noexcept { return 0; }
