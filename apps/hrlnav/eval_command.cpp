@@ -48,7 +48,12 @@ void add_eval_command(CLI::App& app) {
     fmt::print("{} / {}: {} episodes in {:.1f} s ({} jobs)\n", run.scenario, run.agent, s.episodes,
                run.wall_time_s, options.jobs);
     fmt::print("  success    {:5.1f} %  [{:.1f}, {:.1f}]\n", 100 * s.success.value, 100 * s.success.lo, 100 * s.success.hi);
-    fmt::print("  collision  {:5.1f} %  [{:.1f}, {:.1f}]\n", 100 * s.collision.value, 100 * s.collision.lo, 100 * s.collision.hi);
+    fmt::print("  collision  {:5.1f} %  [{:.1f}, {:.1f}]", 100 * s.collision.value, 100 * s.collision.lo, 100 * s.collision.hi);
+    if (s.collision.value > 0.0) {
+      fmt::print("  (with pedestrians {:.1f} %, standing {:.1f} %)", 100 * s.collision_with_pedestrian.value,
+                 100 * s.collision_while_stopped.value);
+    }
+    fmt::print("\n");
     fmt::print("  timeout    {:5.1f} %  [{:.1f}, {:.1f}]\n", 100 * s.timeout.value, 100 * s.timeout.lo, 100 * s.timeout.hi);
     if (s.time_s.n > 0) {
       fmt::print("  time       {:.1f} ± {:.1f} s (CI ±{:.1f})\n", s.time_s.mean, s.time_s.std, s.time_s.ci95);

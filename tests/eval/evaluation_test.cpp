@@ -130,6 +130,32 @@ TEST(Evaluate, SocialMetricsOfDrivingAtAStandingPedestrian) {
   EXPECT_EQ(e.trajectory.size(), static_cast<std::size_t>(e.result.steps + 1));
   EXPECT_EQ(e.explanations.size(), static_cast<std::size_t>(e.result.steps));
   EXPECT_FALSE(e.collision_while_stopped) << "the robot drove into the person";
+  EXPECT_TRUE(e.collision_with_pedestrian);
+  EXPECT_DOUBLE_EQ(summarize(run).collision_with_pedestrian.value, 1.0);
+}
+
+TEST(Evaluate, ACrashIntoAWallIsNotACollisionWithAPedestrian) {
+  // A wall across the way at x = 6 m, the (standing) person behind it at 12 m.
+  OccupancyGrid map(GridGeometry{400, 200, 0.05, {0, 0}});
+  map.fill_rect({120, 0}, {123, 199}, OccupancyGrid::kOccupied);
+  const EvalRun run = one_episode(map, {2, 5, 0}, {18, 5}, {12.0, 5.0}, StraightAgent{RobotConfig{}});
+  const EpisodeRecord& e = run.episodes[0];
+  ASSERT_EQ(e.result.outcome, Outcome::kCollision);
+  EXPECT_FALSE(e.collision_with_pedestrian);
+  EXPECT_DOUBLE_EQ(summarize(run).collision_with_pedestrian.value, 0.0);
+  EXPECT_DOUBLE_EQ(summarize(run).collision.value, 1.0);
+  const nlohmann::json j = nlohmann::json::parse(summary_json(run, summarize(run)));
+  EXPECT_DOUBLE_EQ(j.at("collision_with_pedestrian_rate").at("value").get<double>(), 0.0);
+  const fs::path dir = fs::temp_directory_path() / "hrlnav_eval_wall_crash";
+  fs::remove_all(dir);
+  write_eval(run, summarize(run), dir);
+  const std::string csv = slurp(dir / "episodes.csv");
+  fs::remove_all(dir);
+  const std::string header = csv.substr(0, csv.find('\n'));
+  const std::string row = csv.substr(header.size() + 1);
+  EXPECT_TRUE(header.ends_with(",collision_with_pedestrian")) << header;
+  EXPECT_TRUE(row.starts_with("0,")) << row;
+  EXPECT_TRUE(row.ends_with(",0\n")) << row;
 }
 
 TEST(Evaluate, APedestrianWalkingIntoAStandingRobotIsACollisionWhileStopped) {
@@ -156,6 +182,7 @@ TEST(Evaluate, APedestrianWalkingIntoAStandingRobotIsACollisionWhileStopped) {
   const EpisodeRecord& e = run.episodes[0];
   ASSERT_EQ(e.result.outcome, Outcome::kCollision);
   EXPECT_TRUE(e.collision_while_stopped);
+  EXPECT_TRUE(e.collision_with_pedestrian);
   EXPECT_DOUBLE_EQ(summarize(run).collision_while_stopped.value, 1.0);
 
   s.humans.keep_out_of_robot = true;  // the default: the person goes round the robot

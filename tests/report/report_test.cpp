@@ -73,6 +73,7 @@ TEST(Report, AShieldedRunIsLabelledApart) {
   const std::vector<EvalData> runs = {load_eval_dir(eval_to("mall", shielded, "mall_straight_shield"))};
   EXPECT_EQ(runs[0].agent, "straight+shield");
   EXPECT_EQ(runs[0].collision_while_stopped.n, 3);
+  EXPECT_EQ(runs[0].collision_with_pedestrian.n, 3);
   const fs::path out = fs::temp_directory_path() / "hrlnav_report_test" / "report_shield";
   fs::remove_all(out);
   (void)make_report(runs, out);

@@ -61,6 +61,7 @@ EpisodeRecord run_recorded(const NavEnv& prototype, const Agent& agent_prototype
       if (last->info.crash) {
         const Twist applied = last->observation.velocity;
         rec.collision_while_stopped = std::abs(applied.v) < 0.01 && std::abs(applied.w) < 0.01;
+        rec.collision_with_pedestrian = last->info.crash_with_pedestrian;
       }
       if (auto ex = agent->explanation()) rec.explanations.push_back(ex->values);
     }
@@ -166,6 +167,7 @@ EvalSummary summarize(const EvalRun& run) {
   s.episodes = static_cast<int>(run.episodes.size());
   int counts[3] = {0, 0, 0};
   int hit_while_stopped = 0;
+  int hit_pedestrian = 0;
   std::vector<double> times;
   std::vector<double> paths;
   std::vector<double> gaps;
@@ -177,6 +179,7 @@ EvalSummary summarize(const EvalRun& run) {
   for (const EpisodeRecord& e : run.episodes) {
     ++counts[static_cast<int>(e.result.outcome)];
     hit_while_stopped += e.collision_while_stopped ? 1 : 0;
+    hit_pedestrian += e.collision_with_pedestrian ? 1 : 0;
     if (e.result.outcome == Outcome::kSuccess) {
       times.push_back(e.result.time_s);
       paths.push_back(e.result.path_length_m);
@@ -195,6 +198,7 @@ EvalSummary summarize(const EvalRun& run) {
   s.collision = wilson_interval(counts[1], s.episodes);
   s.timeout = wilson_interval(counts[2], s.episodes);
   s.collision_while_stopped = wilson_interval(hit_while_stopped, s.episodes);
+  s.collision_with_pedestrian = wilson_interval(hit_pedestrian, s.episodes);
   s.time_s = describe(times);
   s.path_length_m = describe(paths);
   s.min_pedestrian_distance_m = describe(gaps);
@@ -266,6 +270,7 @@ std::string summary_json(const EvalRun& run, const EvalSummary& s) {
   j["success_rate"] = to_json(s.success);
   j["collision_rate"] = to_json(s.collision);
   j["collision_while_stopped_rate"] = to_json(s.collision_while_stopped);
+  j["collision_with_pedestrian_rate"] = to_json(s.collision_with_pedestrian);
   j["timeout_rate"] = to_json(s.timeout);
   j["time_to_goal_s"] = to_json(s.time_s);
   j["path_length_m"] = to_json(s.path_length_m);
@@ -292,14 +297,15 @@ void write_eval(const EvalRun& run, const EvalSummary& summary, const std::files
   ep.precision(10);
   ep << "episode,seed,outcome,steps,time_s,path_length_m,collisions,min_pedestrian_distance_m,"
         "personal_space_intrusions,discomfort_time_s,min_clearance_m,mean_abs_turn_rad_s,goal_alignment,route_replans,"
-        "shield_interventions,collision_while_stopped,shim_turns,back_ups,back_up_steps\n";
+        "shield_interventions,collision_while_stopped,shim_turns,back_ups,back_up_steps,"
+        "collision_with_pedestrian\n";
   for (const EpisodeRecord& e : run.episodes) {
     ep << e.episode << ',' << e.result.seed << ',' << to_string(e.result.outcome) << ',' << e.result.steps << ','
        << e.result.time_s << ',' << e.result.path_length_m << ',' << e.result.collisions << ','
        << e.min_pedestrian_distance_m << ',' << e.personal_space_intrusions << ',' << e.discomfort_time_s << ','
        << e.min_clearance_m << ',' << e.mean_abs_turn_rad_s << ',' << e.goal_alignment << ','
        << e.result.route_replans << ',' << e.result.shield_interventions << ',' << (e.collision_while_stopped ? 1 : 0) << ',' << e.result.shim_turns
-       << ',' << e.result.back_ups << ',' << e.result.back_up_steps << '\n';
+       << ',' << e.result.back_ups << ',' << e.result.back_up_steps << ',' << (e.collision_with_pedestrian ? 1 : 0) << '\n';
   }
   write_file_atomically(dir / "episodes.csv", ep.str());
 

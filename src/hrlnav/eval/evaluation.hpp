@@ -35,6 +35,7 @@ struct EpisodeRecord {
   /// A crash with the robot standing still (|v| < 0.01 m/s, |w| < 0.01 rad/s on that
   /// step): something, a pedestrian, moved into its collision footprint.
   bool collision_while_stopped = false;
+  bool collision_with_pedestrian = false;   ///< the crash was with a pedestrian (else with the map)
   double mean_abs_turn_rad_s = 0.0;         ///< mean |w| commanded: how much the agent turns
   /// Mean cosine of the goal's bearing over the steps: 1 when always facing the
   /// goal, about 0 for an agent that ignores it, -1 driving away.
@@ -94,6 +95,7 @@ struct EvalSummary {
   Rate collision;
   Rate timeout;
   Rate collision_while_stopped;  ///< episodes ending in a crash with the robot standing still
+  Rate collision_with_pedestrian;  ///< episodes ending in a crash with a pedestrian (the rest: with the map)
   Stat time_s;         ///< over successes
   Stat path_length_m;  ///< over successes
   Stat min_pedestrian_distance_m;  ///< over episodes with pedestrians

@@ -208,9 +208,11 @@ EvalData load_eval_dir(const std::filesystem::path& dir) {
   d.success = rate(j, "success_rate", source);
   d.collision = rate(j, "collision_rate", source);
   d.timeout = rate(j, "timeout_rate", source);
-  if (j.contains("collision_while_stopped_rate")) {
-    d.collision_while_stopped = rate(j, "collision_while_stopped_rate", source);
-    d.collision_while_stopped.n = d.episodes;
+  for (const auto& [key, metric] : {std::pair{"collision_while_stopped_rate", &d.collision_while_stopped},
+                                     std::pair{"collision_with_pedestrian_rate", &d.collision_with_pedestrian}}) {
+    if (!j.contains(key)) continue;
+    *metric = rate(j, key, source);
+    metric->n = d.episodes;
   }
   d.time_s = stat(j, "time_to_goal_s", source);
   d.path_length_m = stat(j, "path_length_m", source);
@@ -301,9 +303,9 @@ ReportFiles make_report(const std::vector<EvalData>& runs, const std::filesystem
   // The same numbers as a Markdown table.
   {
     std::ostringstream md;
-    md << "| scenario | agent | episodes | success % | collision % | of them standing % | timeout % | time to goal (s) | "
-          "path length (m) | min gap to pedestrians (m) | personal-space intrusions | wall time (s) |\n";
-    md << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+    md << "| scenario | agent | episodes | success % | collision % | of them standing % | with pedestrians % | timeout % | "
+          "time to goal (s) | path length (m) | min gap to pedestrians (m) | personal-space intrusions | wall time (s) |\n";
+    md << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
     char buf[512];
     for (const std::string& sc : scenarios) {
       for (const std::string& a : agents) {
@@ -315,15 +317,16 @@ ReportFiles make_report(const std::vector<EvalData>& runs, const std::filesystem
           std::snprintf(b, sizeof b, "%.1f ± %.1f", m.value, m.std);
           return std::string(b);
         };
-        std::string standing = "–";
-        if (r->collision_while_stopped.n > 0) {
+        const auto percent = [](const EvalData::Metric& m) {
           char b[32];
-          std::snprintf(b, sizeof b, "%.0f", 100 * r->collision_while_stopped.value);
-          standing = b;
-        }
-        std::snprintf(buf, sizeof buf, "| %s | %s | %d | %.0f [%.0f, %.0f] | %.0f [%.0f, %.0f] | %s | %.0f | %s | %s | %s | %.2f | %.1f |\n",
+          if (m.n == 0) return std::string("–");
+          std::snprintf(b, sizeof b, "%.0f", 100 * m.value);
+          return std::string(b);
+        };
+        std::snprintf(buf, sizeof buf, "| %s | %s | %d | %.0f [%.0f, %.0f] | %.0f [%.0f, %.0f] | %s | %s | %.0f | %s | %s | %s | %.2f | %.1f |\n",
                       sc.c_str(), a.c_str(), r->episodes, 100 * r->success.value, 100 * r->success.lo, 100 * r->success.hi,
-                      100 * r->collision.value, 100 * r->collision.lo, 100 * r->collision.hi, standing.c_str(), 100 * r->timeout.value,
+                      100 * r->collision.value, 100 * r->collision.lo, 100 * r->collision.hi,
+                      percent(r->collision_while_stopped).c_str(), percent(r->collision_with_pedestrian).c_str(), 100 * r->timeout.value,
                       mean_sd(r->time_s).c_str(),
                       mean_sd(r->path_length_m).c_str(), mean_sd(r->min_gap_m).c_str(), r->intrusions.value, r->wall_time_s);
         md << buf;
@@ -331,8 +334,9 @@ ReportFiles make_report(const std::vector<EvalData>& runs, const std::filesystem
     }
     md << "\nRates: value [95 % Wilson interval]. Time and path: mean ± standard deviation over successful "
           "episodes. Minimum gap: between the robot's body and the nearest pedestrian's, mean over episodes. "
-          "Standing: episodes that ended in a crash with the robot standing still (something moved into it), "
-          "– for evaluations from before that was recorded.\n";
+          "Standing: episodes that ended in a crash with the robot standing still (something moved into it); "
+          "with pedestrians: in a crash with a pedestrian (the rest hit the map); – for evaluations from "
+          "before that was recorded.\n";
     write_file_atomically(out / "results.md", md.str());
     files.written.push_back(out / "results.md");
   }

@@ -31,6 +31,8 @@ struct EvalData {
   Metric success, collision, timeout, time_s, path_length_m, min_gap_m, intrusions;
   /// Crashes with the robot standing still; n = 0 for folders from before the metric.
   Metric collision_while_stopped;
+  /// Crashes with a pedestrian (the rest: with the map); n = 0 for folders from before the metric.
+  Metric collision_with_pedestrian;
   std::vector<std::string> outcomes;                 ///< per episode
   std::vector<std::vector<Vec2>> trajectories;       ///< per episode
   std::vector<std::vector<PoseContext>> contexts;    ///< per episode, per pose (empty in older folders)

@@ -194,6 +194,19 @@ void NavEnv::sense(Observation& obs) {
   fill_goal(obs);
 }
 
+bool NavEnv::pedestrian_inside_footprint(const std::vector<float>& scan) const {
+  if (!population_) return false;
+  // Crashes are rare: two noiseless casts, with and without the people, tell them apart.
+  std::vector<float> with_people(scan.size());
+  std::vector<float> map_only(scan.size());
+  lidar_.scan(world_->caster, pose_, population_->obstacles(), with_people);
+  lidar_.scan(world_->caster, pose_, {}, map_only);
+  for (std::size_t i = 0; i < scan.size(); ++i) {
+    if (scan[i] < collision_thr_[i] && with_people[i] < map_only[i]) return true;
+  }
+  return false;
+}
+
 StepResult NavEnv::step(const Twist& action) {
   if (done_) throw std::logic_error("NavEnv::step: the episode is over; call reset()");
   const ClippedTwist cmd = clip_twist(action, config_.robot);
@@ -209,6 +222,7 @@ StepResult NavEnv::step(const Twist& action) {
   StepResult r;
   sense(r.observation);
   const bool crash = any_below(r.observation.scan, collision_thr_);
+  const bool crash_with_pedestrian = crash && pedestrian_inside_footprint(r.observation.scan);
   bool discomfort = false;
   double disc_penalty = 0.0;
   if (!crash) {
@@ -239,7 +253,7 @@ StepResult NavEnv::step(const Twist& action) {
   r.terms.discomfort = disc_penalty;
   r.terminated = success || (crash && config_.end_on_crash);
   r.truncated = !r.terminated && steps_ >= config_.max_steps;
-  r.info = {dist, success, crash, discomfort, cmd.clipped, steps_};
+  r.info = {dist, success, crash, crash_with_pedestrian, discomfort, cmd.clipped, steps_};
   done_ = r.terminated || r.truncated;
   observation_ = r.observation;
   return r;

@@ -84,6 +84,9 @@ struct StepInfo {
   double distance_to_goal = 0;
   bool success = false;
   bool crash = false;
+  /// The crash was (in part) a pedestrian: a ray inside the collision footprint hit one
+  /// (false for a crash against the map alone).
+  bool crash_with_pedestrian = false;
   bool discomfort = false;
   bool action_clipped = false;
   int step = 0;
@@ -139,6 +142,9 @@ class NavEnv {
   void build_world();
   bool sample_start_goal();
   void sense(Observation& obs);
+  /// Whether a ray of `scan` (sensed at the current pose) inside the collision
+  /// footprint hit a pedestrian rather than the map.
+  bool pedestrian_inside_footprint(const std::vector<float>& scan) const;
   void fill_goal(Observation& obs) const;
 
   NavEnvConfig config_;
