@@ -64,6 +64,7 @@ int main(int argc, char** argv) {
   pnh.param("shield", settings.shield, false);
   pnh.param("shield_margin", settings.shield_margin_m, 0.2);
   pnh.param("shield_horizon", settings.shield_horizon_s, 1.0);
+  pnh.param("shield_noise_factor", settings.shield_noise_factor, 0.0);
   pnh.param("rotation_shim", settings.rotation_shim, false);
   pnh.param("shim_angle", settings.shim_angle_rad, 1.0);
   pnh.param("back_up", settings.back_up, false);

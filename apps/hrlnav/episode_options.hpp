@@ -72,6 +72,10 @@ inline void add_episode_options(CLI::App* cmd, EpisodeOptions& o) {
       ->check(CLI::NonNegativeNumber)->capture_default_str();
   cmd->add_option("--shield-horizon", o.shield_config.horizon_s, "safety shield: seconds each command is rolled out")
       ->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--shield-noise-factor", o.shield_config.noise_margin_factor,
+                  "safety shield: keep at least this many times the range noise read off the scans as the margin "
+                  "(0: --shield-margin alone)")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
   cmd->add_flag("--rotation-shim", o.rotation_shim,
                 "turn in place towards the goal (or the route's waypoint) while it lies more than "
                 "--shim-angle rad to the side, where the scan leaves room, before the agent drives (as Nav2's "

@@ -15,6 +15,8 @@
   <!-- shield: a safety shield between the agent and cmd_vel (keeps shield_margin m round the footprint) -->
   <arg name="shield" default="false"/>
   <arg name="shield_margin" default="0.2"/>
+  <!-- shield_noise_factor: > 0, the margin grows to this many times the scan noise read off the scans -->
+  <arg name="shield_noise_factor" default="0.0"/>
   <!-- rotation_shim: turn in place towards a goal or waypoint more than shim_angle rad to the side -->
   <arg name="rotation_shim" default="false"/>
   <arg name="shim_angle" default="1.0"/>
@@ -34,6 +36,7 @@
     <param name="map_frame" value="map"/>
     <param name="shield" value="$(arg shield)"/>
     <param name="shield_margin" value="$(arg shield_margin)"/>
+    <param name="shield_noise_factor" value="$(arg shield_noise_factor)"/>
     <param name="rotation_shim" value="$(arg rotation_shim)"/>
     <param name="shim_angle" value="$(arg shim_angle)"/>
     <param name="back_up" value="$(arg back_up)"/>

@@ -6,6 +6,7 @@
 #include <limits>
 #include <memory>
 
+#include "hrlnav/core/random.hpp"
 #include "hrlnav/eval/episode.hpp"
 #include "support/box_scans.hpp"
 #include "support/test_worlds.hpp"
@@ -70,6 +71,33 @@ TEST(SafetyShield, InsideTheMarginItMayGoOnWithoutGettingCloser) {
   EXPECT_GT(rollout_clearance(scan, turned, 1.0), 0.0);
 }
 
+TEST(SafetyShield, OnANoisySensorItKeepsAWiderMargin) {
+  // The robot in a 3 m x 2.4 m box of walls, its scan once with 0.06 m of noise.
+  std::vector<float> noisy = scan_inside({-1.5, 1.5, -1.2, 1.2});
+  Rng rng(11);
+  Lidar(kLidar).add_noise(noisy, 0.06, rng);
+  SafetyShieldConfig config;
+  config.margin_m = 0.1;
+  SafetyShield plain(config, kRobot, kLidar);
+  plain.filter(noisy, {0.5, 0.0});
+  EXPECT_EQ(plain.margin(), 0.1) << "off by default";
+
+  config.noise_margin_factor = 3.0;
+  SafetyShield aware(config, kRobot, kLidar);
+  EXPECT_EQ(aware.margin(), 0.1) << "no scan seen yet";
+  aware.filter(noisy, {0.5, 0.0});
+  EXPECT_NEAR(aware.margin(), 3.0 * 0.06, 0.04);
+  aware.reset();
+  aware.filter(scan_inside({-1.5, 1.5, -1.2, 1.2}), {0.5, 0.0});
+  EXPECT_EQ(aware.margin(), 0.1) << "a clean scan: margin_m";
+  // The command it lets through keeps the wider margin.
+  aware.reset();
+  const Twist out = aware.filter(noisy, {0.5, 0.0});
+  FootprintRollout rollout(kRobot, kLidar);
+  rollout.set_scan(noisy, 25.0);
+  EXPECT_GE(rollout.clearance(out, 1.0, kRobot.dt, kRobot.collision), aware.margin() - 1e-9);
+}
+
 TEST(SafetyShield, RefusesAMalformedConfigNamingTheField) {
   auto message = [](SafetyShieldConfig c) {
     try {
@@ -85,6 +113,7 @@ TEST(SafetyShield, RefusesAMalformedConfigNamingTheField) {
   EXPECT_NE(message({.scan_range_m = 0.0}).find("scan_range_m"), std::string::npos);
   EXPECT_NE(message({.v_samples = 1}).find("v_samples"), std::string::npos);
   EXPECT_NE(message({.w_samples = 4}).find("w_samples"), std::string::npos);
+  EXPECT_NE(message({.noise_margin_factor = -1.0}).find("noise_margin_factor"), std::string::npos);
   EXPECT_EQ(message({}), "accepted");
   EXPECT_THROW(SafetyShield({.margin_m = -1.0}, kRobot, kLidar), std::invalid_argument);
 }

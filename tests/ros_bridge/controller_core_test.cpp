@@ -143,6 +143,9 @@ TEST(Controller, TheShieldSlowsAStraightAgentBeforeAnObstacleAhead) {
   EXPECT_LT(slow.v, 0.5);
   settings.shield_margin_m = -0.1;
   EXPECT_THROW(ControllerCore{settings}, std::invalid_argument);
+  settings.shield_margin_m = 0.1;
+  settings.shield_noise_factor = -1.0;
+  EXPECT_THROW(ControllerCore{settings}, std::invalid_argument);
 }
 
 TEST(Controller, TheRotationShimTurnsInPlaceTowardsAGoalBehind) {

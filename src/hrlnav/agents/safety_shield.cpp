@@ -1,7 +1,10 @@
 #include "hrlnav/agents/safety_shield.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
+
+#include "hrlnav/sensor/scan_noise.hpp"
 
 namespace hrlnav {
 
@@ -16,6 +19,9 @@ void validate(const SafetyShieldConfig& c) {
   }
   if (c.v_samples < 2) fail("v_samples", "must be at least 2 (the stop and the proposed speed)");
   if (c.w_samples < 1 || c.w_samples % 2 == 0) fail("w_samples", "must be odd and positive (so that 0 is sampled)");
+  if (!(c.noise_margin_factor >= 0.0) || !std::isfinite(c.noise_margin_factor)) {
+    fail("noise_margin_factor", "must be a non-negative number (0: off)");
+  }
 }
 
 SafetyShield::SafetyShield(const SafetyShieldConfig& config, const RobotConfig& robot, const LidarConfig& lidar)
@@ -27,11 +33,28 @@ bool SafetyShield::safe(const Twist& cmd, double required) const {
   return rollout_.keeps_clear(cmd, config_.horizon_s, robot_.dt, robot_.collision, required);
 }
 
+double SafetyShield::margin() const noexcept {
+  if (noise_scans_ == 0) return config_.margin_m;
+  return std::max(config_.margin_m, config_.noise_margin_factor * noise_sum_ / noise_scans_);
+}
+
+void SafetyShield::reset() noexcept {
+  noise_sum_ = 0.0;
+  noise_scans_ = 0;
+  intervened_ = false;
+}
+
 Twist SafetyShield::filter(const std::vector<float>& scan, const Twist& proposal) {
+  if (config_.noise_margin_factor > 0.0) {
+    if (const auto noise = estimate_range_noise(scan, config_.scan_range_m)) {
+      noise_sum_ += *noise;
+      ++noise_scans_;
+    }
+  }
   rollout_.set_scan(scan, config_.scan_range_m);
   // Where the robot is already inside the margin (a narrow door), it may go on as
   // long as it gets no closer; otherwise it keeps the margin.
-  const double required = rollout_.required_clearance(robot_.collision, config_.margin_m);
+  const double required = rollout_.required_clearance(robot_.collision, margin());
   intervened_ = false;
   if (safe(proposal, required)) return proposal;
   intervened_ = true;
@@ -66,6 +89,7 @@ ShieldedAgent::ShieldedAgent(std::unique_ptr<Agent> agent, const SafetyShieldCon
 
 void ShieldedAgent::reset(std::uint64_t seed) {
   inner().reset(seed);
+  shield_.reset();
   interventions_ = 0;
 }
 

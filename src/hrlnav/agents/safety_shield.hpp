@@ -22,6 +22,10 @@ struct SafetyShieldConfig {
   double scan_range_m = 3.0;  ///< scan points farther than this are ignored
   int v_samples = 5;       ///< alternatives: speeds 0 .. the proposed one
   int w_samples = 13;      ///< and turn rates over [-w_max, w_max] (odd: 0 included)
+  /// > 0: the margin grows to this many times the range noise read off the scans
+  /// (estimate_range_noise, averaged over the episode) where that is more than
+  /// margin_m: a noisy sensor's rays reach into the footprint sooner. 0: margin_m alone.
+  double noise_margin_factor = 0.0;
 };
 
 /// Throws std::invalid_argument naming the field if a value is out of range.
@@ -38,6 +42,10 @@ class SafetyShield {
   Twist filter(const std::vector<float>& scan, const Twist& proposal);
   /// Whether the last filter() changed the command.
   bool intervened() const noexcept { return intervened_; }
+  /// The margin the last filter() kept: margin_m, or more on a noisy sensor.
+  double margin() const noexcept;
+  /// Forgets the noise seen so far (a new episode, maybe a new sensor).
+  void reset() noexcept;
   const SafetyShieldConfig& config() const noexcept { return config_; }
 
  private:
@@ -47,6 +55,8 @@ class SafetyShield {
   RobotConfig robot_;
   FootprintRollout rollout_;
   bool intervened_ = false;
+  double noise_sum_ = 0.0;  ///< of the per-scan noise estimates
+  int noise_scans_ = 0;
 };
 
 /// Any agent with a SafetyShield on its commands. Its explanation is the wrapped

@@ -102,7 +102,9 @@ ControllerCore::ControllerCore(const ControllerSettings& settings) : impl_(std::
     layers.rotation_shim = shim;
   }
   if (settings.shield) {
-    layers.shield = SafetyShieldConfig{.horizon_s = settings.shield_horizon_s, .margin_m = settings.shield_margin_m};
+    layers.shield = SafetyShieldConfig{.horizon_s = settings.shield_horizon_s,
+                                       .margin_m = settings.shield_margin_m,
+                                       .noise_margin_factor = settings.shield_noise_factor};
   }
   if (settings.back_up) {
     layers.back_up = BackUpConfig{.stuck_time_s = settings.back_up_after_s,

@@ -53,6 +53,9 @@ struct ControllerSettings {
   bool shield = false;
   double shield_margin_m = 0.2;
   double shield_horizon_s = 1.0;
+  /// > 0: the shield's margin grows to this many times the range noise it reads off
+  /// the scans (as `hrlnav eval --shield-noise-factor`).
+  double shield_noise_factor = 0.0;
   /// Put hrlnav::RotationShimAgent in front of the agent: turn in place towards the
   /// goal or waypoint while it lies more than `shim_angle_rad` to the side (as
   /// `hrlnav eval --rotation-shim`; behind the shield its turns keep the shield's margin).
