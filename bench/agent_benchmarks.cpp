@@ -38,12 +38,13 @@ void BM_DwaAct(benchmark::State& state) {
 }
 
 /// SafetyShield::filter on the observations and commands of DWA in a mall episode:
-/// mostly safe commands, one rollout each (the cost on every step of a shielded agent).
-void BM_ShieldPass(benchmark::State& state) {
+/// mostly safe commands, one rollout each (the cost on every step of a shielded agent);
+/// with `noise_margin_factor` > 0 each scan's noise is estimated too.
+void BM_ShieldPass(benchmark::State& state, double noise_margin_factor) {
   const Scenario mall = resolve_scenario("mall");
   NavEnv env = mall.make_env();
   DwaAgent dwa({}, {mall.env.robot, mall.env.lidar});
-  SafetyShield shield({}, mall.env.robot, mall.env.lidar);
+  SafetyShield shield({.noise_margin_factor = noise_margin_factor}, mall.env.robot, mall.env.lidar);
   std::vector<std::pair<Observation, Twist>> steps;
   Observation obs = env.reset(1);
   for (int i = 0; i < 300 && !env.episode_over(); ++i) {
@@ -156,7 +157,8 @@ void BM_RouteTarget(benchmark::State& state) {
 
 void register_agent_benchmarks() {
   benchmark::RegisterBenchmark("agent/dwa", BM_DwaAct)->Unit(benchmark::kMicrosecond);
-  benchmark::RegisterBenchmark("shield/pass_mall", BM_ShieldPass)->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("shield/pass_mall", BM_ShieldPass, 0.0)->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("shield/pass_mall_noise_margin", BM_ShieldPass, 3.0)->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("shield/veto_wall", BM_ShieldVeto)->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("route/plan_mall", BM_RoutePlan, "mall")->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("route/plan_building", BM_RoutePlan, "building")->Unit(benchmark::kMicrosecond);

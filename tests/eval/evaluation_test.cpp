@@ -204,6 +204,7 @@ TEST(Evaluate, AShieldedAgentStopsShortOfAStandingPedestrianAndItIsRecorded) {
   EXPECT_EQ(run.explanation_names.size(), 5U) << "the wrapped agent's explanation comes through";
   const nlohmann::json j = nlohmann::json::parse(summary_json(run, summarize(run)));
   EXPECT_DOUBLE_EQ(j.at("safety_shield").at("margin_m").get<double>(), SafetyShieldConfig{}.margin_m);
+  EXPECT_DOUBLE_EQ(j.at("safety_shield").at("noise_margin_factor").get<double>(), 0.0);
   EXPECT_NEAR(j.at("safety_shield").at("intervention_rate").get<double>(),
               static_cast<double>(e.result.shield_interventions) / e.result.steps, 1e-12);
   const fs::path dir = fs::temp_directory_path() / "hrlnav_eval_shield";

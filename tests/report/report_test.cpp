@@ -78,6 +78,9 @@ TEST(Report, AShieldedRunIsLabelledApart) {
   fs::remove_all(out);
   (void)make_report(runs, out);
   EXPECT_NE(read_file(out / "results.md").find("| mall | straight+shield | 3 |"), std::string::npos);
+  // A shield whose margin grows with the scan noise is labelled apart.
+  const ShieldedAgent noise_aware(std::make_unique<StraightAgent>(RobotConfig{}), {.noise_margin_factor = 3.0}, {});
+  EXPECT_EQ(load_eval_dir(eval_to("mall", noise_aware, "mall_straight_shield_noise")).agent, "straight+shield+noise");
 }
 
 TEST(Report, ARunBehindARotationShimAndAShieldIsLabelledSo) {

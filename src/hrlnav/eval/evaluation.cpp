@@ -238,6 +238,7 @@ std::string summary_json(const EvalRun& run, const EvalSummary& s) {
     j["safety_shield"] = {
         {"horizon_s", run.shield->horizon_s},
         {"margin_m", run.shield->margin_m},
+        {"noise_margin_factor", run.shield->noise_margin_factor},
         {"intervention_rate", share_of_steps([](const EpisodeResult& r) { return r.shield_interventions; })}};
   } else {
     j["safety_shield"] = nullptr;

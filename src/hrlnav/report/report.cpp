@@ -195,7 +195,11 @@ EvalData load_eval_dir(const std::filesystem::path& dir) {
     d.agent = agent_label(j.at("agent").get<std::string>());
     // Route-guided runs are a different setting from the paper's: label them apart.
     if (j.contains("route_guide") && !j.at("route_guide").is_null()) d.agent += "+route";
-    if (j.contains("safety_shield") && !j.at("safety_shield").is_null()) d.agent += "+shield";
+    if (j.contains("safety_shield") && !j.at("safety_shield").is_null()) {
+      d.agent += "+shield";
+      // A margin that grows with the sensor noise is a different shield: label it apart.
+      if (j.at("safety_shield").value("noise_margin_factor", 0.0) > 0.0) d.agent += "+noise";
+    }
     if (j.contains("rotation_shim") && !j.at("rotation_shim").is_null()) d.agent += "+shim";
     if (j.contains("back_up") && !j.at("back_up").is_null()) d.agent += "+backup";
     d.scenario = j.at("scenario").get<std::string>();
