@@ -69,6 +69,7 @@ int main(int argc, char** argv) {
   pnh.param("shim_angle", settings.shim_angle_rad, 1.0);
   pnh.param("back_up", settings.back_up, false);
   pnh.param("back_up_after", settings.back_up_after_s, 2.0);
+  pnh.param("back_up_people_wait", settings.back_up_people_wait_s, 0.0);
   pnh.param("back_up_distance", settings.back_up_distance_m, 0.5);
   pnh.param("back_up_speed", settings.back_up_speed, 0.2);
   pnh.param<std::string>("map_frame", map_frame, "map");

@@ -17,7 +17,7 @@ hrlnav_test(geometry SOURCES geometry/shapes_test.cpp DEPS hrlnav::geometry)
 hrlnav_test(map SOURCES map/gray_image_test.cpp map/ros_map_test.cpp map/distance_transform_test.cpp
   map/cost_map_test.cpp map/grid_planner_test.cpp map/procedural_worlds_test.cpp map/rooms_world_test.cpp DEPS hrlnav::map PNG::PNG)
 hrlnav_test(planning SOURCES planning/route_guide_test.cpp DEPS hrlnav::planning)
-hrlnav_test(sensor SOURCES sensor/grid_ray_caster_test.cpp sensor/lidar_test.cpp sensor/scan_noise_test.cpp DEPS hrlnav::sensor)
+hrlnav_test(sensor SOURCES sensor/grid_ray_caster_test.cpp sensor/lidar_test.cpp sensor/scan_noise_test.cpp sensor/scan_change_test.cpp DEPS hrlnav::sensor)
 hrlnav_test(sim SOURCES sim/robot_test.cpp sim/nav_env_test.cpp sim/vec_env_test.cpp DEPS hrlnav::sim)
 hrlnav_test(render SOURCES render/scene_renderer_test.cpp render/gif_writer_test.cpp DEPS hrlnav::render PNG::PNG)
 

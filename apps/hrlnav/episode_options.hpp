@@ -96,6 +96,11 @@ inline void add_episode_options(CLI::App* cmd, EpisodeOptions& o) {
       ->check(CLI::PositiveNumber)->capture_default_str();
   cmd->add_option("--back-up-speed", o.back_up_config.speed, "back-up recovery: m/s backwards (at most the forward limit)")
       ->check(CLI::Range(0.01, 0.5))->capture_default_str();
+  cmd->add_option("--back-up-people-wait", o.back_up_config.people_wait_s,
+                  "back-up recovery: where something moved in front of the robot while it stood (someone "
+                  "walking, not a door jamb), back up only after standing this many seconds in all, so that they "
+                  "can walk round it (0: off)")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
 }
 
 }  // namespace hrlnav::cli

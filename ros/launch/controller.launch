@@ -23,6 +23,8 @@
   <!-- back_up: after back_up_after s standing still, back up back_up_distance m (cmd_vel then carries negative speeds) -->
   <arg name="back_up" default="false"/>
   <arg name="back_up_after" default="2.0"/>
+  <!-- back_up_people_wait: where something moved in front while it stood, back up only after this many s (0: off) -->
+  <arg name="back_up_people_wait" default="0.0"/>
   <arg name="back_up_distance" default="0.5"/>
   <arg name="back_up_speed" default="0.2"/>
   <node pkg="hrlnav" type="hrlnav_controller" name="hrlnav_controller" output="screen">
@@ -41,6 +43,7 @@
     <param name="shim_angle" value="$(arg shim_angle)"/>
     <param name="back_up" value="$(arg back_up)"/>
     <param name="back_up_after" value="$(arg back_up_after)"/>
+    <param name="back_up_people_wait" value="$(arg back_up_people_wait)"/>
     <param name="back_up_distance" value="$(arg back_up_distance)"/>
     <param name="back_up_speed" value="$(arg back_up_speed)"/>
     <remap from="scan" to="$(arg scan)"/>

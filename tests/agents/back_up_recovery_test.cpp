@@ -87,6 +87,58 @@ TEST(BackUpRecovery, BacksUpAgainAfterEachFurtherWindowStuck) {
   EXPECT_EQ(agent.backing_steps(), 14);
 }
 
+/// A wall 1.8 m ahead of the robot and, with `someone`, a person 1.2 m ahead (the
+/// five rays straight ahead end there): what a robot sees that stands in front of
+/// someone who steps about.
+std::vector<float> person_ahead(bool someone) {
+  std::vector<float> scan = scan_inside({-10.0, 1.8, -10.0, 10.0});
+  if (someone) {
+    for (std::size_t i = 254; i <= 258; ++i) scan[i] = 1.2F;  // ray 256 points straight ahead
+  }
+  return scan;
+}
+
+TEST(BackUpRecovery, GivesSomeoneMovingInFrontTimeToWalkRoundBeforeBackingUp) {
+  // people_wait_s = 4: standing 2 s (10 steps) before someone who moves is not yet
+  // stuck; it backs up after 4 s (20 steps) if they are still in the way.
+  BackUpRecoveryAgent agent = recovering({0.0, 0.0}, {.people_wait_s = 4.0});
+  stand(agent, 1, person_ahead(false));  // at rest: the reference scan
+  for (int i = 1; i < 19; ++i) {
+    stand(agent, 1, person_ahead(i % 2 == 1));  // stepping into and out of the way
+    EXPECT_FALSE(agent.backing()) << "step " << i;
+  }
+  EXPECT_EQ(agent.people_waits(), 1);
+  EXPECT_EQ(agent.recoveries(), 0);
+  stand(agent, 1, person_ahead(true));
+  EXPECT_TRUE(agent.backing());
+  EXPECT_EQ(agent.recoveries(), 1);
+  agent.reset(1);
+  EXPECT_EQ(agent.people_waits(), 0);
+}
+
+TEST(BackUpRecovery, BacksUpFromWhatDoesNotMoveAfterTheShortWindowEvenWhenWaitingForPeople) {
+  BackUpRecoveryAgent agent = recovering({0.0, 0.0}, {.people_wait_s = 4.0});
+  stand(agent, 9, person_ahead(true));  // someone standing stock-still is a jamb to it
+  EXPECT_FALSE(agent.backing());
+  stand(agent, 1, person_ahead(true));
+  EXPECT_TRUE(agent.backing());
+  EXPECT_EQ(agent.people_waits(), 0);
+  // Without people_wait_s the one who steps about is backed away from at 2 s too.
+  BackUpRecoveryAgent impatient = recovering({0.0, 0.0});
+  for (int i = 0; i < 10; ++i) stand(impatient, 1, person_ahead(i % 2 == 1));
+  EXPECT_TRUE(impatient.backing());
+}
+
+TEST(BackUpRecovery, SomeoneWhoMovedBeforeTheRobotCameToRestDoesNotCount) {
+  // The robot drives (0.5 m/s) while the scan changes, then stops before a still scene:
+  // a new reference is taken when it moves, so it backs up after the short window.
+  BackUpRecoveryAgent agent = recovering({0.0, 0.0}, {.people_wait_s = 4.0});
+  for (int i = 0; i < 5; ++i) agent.act(seeing(person_ahead(i % 2 == 1), 5.0, 0.0, {0.5, 0.0}));
+  stand(agent, 10, person_ahead(false));
+  EXPECT_TRUE(agent.backing());
+  EXPECT_EQ(agent.people_waits(), 0);
+}
+
 TEST(BackUpRecovery, LeavesAMovingOrTurningRobotToTheAgent) {
   BackUpRecoveryAgent driving = recovering({0.3, 0.0});
   for (int i = 0; i < 30; ++i) EXPECT_EQ(driving.act(seeing(kOpen, 5.0, 0.0, {0.3, 0.0})), (Twist{0.3, 0.0}));
@@ -164,6 +216,9 @@ TEST(BackUpRecovery, RefusesAMalformedConfigNamingTheField) {
   EXPECT_NE(field_of({.distance_m = 0.0}).find("distance_m"), std::string::npos);
   EXPECT_NE(field_of({.turn_rate = -0.1}).find("turn_rate"), std::string::npos);
   EXPECT_NE(field_of({.margin_m = -0.1}).find("margin_m"), std::string::npos);
+  EXPECT_NE(field_of({.people_wait_s = -1.0}).find("people_wait_s"), std::string::npos);
+  EXPECT_NE(field_of({.people_wait_s = 1.0}).find("people_wait_s"), std::string::npos) << "shorter than stuck_time_s";
+  EXPECT_NE(field_of({.people = {.change_m = 0.0}}).find("change_m"), std::string::npos);
   EXPECT_EQ(field_of({}), "accepted");
 }
 

@@ -153,9 +153,9 @@ TEST(Evaluate, ACrashIntoAWallIsNotACollisionWithAPedestrian) {
   fs::remove_all(dir);
   const std::string header = csv.substr(0, csv.find('\n'));
   const std::string row = csv.substr(header.size() + 1);
-  EXPECT_TRUE(header.ends_with(",collision_with_pedestrian")) << header;
+  EXPECT_TRUE(header.ends_with(",collision_with_pedestrian,people_waits")) << header;
   EXPECT_TRUE(row.starts_with("0,")) << row;
-  EXPECT_TRUE(row.ends_with(",0\n")) << row;
+  EXPECT_TRUE(row.ends_with(",0,0\n")) << row << " (no crash with a pedestrian, no wait)";
 }
 
 TEST(Evaluate, APedestrianWalkingIntoAStandingRobotIsACollisionWhileStopped) {
@@ -268,7 +268,7 @@ TEST(Evaluate, ABackUpRecoveryBacksAwayFromAStandingPedestrianAndItIsRecorded) {
   const AgentContext context{s.env.robot, s.env.lidar};
   DeploymentLayers layers;
   layers.shield = SafetyShieldConfig{};
-  layers.back_up = BackUpConfig{};
+  layers.back_up = BackUpConfig{.people_wait_s = 4.0};  // someone standing stock-still is not waited for
   const std::unique_ptr<Agent> agent = with_layers(std::make_unique<testing::ExplainingAgent>(), layers, context);
   EvalOptions o;
   o.episodes = 1;
@@ -279,6 +279,7 @@ TEST(Evaluate, ABackUpRecoveryBacksAwayFromAStandingPedestrianAndItIsRecorded) {
   EXPECT_EQ(e.result.collisions, 0);
   EXPECT_GE(e.result.back_ups, 3);
   EXPECT_GE(e.result.back_up_steps, 13 * (e.result.back_ups - 1)) << "0.5 m at 0.2 m/s each, the last cut short";
+  EXPECT_EQ(e.result.people_waits, 0);
   // The robot did go backwards: some step moved it towards its start.
   bool backed = false;
   for (std::size_t i = 1; i < e.trajectory.size(); ++i) backed = backed || e.trajectory[i].x < e.trajectory[i - 1].x - 0.03;
@@ -287,6 +288,8 @@ TEST(Evaluate, ABackUpRecoveryBacksAwayFromAStandingPedestrianAndItIsRecorded) {
   ASSERT_TRUE(run.shield.has_value());
   const nlohmann::json j = nlohmann::json::parse(summary_json(run, summarize(run)));
   EXPECT_DOUBLE_EQ(j.at("back_up").at("back_ups_per_episode").get<double>(), e.result.back_ups);
+  EXPECT_DOUBLE_EQ(j.at("back_up").at("people_wait_s").get<double>(), 4.0);
+  EXPECT_DOUBLE_EQ(j.at("back_up").at("people_waits_per_episode").get<double>(), 0.0);
   EXPECT_NEAR(j.at("back_up").at("share_of_steps_backing").get<double>(),
               static_cast<double>(e.result.back_up_steps) / e.result.steps, 1e-12);
   const fs::path dir = fs::temp_directory_path() / "hrlnav_eval_back_up";
@@ -294,6 +297,7 @@ TEST(Evaluate, ABackUpRecoveryBacksAwayFromAStandingPedestrianAndItIsRecorded) {
   write_eval(run, summarize(run), dir);
   const std::string csv = slurp(dir / "episodes.csv");
   EXPECT_NE(csv.substr(0, csv.find('\n')).find(",back_ups,back_up_steps"), std::string::npos);
+  EXPECT_NE(csv.substr(0, csv.find('\n')).find(",people_waits"), std::string::npos);
   fs::remove_all(dir);
   const EvalRun bare = one_episode(OccupancyGrid(GridGeometry{400, 200, 0.05, {0, 0}}), {2, 5, 0}, {18, 5}, {8.0, 5.0});
   EXPECT_TRUE(nlohmann::json::parse(summary_json(bare, summarize(bare))).at("back_up").is_null());

@@ -170,23 +170,35 @@ TEST(Controller, TheRotationShimTurnsInPlaceTowardsAGoalBehind) {
 TEST(Controller, TheBackUpRecoveryBacksUpAfterStandingStill) {
   // An agent that stands ("idle"), open all round: after 2 s of updates at the
   // policy's 5 Hz the recovery sends a negative speed on cmd_vel, and says so.
+  // Nothing moves round it, so waiting for people (4 s) changes nothing.
   ControllerSettings settings{"idle", 0.5, 0.5};
   settings.back_up = true;
-  ControllerCore core(settings);
-  core.set_goal(5.0, 0.0);
-  ControlOutput c;
-  int first_back = -1;
-  for (int i = 0; i < 15 && first_back < 0; ++i) {
-    core.on_scan(full_scan(512, 10.0F, i * 0.2));
-    core.on_odom(OdomData{i * 0.2, 0.0, 0.0, 0.0, 0.0, 0.0});
-    c = core.update(i * 0.2 + 0.05);
-    ASSERT_TRUE(c.driving) << c.reason;
-    if (c.backing_up) first_back = i;
+  for (const double people_wait_s : {0.0, 4.0}) {
+    settings.back_up_people_wait_s = people_wait_s;
+    ControllerCore core(settings);
+    core.set_goal(5.0, 0.0);
+    ControlOutput c;
+    int first_back = -1;
+    for (int i = 0; i < 15 && first_back < 0; ++i) {
+      core.on_scan(full_scan(512, 10.0F, i * 0.2));
+      core.on_odom(OdomData{i * 0.2, 0.0, 0.0, 0.0, 0.0, 0.0});
+      c = core.update(i * 0.2 + 0.05);
+      ASSERT_TRUE(c.driving) << c.reason;
+      if (c.backing_up) first_back = i;
+    }
+    EXPECT_EQ(first_back, 9) << "the tenth update completes the 2 s window (people wait " << people_wait_s << " s)";
+    EXPECT_DOUBLE_EQ(c.v, -0.2);
   }
-  EXPECT_EQ(first_back, 9) << "the tenth update completes the 2 s window";
-  EXPECT_DOUBLE_EQ(c.v, -0.2);
   settings.back_up_speed = -0.1;
   EXPECT_THROW(ControllerCore{settings}, std::invalid_argument);
+  settings.back_up_speed = 0.2;
+  settings.back_up_people_wait_s = 1.0;  // shorter than the 2 s it always waits
+  try {
+    ControllerCore core(settings);
+    FAIL() << "a people wait shorter than back_up_after was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("people_wait_s"), std::string::npos) << e.what();
+  }
 }
 
 TEST_F(ControllerTest, NeverNanAlwaysWithinLimits) {

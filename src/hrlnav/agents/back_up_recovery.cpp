@@ -21,6 +21,11 @@ void validate(const BackUpConfig& c) {
   if (!non_negative(c.margin_m)) fail("margin_m", "must be a non-negative number of metres");
   if (!positive(c.horizon_s)) fail("horizon_s", "must be a positive number of seconds");
   if (!positive(c.scan_range_m)) fail("scan_range_m", "must be a positive number of metres");
+  if (!non_negative(c.people_wait_s)) fail("people_wait_s", "must be a non-negative number of seconds (0: off)");
+  if (c.people_wait_s > 0.0 && c.people_wait_s < c.stuck_time_s) {
+    fail("people_wait_s", "must be at least stuck_time_s (it is the whole wait), or 0");
+  }
+  validate(c.people);
 }
 
 namespace {
@@ -42,7 +47,8 @@ BackUpRecoveryAgent::BackUpRecoveryAgent(std::unique_ptr<Agent> agent, const Bac
     : AgentLayer(std::move(agent), "BackUpRecoveryAgent"),
       config_(validated(config, context.robot)),
       robot_(context.robot),
-      rollout_(context.robot, context.lidar) {}
+      rollout_(context.robot, context.lidar),
+      people_(context.lidar, config_.people) {}
 
 void BackUpRecoveryAgent::reset(std::uint64_t seed) {
   inner().reset(seed);
@@ -51,31 +57,62 @@ void BackUpRecoveryAgent::reset(std::uint64_t seed) {
   backing_ = false;
   recoveries_ = 0;
   steps_ = 0;
+  people_waits_ = 0;
+  people_.clear();
+  rest_moved_m_ = 0.0;
+  rest_pose_ = {};
+  someone_moved_ = waiting_ = false;
 }
 
-std::size_t BackUpRecoveryAgent::window() const {
-  return static_cast<std::size_t>(std::max(1L, std::lround(config_.stuck_time_s / robot_.dt)));
+std::size_t BackUpRecoveryAgent::window(double seconds) const {
+  return static_cast<std::size_t>(std::max(1L, std::lround(seconds / robot_.dt)));
 }
 
-bool BackUpRecoveryAgent::stuck() const {
-  if (applied_.size() < window()) return false;
+bool BackUpRecoveryAgent::stuck(std::size_t steps) const {
+  if (applied_.size() < steps) return false;
   double moved = 0.0;
   double turned = 0.0;
-  for (const Twist& t : applied_) {
-    moved += std::abs(t.v) * robot_.dt;
-    turned += std::abs(t.w) * robot_.dt;
+  for (auto t = applied_.end() - static_cast<std::ptrdiff_t>(steps); t != applied_.end(); ++t) {
+    moved += std::abs(t->v) * robot_.dt;
+    turned += std::abs(t->w) * robot_.dt;
   }
   return moved < config_.stuck_distance_m && turned < config_.stuck_turn_rad;
 }
 
+void BackUpRecoveryAgent::watch(const Observation& observation) {
+  rest_moved_m_ += std::abs(observation.velocity.v) * robot_.dt;
+  rest_pose_ = integrate(rest_pose_, observation.velocity, robot_);
+  if (!people_.has_reference() || rest_moved_m_ > config_.stuck_distance_m ||
+      std::abs(rest_pose_.theta) > config_.stuck_turn_rad) {
+    people_.rest(observation.scan);
+    rest_moved_m_ = 0.0;
+    rest_pose_ = {};
+    someone_moved_ = false;
+  } else if (!someone_moved_) {
+    someone_moved_ = people_.changed(observation.scan, rest_pose_);
+  }
+}
+
 Twist BackUpRecoveryAgent::act(const Observation& observation) {
   const Twist proposal = inner().act(observation);
+  const bool wait_for_people = config_.people_wait_s > 0.0;
   applied_.push_back(observation.velocity);
-  while (applied_.size() > window()) applied_.pop_front();
+  while (applied_.size() > window(wait_for_people ? config_.people_wait_s : config_.stuck_time_s)) {
+    applied_.pop_front();
+  }
+  if (wait_for_people) watch(observation);
 
-  if (left_m_ <= 0.0 && stuck()) {
-    left_m_ = config_.distance_m;
-    ++recoveries_;
+  if (left_m_ <= 0.0 && stuck(window(config_.stuck_time_s))) {
+    // Someone in the way gets the longer wait to walk round; a jamb does not.
+    const bool wait = wait_for_people && someone_moved_ && !stuck(window(config_.people_wait_s));
+    if (wait && !waiting_) ++people_waits_;
+    waiting_ = wait;
+    if (!wait) {
+      left_m_ = config_.distance_m;
+      ++recoveries_;
+    }
+  } else {
+    waiting_ = false;
   }
   backing_ = false;
   if (left_m_ <= 0.0) return proposal;

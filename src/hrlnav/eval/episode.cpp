@@ -47,6 +47,7 @@ EpisodeResult run_episode(NavEnv& env, Agent& agent, std::uint64_t seed, const S
   if (const auto* back_up = find_layer<BackUpRecoveryAgent>(agent)) {
     result.back_ups = back_up->recoveries();
     result.back_up_steps = back_up->backing_steps();
+    result.people_waits = back_up->people_waits();
   }
   result.time_s = env.steps() * env.config().robot.dt;
   result.path_length_m = polyline_length(env.trail());

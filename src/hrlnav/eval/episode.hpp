@@ -26,6 +26,7 @@ struct EpisodeResult {
   int shim_turns = 0;  ///< with a rotation shim (RotationShimAgent): steps it turned in place
   int back_ups = 0;    ///< with a back-up recovery (BackUpRecoveryAgent): times it found the robot stuck
   int back_up_steps = 0;  ///< and steps spent backing
+  int people_waits = 0;   ///< and times it waited longer for someone moving in front (BackUpConfig::people_wait_s)
 };
 
 /// Called after reset (step 0) and after every step, e.g. to record frames.

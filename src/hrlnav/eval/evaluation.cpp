@@ -255,14 +255,22 @@ std::string summary_json(const EvalRun& run, const EvalSummary& s) {
     j["rotation_shim"] = nullptr;
   }
   if (run.back_up) {
-    int back_ups = 0;
-    for (const EpisodeRecord& e : run.episodes) back_ups += e.result.back_ups;
+    int back_ups = 0, people_waits = 0;
+    for (const EpisodeRecord& e : run.episodes) {
+      back_ups += e.result.back_ups;
+      people_waits += e.result.people_waits;
+    }
+    const auto per_episode = [&](int n) {
+      return run.episodes.empty() ? 0.0 : static_cast<double>(n) / static_cast<double>(run.episodes.size());
+    };
     j["back_up"] = {
         {"stuck_time_s", run.back_up->stuck_time_s},
         {"distance_m", run.back_up->distance_m},
         {"speed_m_s", run.back_up->speed},
         {"margin_m", run.back_up->margin_m},
-        {"back_ups_per_episode", run.episodes.empty() ? 0.0 : static_cast<double>(back_ups) / static_cast<double>(run.episodes.size())},
+        {"people_wait_s", run.back_up->people_wait_s},
+        {"back_ups_per_episode", per_episode(back_ups)},
+        {"people_waits_per_episode", per_episode(people_waits)},
         {"share_of_steps_backing", share_of_steps([](const EpisodeResult& r) { return r.back_up_steps; })}};
   } else {
     j["back_up"] = nullptr;
@@ -299,14 +307,15 @@ void write_eval(const EvalRun& run, const EvalSummary& summary, const std::files
   ep << "episode,seed,outcome,steps,time_s,path_length_m,collisions,min_pedestrian_distance_m,"
         "personal_space_intrusions,discomfort_time_s,min_clearance_m,mean_abs_turn_rad_s,goal_alignment,route_replans,"
         "shield_interventions,collision_while_stopped,shim_turns,back_ups,back_up_steps,"
-        "collision_with_pedestrian\n";
+        "collision_with_pedestrian,people_waits\n";
   for (const EpisodeRecord& e : run.episodes) {
     ep << e.episode << ',' << e.result.seed << ',' << to_string(e.result.outcome) << ',' << e.result.steps << ','
        << e.result.time_s << ',' << e.result.path_length_m << ',' << e.result.collisions << ','
        << e.min_pedestrian_distance_m << ',' << e.personal_space_intrusions << ',' << e.discomfort_time_s << ','
        << e.min_clearance_m << ',' << e.mean_abs_turn_rad_s << ',' << e.goal_alignment << ','
        << e.result.route_replans << ',' << e.result.shield_interventions << ',' << (e.collision_while_stopped ? 1 : 0) << ',' << e.result.shim_turns
-       << ',' << e.result.back_ups << ',' << e.result.back_up_steps << ',' << (e.collision_with_pedestrian ? 1 : 0) << '\n';
+       << ',' << e.result.back_ups << ',' << e.result.back_up_steps << ',' << (e.collision_with_pedestrian ? 1 : 0) << ','
+       << e.result.people_waits << '\n';
   }
   write_file_atomically(dir / "episodes.csv", ep.str());
 

@@ -64,8 +64,11 @@ struct ControllerSettings {
   /// Put hrlnav::BackUpRecoveryAgent round it all: after `back_up_after_s` of standing
   /// still, back up `back_up_distance_m` at `back_up_speed` m/s where the scan leaves
   /// room behind (as `hrlnav eval --back-up`; cmd_vel then carries negative speeds).
+  /// With `back_up_people_wait_s` > 0, only after that long in all where something
+  /// moved in front of the robot while it stood (`--back-up-people-wait`).
   bool back_up = false;
   double back_up_after_s = 2.0;
+  double back_up_people_wait_s = 0.0;
   double back_up_distance_m = 0.5;
   double back_up_speed = 0.2;
 };
