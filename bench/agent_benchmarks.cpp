@@ -119,14 +119,16 @@ void BM_ShimTurn(benchmark::State& state) {
 /// The back-up recovery's per-step cost for a robot that stays stuck in the open:
 /// 2 s of watching (10 steps), then 0.5 m of backing (13 steps, a rollout or two
 /// each), and again; on top of the wrapped agent's act().
-void BM_BackUpCycle(benchmark::State& state) {
+/// `range`: what every ray sees (the open, or a round room); `people_wait_s`: with the
+/// watch for people at rest (a scan compared with the reference at every step).
+void BM_BackUpCycle(benchmark::State& state, double range, double people_wait_s) {
   const LidarConfig lidar;
   RobotConfig robot;
   robot.reverse_max = 0.2;
-  const std::vector<float> open(static_cast<std::size_t>(Lidar(lidar).rays()), static_cast<float>(lidar.max_range));
-  BackUpRecoveryAgent back_up(std::make_unique<IdleAgent>(), {}, {robot, lidar});
+  const std::vector<float> scan(static_cast<std::size_t>(Lidar(lidar).rays()), static_cast<float>(range));
+  BackUpRecoveryAgent back_up(std::make_unique<IdleAgent>(), {.people_wait_s = people_wait_s}, {robot, lidar});
   Observation obs;
-  obs.scan = open;
+  obs.scan = scan;
   obs.goal_distance = 5.0;
   obs.goal_angle = 0.5;
   for (int i = 0; i < 11; ++i) back_up.act(obs);  // into the first back-up
@@ -163,7 +165,11 @@ void register_agent_benchmarks() {
   benchmark::RegisterBenchmark("route/plan_mall", BM_RoutePlan, "mall")->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("route/plan_building", BM_RoutePlan, "building")->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("shim/turn", BM_ShimTurn)->Unit(benchmark::kMicrosecond);
-  benchmark::RegisterBenchmark("backup/stuck_cycle", BM_BackUpCycle)->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("backup/stuck_cycle", BM_BackUpCycle, LidarConfig{}.max_range, 0.0)
+      ->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("backup/stuck_cycle_room", BM_BackUpCycle, 2.5, 0.0)->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("backup/stuck_cycle_room_people_watch", BM_BackUpCycle, 2.5, 4.0)
+      ->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("route/target_mall", BM_RouteTarget)->Unit(benchmark::kMicrosecond);
 }
 

@@ -95,6 +95,9 @@ TEST(Report, ARunBehindARotationShimAndAShieldIsLabelledSo) {
   reversing.robot.reverse_max = 0.2;
   const BackUpRecoveryAgent recovering(agent.clone(), BackUpConfig{}, reversing);
   EXPECT_EQ(load_eval_dir(eval_to("mall", recovering, "mall_straight_all_layers")).agent, "straight+shield+shim+backup");
+  const BackUpRecoveryAgent patient(agent.clone(), BackUpConfig{.people_wait_s = 4.0}, reversing);
+  EXPECT_EQ(load_eval_dir(eval_to("mall", patient, "mall_straight_all_layers_wait")).agent,
+            "straight+shield+shim+backup+wait");
 }
 
 TEST(Report, AgentLabelsKeepTheSpecButShortenFiles) {

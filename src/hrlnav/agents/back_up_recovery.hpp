@@ -42,7 +42,7 @@ struct BackUpConfig {
   /// walking, not a door jamb), it backs up only after standing this long in all
   /// (at least stuck_time_s), which gives them time to walk round it. 0: off.
   double people_wait_s = 0.0;
-  ScanChangeConfig people;  ///< what counts as something moving in front
+  ScanChangeConfig people{};  ///< what counts as something moving in front
 };
 
 /// Throws std::invalid_argument naming the field if a value is out of range.

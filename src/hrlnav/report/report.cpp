@@ -201,7 +201,11 @@ EvalData load_eval_dir(const std::filesystem::path& dir) {
       if (j.at("safety_shield").value("noise_margin_factor", 0.0) > 0.0) d.agent += "+noise";
     }
     if (j.contains("rotation_shim") && !j.at("rotation_shim").is_null()) d.agent += "+shim";
-    if (j.contains("back_up") && !j.at("back_up").is_null()) d.agent += "+backup";
+    if (j.contains("back_up") && !j.at("back_up").is_null()) {
+      d.agent += "+backup";
+      // One that waits longer for people before backing up is a different recovery.
+      if (j.at("back_up").value("people_wait_s", 0.0) > 0.0) d.agent += "+wait";
+    }
     d.scenario = j.at("scenario").get<std::string>();
     d.scenario_source = j.value("scenario_source", std::string());
     d.episodes = j.at("episodes").get<int>();

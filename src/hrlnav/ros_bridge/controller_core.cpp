@@ -107,12 +107,10 @@ ControllerCore::ControllerCore(const ControllerSettings& settings) : impl_(std::
                                        .noise_margin_factor = settings.shield_noise_factor};
   }
   if (settings.back_up) {
-    BackUpConfig back_up;
-    back_up.stuck_time_s = settings.back_up_after_s;
-    back_up.speed = settings.back_up_speed;
-    back_up.distance_m = settings.back_up_distance_m;
-    back_up.people_wait_s = settings.back_up_people_wait_s;
-    layers.back_up = back_up;
+    layers.back_up = BackUpConfig{.stuck_time_s = settings.back_up_after_s,
+                                  .speed = settings.back_up_speed,
+                                  .distance_m = settings.back_up_distance_m,
+                                  .people_wait_s = settings.back_up_people_wait_s};
     impl_->context.robot.reverse_max = std::max(impl_->context.robot.reverse_max, settings.back_up_speed);
   }
   impl_->agent = with_layers(make_navigation_agent(settings.agent, impl_->context), layers, impl_->context);

@@ -30,13 +30,17 @@ const ScanChangeConfig& validated(const ScanChangeConfig& c) {
 }  // namespace
 
 ScanChangeDetector::ScanChangeDetector(const LidarConfig& lidar, const ScanChangeConfig& config)
-    : config_(validated(config)), lidar_(lidar), full_circle_(lidar.fov >= 2.0 * std::numbers::pi - 1e-9) {}
+    : config_(validated(config)), lidar_(lidar), full_circle_(lidar.fov >= 2.0 * std::numbers::pi - 1e-9) {
+  for (int i = 0; i < lidar_.rays(); ++i) {
+    cos_.push_back(std::cos(lidar_.angle(i)));
+    sin_.push_back(std::sin(lidar_.angle(i)));
+  }
+}
 
 void ScanChangeDetector::rest(const std::vector<float>& scan) { reference_ = scan; }
 
 Vec2 ScanChangeDetector::point(int ray, double range) const {
-  const double a = lidar_.angle(ray);
-  return {range * std::cos(a), range * std::sin(a)};
+  return {range * cos_[static_cast<std::size_t>(ray)], range * sin_[static_cast<std::size_t>(ray)]};
 }
 
 int ScanChangeDetector::ray_towards(double bearing) const {
@@ -47,7 +51,7 @@ int ScanChangeDetector::ray_towards(double bearing) const {
 }
 
 bool ScanChangeDetector::changed(const std::vector<float>& scan, const Pose2& moved) const {
-  if (reference_.empty() || scan.size() != reference_.size()) return false;
+  if (reference_.empty() || scan.size() != reference_.size() || scan.size() != cos_.size()) return false;
   const int n = static_cast<int>(scan.size());
   const auto ref = [&](int j) {
     return static_cast<double>(reference_[static_cast<std::size_t>(full_circle_ ? ((j % n) + n) % n : std::clamp(j, 0, n - 1))]);

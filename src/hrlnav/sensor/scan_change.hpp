@@ -50,6 +50,7 @@ class ScanChangeDetector {
   ScanChangeConfig config_;
   Lidar lidar_;
   bool full_circle_ = false;
+  std::vector<double> cos_, sin_;  ///< of the ray angles
   std::vector<float> reference_;
 };
 
