@@ -147,3 +147,7 @@ add_test(NAME cli.eval_shield COMMAND hrlnav eval --scenario building --agent st
 set_tests_properties(cli.eval_shield PROPERTIES PASS_REGULAR_EXPRESSION "\"collision_rate\": {[^}]*\"value\": 0.0.*\"safety_shield\": {")
 add_test(NAME cli.eval_shield_bad_margin COMMAND hrlnav eval --scenario building --agent straight --shield --shield-margin -1 --episodes 1)
 set_tests_properties(cli.eval_shield_bad_margin PROPERTIES WILL_FAIL TRUE)
+add_test(NAME cli.eval_back_up_people_wait_too_short COMMAND hrlnav eval --scenario corridor --agent straight --back-up
+  --back-up-people-wait 1 --episodes 1)
+set_tests_properties(cli.eval_back_up_people_wait_too_short PROPERTIES
+  PASS_REGULAR_EXPRESSION "people_wait_s must be at least stuck_time_s")
