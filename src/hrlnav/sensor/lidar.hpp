@@ -34,6 +34,10 @@ class Lidar {
   /// ray), fov/(rays-1) otherwise.
   double increment() const noexcept { return increment_; }
   double angle(int i) const noexcept { return config_.first_angle + i * increment_; }
+  /// The point `range` metres along ray `i` (0 <= i < rays()), in the sensor frame.
+  Vec2 ray_point(int i, double range) const noexcept {
+    return {range * cos_[static_cast<std::size_t>(i)], range * sin_[static_cast<std::size_t>(i)]};
+  }
 
   /// Ranges (m) from `sensor_pose` into `out` (size rays()).
   void scan(const GridRayCaster& map, const Pose2& sensor_pose, const DynamicObstacles& dynamic,

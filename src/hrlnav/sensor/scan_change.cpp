@@ -30,42 +30,34 @@ const ScanChangeConfig& validated(const ScanChangeConfig& c) {
 }  // namespace
 
 ScanChangeDetector::ScanChangeDetector(const LidarConfig& lidar, const ScanChangeConfig& config)
-    : config_(validated(config)), lidar_(lidar), full_circle_(lidar.fov >= 2.0 * std::numbers::pi - 1e-9) {
-  for (int i = 0; i < lidar_.rays(); ++i) {
-    cos_.push_back(std::cos(lidar_.angle(i)));
-    sin_.push_back(std::sin(lidar_.angle(i)));
-  }
-}
+    : config_(validated(config)), lidar_(lidar), full_circle_(lidar.fov >= 2.0 * std::numbers::pi - 1e-9) {}
 
 void ScanChangeDetector::rest(const std::vector<float>& scan) { reference_ = scan; }
 
-Vec2 ScanChangeDetector::point(int ray, double range) const {
-  return {range * cos_[static_cast<std::size_t>(ray)], range * sin_[static_cast<std::size_t>(ray)]};
+int ScanChangeDetector::wrapped(int j) const noexcept {
+  const int n = lidar_.rays();
+  return full_circle_ ? ((j % n) + n) % n : std::clamp(j, 0, n - 1);
 }
 
 int ScanChangeDetector::ray_towards(double bearing) const {
-  const int n = lidar_.rays();
   const int i = static_cast<int>(std::lround((bearing - lidar_.config().first_angle) / lidar_.increment()));
-  if (full_circle_) return ((i % n) + n) % n;
-  return i >= 0 && i < n ? i : -1;
+  return full_circle_ || (i >= 0 && i < lidar_.rays()) ? wrapped(i) : -1;
 }
 
 bool ScanChangeDetector::changed(const std::vector<float>& scan, const Pose2& moved) const {
-  if (reference_.empty() || scan.size() != reference_.size() || scan.size() != cos_.size()) return false;
-  const int n = static_cast<int>(scan.size());
-  const auto ref = [&](int j) {
-    return static_cast<double>(reference_[static_cast<std::size_t>(full_circle_ ? ((j % n) + n) % n : std::clamp(j, 0, n - 1))]);
-  };
+  const int n = lidar_.rays();
+  if (reference_.empty() || scan.size() != reference_.size() || scan.size() != static_cast<std::size_t>(n)) return false;
+  const auto ref = [&](int j) { return static_cast<double>(reference_[static_cast<std::size_t>(wrapped(j))]); };
   int count = 0;
   for (int i = 0; i < n; ++i) {
-    const Vec2 now = point(i, scan[static_cast<std::size_t>(i)]);
+    const Vec2 now = lidar_.ray_point(i, scan[static_cast<std::size_t>(i)]);
     const Vec2 there = moved.transform(now);  // the same point in the reference frame
     const int j = ray_towards(std::atan2(there.y, there.x));
     if (j < 0) continue;
     const double range = there.norm();
     const double off = std::min({std::abs(ref(j - 1) - range), std::abs(ref(j) - range), std::abs(ref(j + 1) - range)});
     if (off <= config_.change_m) continue;
-    if (in_region(now) || in_region(moved.inverse_transform(point(j, ref(j))))) {
+    if (in_region(now) || in_region(moved.inverse_transform(lidar_.ray_point(j, ref(j))))) {
       if (++count >= config_.min_rays) return true;
     }
   }

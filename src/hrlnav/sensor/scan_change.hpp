@@ -43,14 +43,14 @@ class ScanChangeDetector {
 
  private:
   bool in_region(Vec2 p) const { return config_.region.contains(p); }
-  Vec2 point(int ray, double range) const;
+  /// Ray index `j` round the circle for a full field of view, else clamped to it.
+  int wrapped(int j) const noexcept;
   /// The reference ray nearest `bearing`, or -1 outside a partial field of view.
   int ray_towards(double bearing) const;
 
   ScanChangeConfig config_;
   Lidar lidar_;
   bool full_circle_ = false;
-  std::vector<double> cos_, sin_;  ///< of the ray angles
   std::vector<float> reference_;
 };
 
