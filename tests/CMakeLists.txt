@@ -17,7 +17,7 @@ hrlnav_test(geometry SOURCES geometry/shapes_test.cpp DEPS hrlnav::geometry)
 hrlnav_test(map SOURCES map/gray_image_test.cpp map/ros_map_test.cpp map/distance_transform_test.cpp
   map/cost_map_test.cpp map/grid_planner_test.cpp map/procedural_worlds_test.cpp map/rooms_world_test.cpp DEPS hrlnav::map PNG::PNG)
 hrlnav_test(planning SOURCES planning/route_guide_test.cpp DEPS hrlnav::planning)
-hrlnav_test(sensor SOURCES sensor/grid_ray_caster_test.cpp sensor/lidar_test.cpp sensor/scan_noise_test.cpp sensor/scan_change_test.cpp DEPS hrlnav::sensor)
+hrlnav_test(sensor SOURCES sensor/grid_ray_caster_test.cpp sensor/real_map_ray_caster_test.cpp sensor/lidar_test.cpp sensor/scan_noise_test.cpp sensor/scan_change_test.cpp DEPS hrlnav::sensor)
 hrlnav_test(sim SOURCES sim/robot_test.cpp sim/nav_env_test.cpp sim/vec_env_test.cpp DEPS hrlnav::sim)
 hrlnav_test(render SOURCES render/scene_renderer_test.cpp render/gif_writer_test.cpp DEPS hrlnav::render PNG::PNG)
 
@@ -39,6 +39,19 @@ hrlnav_test(report SOURCES report/report_test.cpp report/notable_moments_test.cp
 add_test(NAME cli.sim_corridor_random COMMAND hrlnav sim --scenario corridor --agent random --episodes 2 --seed 1
   --gif ${CMAKE_CURRENT_BINARY_DIR}/cli_corridor.gif --png ${CMAKE_CURRENT_BINARY_DIR}/cli_corridor.png)
 set_tests_properties(cli.sim_corridor_random PROPERTIES PASS_REGULAR_EXPRESSION "corridor: 2 episodes of 'random'")
+# The paper's scenarios name maps we do not ship: without them, a clear error; with
+# them (../shared/maps, where present), an episode on the building's real map.
+add_test(NAME cli.sim_paper_map_missing COMMAND ${CMAKE_COMMAND} -E env --unset=HRLNAV_MAP_PATH
+  $<TARGET_FILE:hrlnav> sim --scenario paper-mall --agent straight)
+set_tests_properties(cli.sim_paper_map_missing PROPERTIES
+  PASS_REGULAR_EXPRESSION "map.file: map file 'atc.yaml' not found in .*--map-path DIR or HRLNAV_MAP_PATH.*leekwoon/hrl-nav")
+set(HRLNAV_PAPER_MAPS "${PROJECT_SOURCE_DIR}/../shared/maps")
+if(EXISTS "${HRLNAV_PAPER_MAPS}/asl_office_j.yaml")
+  add_test(NAME cli.sim_paper_building_real_map COMMAND hrlnav sim --scenario paper-building --map-path ${HRLNAV_PAPER_MAPS}
+    --agent dwa --episodes 1 --max-steps 150 --seed 3)
+  set_tests_properties(cli.sim_paper_building_real_map PROPERTIES TIMEOUT 60
+    PASS_REGULAR_EXPRESSION "paper-building: 1 episodes of 'dwa'")
+endif()
 add_test(NAME cli.sim_unknown_scenario COMMAND hrlnav sim --scenario atlantis)
 set_tests_properties(cli.sim_unknown_scenario PROPERTIES PASS_REGULAR_EXPRESSION "atlantis: scenario: no built-in world")
 add_test(NAME cli.sim_record_beyond_the_episodes COMMAND hrlnav sim --scenario mall --agent straight --episodes 2

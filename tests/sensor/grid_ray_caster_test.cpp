@@ -11,22 +11,10 @@
 #include "hrlnav/geometry/shapes.hpp"
 #include "hrlnav/map/procedural_worlds.hpp"
 
+#include "support/reference_ray_caster.hpp"
+
 namespace hrlnav {
 namespace {
-
-/// Reference: the nearest entry of the ray into any obstacle cell's square.
-double brute_force(const OccupancyGrid& g, Vec2 o, Vec2 d, double max_range) {
-  double best = max_range;
-  for (int y = 0; y < g.height(); ++y) {
-    for (int x = 0; x < g.width(); ++x) {
-      if (!g.is_obstacle(CellIndex{x, y})) continue;
-      const double r = g.resolution();
-      const OrientedBox cell{{g.origin().x + x * r, g.origin().y + y * r, 0.0}, {0.0, r, 0.0, r}};
-      best = std::min(best, ray_intersect(o, d, cell));
-    }
-  }
-  return best;
-}
 
 OccupancyGrid random_grid(Rng& rng) {
   const auto w = static_cast<int>(rng.uniform_int(5, 70));
@@ -60,7 +48,7 @@ TEST(GridRayCaster, ExactToTheCellBoundaryOnRandomMapsAndPoses) {
       if (q % 10 == 0) a = (q / 10) * std::numbers::pi / 2;  // axis-aligned rays too
       const Vec2 d{std::cos(a), std::sin(a)};
       const double max_range = rng.uniform(0.5, 1.5) * g.width_m();
-      const double expected = brute_force(*grid, o, d, max_range);
+      const double expected = testing::brute_force_cast(*grid, o, d, max_range);
       const double got = caster.cast(o, d, max_range);
       ASSERT_NEAR(got, expected, 1e-9) << "trial " << trial << " query " << q;
       (expected < max_range ? hits : misses)++;
@@ -106,6 +94,76 @@ TEST(GridRayCaster, InsideAnObstacleIsZeroAndEmptyGridIsMaxRange) {
   EXPECT_EQ(caster.cast({1.05, 1.05}, {1, 0}, 5.0), 0.0);
   EXPECT_NEAR(caster.cast({0.05, 1.05}, {1, 0}, 5.0), 0.95, 1e-12);
   EXPECT_NEAR(caster.cast({0.05, 1.05}, {1, 0}, 0.5), 0.5, 1e-12);
+}
+
+}  // namespace
+}  // namespace hrlnav
+
+namespace hrlnav {
+namespace {
+
+/// A 64 x 48 grid at 0.05 m with speckle and a few single-cell diagonal pairs, the
+/// kind of clutter SLAM maps have and generated worlds lack.
+std::shared_ptr<const OccupancyGrid> speckled_grid() {
+  OccupancyGrid g(GridGeometry{64, 48, 0.05, {-1.0, 2.0}});
+  Rng rng(11);
+  for (auto& c : g.cells()) c = rng.bernoulli(0.03) ? OccupancyGrid::kOccupied : OccupancyGrid::kFree;
+  for (int k = 4; k < 40; k += 6) {
+    g.fill_rect({k, k}, {k, k}, OccupancyGrid::kOccupied);
+    g.fill_rect({k + 1, k + 1}, {k + 1, k + 1}, OccupancyGrid::kOccupied);
+  }
+  return std::make_shared<const OccupancyGrid>(std::move(g));
+}
+
+TEST(GridRayCaster, RaysAlongGridLinesAndThroughCornersMatchTheTextbookTraversal) {
+  auto grid = speckled_grid();
+  const GridRayCaster caster(grid);
+  const GridGeometry& g = grid->geometry();
+  int hits = 0;
+  // Cell corners as origins, rays along the axes, the diagonals and a hair off
+  // them: the cases where a jump's landing cell is decided by rounding.
+  for (int y = 1; y < g.height; y += 3) {
+    for (int x = 1; x < g.width; x += 3) {
+      const Vec2 o{g.origin.x + x * g.resolution, g.origin.y + y * g.resolution};
+      if (grid->is_obstacle(o)) continue;
+      for (int k = 0; k < 8; ++k) {
+        for (double off : {0.0, 1e-15, -1e-15, 1e-9}) {
+          const double a = k * std::numbers::pi / 4 + off;
+          const Vec2 d{std::cos(a), std::sin(a)};
+          const double expected = testing::textbook_cast(*grid, o, d, 4.0);
+          ASSERT_NEAR(caster.cast(o, d, 4.0), expected, 1e-9) << "corner (" << x << ", " << y << ") angle " << a;
+          hits += expected < 4.0 ? 1 : 0;
+        }
+      }
+    }
+  }
+  EXPECT_GT(hits, 1000);
+}
+
+TEST(GridRayCaster, EndsForOriginsFarAwayAndNonFiniteInput) {
+  auto grid = speckled_grid();
+  const GridRayCaster caster(grid);
+  constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const Vec2 toward{-0.6, -0.8};
+  // Far beyond max range: nothing within reach, whatever rounding does at that scale.
+  for (double far : {1e6, 1e15, 1e300}) {
+    EXPECT_EQ(caster.cast({far, far}, toward, 25.0), 25.0) << far;
+  }
+  // From far away with a range that reaches the grid: ends, within [0, range].
+  const double r = caster.cast({1e15, 1e15}, {-std::sqrt(0.5), -std::sqrt(0.5)}, 1e16);
+  EXPECT_GE(r, 0.0);
+  EXPECT_LE(r, 1e16);
+  EXPECT_TRUE(std::isnan(caster.cast({kNan, 3.0}, {1, 0}, 5.0)));
+  EXPECT_TRUE(std::isnan(caster.cast({0.0, 3.0}, {kNan, 0}, 5.0)));
+  EXPECT_TRUE(std::isnan(caster.cast({kInf, 3.0}, {1, 0}, 5.0)));
+  EXPECT_EQ(caster.cast({0.0, 3.0}, {0, 0}, 5.0), 5.0);  // no direction: nothing is hit
+  EXPECT_EQ(caster.cast({0.0, 3.0}, {1, 0}, 0.0), 0.0);
+  // A component too small to invert counts as zero: along the bottom edge of row 0.
+  OccupancyGrid row(GridGeometry{16, 1, 0.05, {0.0, 0.0}});
+  row.fill_rect({4, 0}, {15, 0}, OccupancyGrid::kOccupied);
+  const GridRayCaster along(std::make_shared<const OccupancyGrid>(row));
+  EXPECT_NEAR(along.cast({1e-270, 0.0}, {1.0, -1.7e-310}, 1.45), 0.2, 1e-12);
 }
 
 }  // namespace

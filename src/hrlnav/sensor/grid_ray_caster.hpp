@@ -21,6 +21,8 @@ class GridRayCaster {
 
   /// Distance along unit `dir` from `origin` to the first obstacle cell, or
   /// `max_range` if there is none within it. Space outside the grid is free.
+  /// NaN for a non-finite origin or direction. Every ray takes at most
+  /// width + height traversal steps, whatever its origin and direction.
   double cast(Vec2 origin, Vec2 dir, double max_range) const noexcept;
 
   /// The same for many rays from one origin (a scan): ranges[i] for dirs[i].
