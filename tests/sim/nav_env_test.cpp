@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <regex>
+#include <string>
+
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -211,7 +214,32 @@ TEST(NavEnv, FixedMapWithoutRoomForGoalsIsAClearError) {
   c.fixed_map = std::make_shared<const OccupancyGrid>(tiny);
   c.max_sampling_attempts = 20;
   NavEnv env(c);
-  EXPECT_THROW(env.reset(0), std::runtime_error);
+  try {
+    env.reset(0);
+    ADD_FAILURE() << "a 2 m map gave a 10-20 m goal";
+  } catch (const std::runtime_error& e) {
+    // The message says which constraint failed, with its numbers.
+    const std::string what = e.what();
+    EXPECT_NE(what.find("of 20 attempts"), std::string::npos) << what;
+    EXPECT_NE(what.find("20 found no free goal 10.0-20.0 m away"), std::string::npos) << what;
+  }
+  // Two 2.4 x 1.5 m rooms walled apart: a goal 3-6 m away is always in the other
+  // room, which no path reaches; the message counts those attempts.
+  OccupancyGrid rooms(GridGeometry{100, 30, 0.05, {0, 0}});
+  rooms.fill_rect({48, 0}, {52, 29}, OccupancyGrid::kOccupied);
+  c.fixed_map = std::make_shared<const OccupancyGrid>(rooms);
+  c.min_goal_distance = 3.0;
+  c.max_goal_distance = 6.0;
+  NavEnv apart(c);
+  try {
+    apart.reset(0);
+    ADD_FAILURE() << "a goal behind a closed wall was accepted";
+  } catch (const std::runtime_error& e) {
+    std::smatch m;
+    const std::string what = e.what();
+    ASSERT_TRUE(std::regex_search(what, m, std::regex("([0-9]+) had no path"))) << what;
+    EXPECT_GT(std::stoi(m[1].str()), 0) << what;
+  }
   NavEnvConfig missing;
   missing.world = WorldKind::kFixedMap;
   EXPECT_THROW(NavEnv{missing}, std::invalid_argument);

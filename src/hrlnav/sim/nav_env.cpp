@@ -4,6 +4,9 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <string>
+
+#include <fmt/format.h>
 
 #include "hrlnav/map/grid_planner.hpp"
 
@@ -99,13 +102,23 @@ void NavEnv::build_world() {
   world_ = std::make_shared<const World>(std::move(grid), config_.cost_map);
 }
 
-bool NavEnv::sample_start_goal() {
+std::string NavEnv::StartGoalRejections::describe(const NavEnvConfig& c) const {
+  return fmt::format(
+      "{} free cells; of {} attempts, {} starts had an obstacle inside the discomfort zone, {} found no free goal "
+      "{:.1f}-{:.1f} m away in 50 draws, {} had no path or one longer than {:.1f} x the straight line",
+      free_cells, attempts, start_too_close, no_goal_in_range, c.min_goal_distance, c.max_goal_distance, no_short_path,
+      c.max_path_ratio);
+}
+
+bool NavEnv::sample_start_goal(StartGoalRejections& why) {
   const CostMap& cost = world_->cost_map;
+  why.free_cells = cost.free_cells().size();
   if (cost.free_cells().empty() && (!config_.start || !config_.goal)) return false;
   GridPlanner planner(cost, Connectivity::kFour);
   const auto random_point = [&] { return cost.random_free_point(rng_); };
   std::vector<float> scan(static_cast<std::size_t>(lidar_.rays()));
   for (int attempt = 0; attempt < config_.max_sampling_attempts; ++attempt) {
+    ++why.attempts;
     Pose2 start;
     if (config_.start) {
       start = *config_.start;
@@ -115,7 +128,10 @@ bool NavEnv::sample_start_goal() {
     }
     if (!config_.start) {
       lidar_.scan(world_->caster, start, {}, scan);
-      if (any_below(scan, discomfort_thr_)) continue;  // must not start in the discomfort zone
+      if (any_below(scan, discomfort_thr_)) {  // must not start in the discomfort zone
+        ++why.start_too_close;
+        continue;
+      }
     }
     Vec2 goal;
     if (config_.goal) {
@@ -127,12 +143,18 @@ bool NavEnv::sample_start_goal() {
         const double d = distance(goal, start.position());
         found = d > config_.min_goal_distance && d < config_.max_goal_distance;
       }
-      if (!found) continue;
+      if (!found) {
+        ++why.no_goal_in_range;
+        continue;
+      }
     }
     const auto path = planner.plan(start.position(), goal);
     const double straight = distance(goal, start.position());
     if (!config_.goal || !config_.start) {
-      if (!path || path->length_m > config_.max_path_ratio * straight) continue;
+      if (!path || path->length_m > config_.max_path_ratio * straight) {
+        ++why.no_short_path;
+        continue;
+      }
     }
     pose_ = start;
     goal_ = goal;
@@ -156,16 +178,15 @@ void NavEnv::set_goal_distance_range(double min_distance, double max_distance) {
 Observation NavEnv::reset(std::uint64_t seed) {
   rng_.reseed(seed);
   bool sampled = false;
+  StartGoalRejections why;
   for (int attempt = 0; attempt < kMaxWorldRegenerations && !sampled; ++attempt) {
     build_world();
     noise_std_ = rng_.uniform(0.0, config_.noise_std_max);
-    sampled = sample_start_goal();
+    why = {};
+    sampled = sample_start_goal(why);
     if (config_.world == WorldKind::kFixedMap) break;
   }
-  if (!sampled) {
-    throw std::runtime_error("NavEnv::reset: no valid start/goal pair found in the world (free space too small for "
-                             "the goal distance range?)");
-  }
+  if (!sampled) throw std::runtime_error("NavEnv::reset: no valid start/goal pair found: " + why.describe(config_));
   if (population_) population_->reset(*world_, pose_, rng_);
   steps_ = 0;
   done_ = false;

@@ -140,7 +140,16 @@ class NavEnv {
 
  private:
   void build_world();
-  bool sample_start_goal();
+  /// Why random starts and goals were turned down, for the error when none is found.
+  struct StartGoalRejections {
+    std::size_t free_cells = 0;
+    int attempts = 0;
+    int start_too_close = 0;
+    int no_goal_in_range = 0;
+    int no_short_path = 0;
+    std::string describe(const NavEnvConfig& c) const;
+  };
+  bool sample_start_goal(StartGoalRejections& why);
   void sense(Observation& obs);
   /// Whether a ray of `scan` (sensed at the current pose) inside the collision
   /// footprint hit a pedestrian rather than the map.
