@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <memory>
+#include <stdexcept>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -157,7 +159,29 @@ void BM_RouteTarget(benchmark::State& state) {
 
 }  // namespace
 
+/// Loading and validating a paper scenario on a real SLAM map: map file, ray
+/// caster's distance field, cost map, start/goal reachability, every scripted
+/// person's route. Needs the paper's maps on $HRLNAV_MAP_PATH.
+void BM_LoadRealMapScenario(benchmark::State& state, const char* world) {
+  for (auto _ : state) benchmark::DoNotOptimize(resolve_scenario(world));
+}
+
+/// Whether `world` loads here (its map may be missing: the paper's maps are not shipped).
+bool loads(const char* world) {
+  try {
+    (void)resolve_scenario(world);
+    return true;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
 void register_agent_benchmarks() {
+  for (const char* world : {"paper-building", "paper-mall"}) {
+    if (!loads(world)) continue;
+    benchmark::RegisterBenchmark((std::string("scenario/load_") + world).c_str(), BM_LoadRealMapScenario, world)
+        ->Unit(benchmark::kMillisecond);
+  }
   benchmark::RegisterBenchmark("agent/dwa", BM_DwaAct)->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("shield/pass_mall", BM_ShieldPass, 0.0)->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("shield/pass_mall_noise_margin", BM_ShieldPass, 3.0)->Unit(benchmark::kMicrosecond);

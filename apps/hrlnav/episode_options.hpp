@@ -18,6 +18,7 @@ namespace hrlnav::cli {
 
 struct EpisodeOptions {
   std::string scenario;
+  MapSearchPath map_path;
   std::string agent;
   int episodes = 1;
   std::uint64_t seed = 0;
@@ -32,7 +33,7 @@ struct EpisodeOptions {
 
   /// The scenario; with --back-up its robot may drive backwards at the recovery's speed.
   Scenario load_scenario() const {
-    Scenario s = resolve_scenario(scenario);
+    Scenario s = resolve_scenario(scenario, map_path);
     if (back_up) s.env.robot.reverse_max = std::max(s.env.robot.reverse_max, back_up_config.speed);
     return s;
   }
@@ -55,7 +56,14 @@ struct EpisodeOptions {
 };
 
 inline void add_episode_options(CLI::App* cmd, EpisodeOptions& o) {
-  cmd->add_option("--scenario", o.scenario, "corridor, building, mall, training, or a scenario YAML")->capture_default_str();
+  cmd->add_option("--scenario", o.scenario,
+                  "a built-in world (corridor, building, mall, paper-corridor, paper-building, paper-mall, ...), "
+                  "training, or a scenario YAML")
+      ->capture_default_str();
+  cmd->add_option("--map-path", o.map_path,
+                  "folder where a scenario's map file is looked for, before $HRLNAV_MAP_PATH and the scenario's own "
+                  "folder (repeatable; e.g. the paper's maps/)")
+      ->check(CLI::ExistingDirectory);
   cmd->add_option("--agent", o.agent, "agent spec: idle, random, straight, dwa[:key=value,...], skill:POLICY.pt:SKILL, hrl:HIGH.pt[:LOW.pt]")->capture_default_str();
   cmd->add_option("--episodes", o.episodes, "number of episodes")->check(CLI::PositiveNumber)->capture_default_str();
   cmd->add_option("--seed", o.seed, "run seed; episode k uses derive_seed(seed, 0, k)")->capture_default_str();

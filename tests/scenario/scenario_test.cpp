@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
+#include <optional>
 
 #include "hrlnav/core/error.hpp"
 #include "hrlnav/map/grid_planner.hpp"
@@ -145,6 +147,62 @@ TEST(Scenario, MapFileRelativeToTheScenario) {
   EXPECT_EQ(s.env.fixed_map->counts().unknown, 1U);
 }
 
+/// Sets an environment variable for the lifetime of the object.
+class ScopedEnv {
+ public:
+  ScopedEnv(const char* name, const std::string& value) : name_(name) {
+    if (const char* old = std::getenv(name)) old_ = old;
+    ::setenv(name, value.c_str(), 1);
+  }
+  ~ScopedEnv() {
+    if (old_) {
+      ::setenv(name_, old_->c_str(), 1);
+    } else {
+      ::unsetenv(name_);
+    }
+  }
+  ScopedEnv(const ScopedEnv&) = delete;
+  ScopedEnv& operator=(const ScopedEnv&) = delete;
+
+ private:
+  const char* name_;
+  std::optional<std::string> old_;
+};
+
+TEST(Scenario, MapFileFoundAlongTheMapSearchPathFirst) {
+  // A scenario folder without the map: found through --map-path or $HRLNAV_MAP_PATH.
+  const fs::path elsewhere = fs::path(::testing::TempDir()) / "hrlnav_map_search";
+  fs::create_directories(elsewhere);
+  const std::string yaml = "map: {file: small_map.yaml}\n";
+  const ScopedEnv no_env("HRLNAV_MAP_PATH", "");
+  EXPECT_EQ(parse_scenario(yaml, "m.yaml", elsewhere, {kData}).env.fixed_map->width(), 8);
+  {
+    const ScopedEnv env("HRLNAV_MAP_PATH", "/nonexistent:" + kData.string());
+    EXPECT_EQ(parse_scenario(yaml, "m.yaml", elsewhere).env.fixed_map->width(), 8);
+  }
+  // The search path comes before the scenario's folder: a same-named map there loses.
+  fs::copy_file(kData / "split_map.yaml", elsewhere / "small_map.yaml", fs::copy_options::overwrite_existing);
+  fs::copy_file(kData / "split_map.pgm", elsewhere / "split_map.pgm", fs::copy_options::overwrite_existing);
+  EXPECT_NE(parse_scenario(yaml, "m.yaml", elsewhere).env.fixed_map->width(), 8);
+  EXPECT_EQ(parse_scenario(yaml, "m.yaml", elsewhere, {kData}).env.fixed_map->width(), 8);
+  fs::remove_all(elsewhere);
+}
+
+TEST(Scenario, MissingMapSaysWhereItLookedAndWhereThePapersMapsAre) {
+  const ScopedEnv env("HRLNAV_MAP_PATH", "/nowhere/a:/nowhere/b");
+  try {
+    parse_scenario("map: {file: atc_missing.yaml}\n", "m.yaml", kData, {"/nowhere/cli"});
+    ADD_FAILURE() << "a missing map was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "map.file");
+    const std::string what = e.what();
+    for (const char* dir : {"/nowhere/cli", "/nowhere/a", "/nowhere/b", "--map-path", "leekwoon/hrl-nav"}) {
+      EXPECT_NE(what.find(dir), std::string::npos) << dir << " missing from: " << what;
+    }
+    EXPECT_NE(what.find(kData.string()), std::string::npos) << what;
+  }
+}
+
 TEST(Scenario, PedestriansKeepTheClearanceFromTheRobotThatTheScenarioAsksFor) {
   const auto clearance = [](const std::string& extra) {
     return parse_scenario("map: {generate: {type: outdoor, seed: 1}}\n" + extra, "c.yaml", kData).humans.robot_clearance;
@@ -233,6 +291,21 @@ TEST(Scenario, SameSeedSameEpisodeOnOneOrTwoThreads) {
     traces.push_back(trace);
   }
   EXPECT_EQ(traces[0], traces[1]);
+}
+
+/// The paper's three scenarios on the real maps (the reference's starts, goals and
+/// people) load, and an episode runs in each.
+TEST(Scenario, PapersScenariosOnTheRealMapsLoadAndRun) {
+  if (!fs::exists(kShared / "maps" / "atc.yaml")) GTEST_SKIP() << "../shared/maps is not present";
+  for (const char* world : {"paper-corridor", "paper-building", "paper-mall"}) {
+    const Scenario s = resolve_scenario(world, {kShared / "maps"});
+    EXPECT_EQ(s.env.max_steps, 1000) << world;
+    EXPECT_DOUBLE_EQ(s.env.goal_tolerance, 1.0) << world;
+    NavEnv env = s.make_env();
+    env.reset(1);
+    for (int i = 0; i < 100 && !env.episode_over(); ++i) env.step({0.3, 0.0});
+    EXPECT_GT(env.steps(), 0) << world;
+  }
 }
 
 TEST(Scenario, RealMallMapWithScriptedPedestrians) {

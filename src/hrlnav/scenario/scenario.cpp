@@ -2,11 +2,14 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
 #include <set>
+#include <string_view>
+#include <vector>
 
 #include "hrlnav/core/atomic_file.hpp"
 #include "hrlnav/core/error.hpp"
@@ -23,7 +26,34 @@ namespace hrlnav {
 namespace {
 
 
-void parse_map(const YAML::Node& node, const YamlReader& r, const std::filesystem::path& base_dir, Scenario& s) {
+/// The map file `name` (relative) along the search path, then in `base_dir`.
+std::filesystem::path find_map(const std::filesystem::path& name, const YamlReader& r, const MapSearchPath& map_path,
+                               const std::filesystem::path& base_dir) {
+  std::vector<std::filesystem::path> dirs = map_path;
+  if (const char* env = std::getenv("HRLNAV_MAP_PATH"); env != nullptr) {
+    std::string_view rest(env);
+    while (!rest.empty()) {
+      const std::size_t colon = rest.find(':');
+      const std::string_view dir = rest.substr(0, colon);
+      if (!dir.empty()) dirs.emplace_back(dir);
+      rest = colon == std::string_view::npos ? std::string_view{} : rest.substr(colon + 1);
+    }
+  }
+  dirs.push_back(base_dir);
+  std::string searched;
+  for (const auto& dir : dirs) {
+    const std::filesystem::path candidate = dir / name;
+    std::error_code ec;
+    if (std::filesystem::is_regular_file(candidate, ec)) return candidate;
+    searched += (searched.empty() ? "" : ", ") + (dir.empty() ? std::string(".") : dir.string());
+  }
+  r.fail("map.file", "map file '" + name.string() + "' not found in " + searched +
+                         " (add its folder with --map-path DIR or HRLNAV_MAP_PATH; the paper's maps are in the "
+                         "maps/ folder of https://github.com/leekwoon/hrl-nav, MIT licence)");
+}
+
+void parse_map(const YAML::Node& node, const YamlReader& r, const std::filesystem::path& base_dir,
+               const MapSearchPath& map_path, Scenario& s) {
   r.only_keys(node, "map", {"file", "resolution_scale", "origin", "unknown_is_occupied", "generate"});
   if (node["generate"]) {
     if (node["file"]) r.fail("map", "give either 'file' or 'generate', not both");
@@ -84,8 +114,11 @@ void parse_map(const YAML::Node& node, const YamlReader& r, const std::filesyste
   if (node["origin"]) options.origin = r.point(node["origin"], "map.origin");
   if (node["unknown_is_occupied"]) options.unknown_is_occupied = r.boolean(node["unknown_is_occupied"], "map.unknown_is_occupied");
   std::filesystem::path file = r.text(node["file"], "map.file");
-  if (file.is_relative()) file = base_dir / file;
-  if (!std::filesystem::exists(file)) r.fail("map.file", "map file '" + file.string() + "' does not exist");
+  if (file.is_relative()) {
+    file = find_map(file, r, map_path, base_dir);
+  } else if (!std::filesystem::exists(file)) {
+    r.fail("map.file", "map file '" + file.string() + "' does not exist");
+  }
   s.env.fixed_map = std::make_shared<const OccupancyGrid>(load_ros_map(file, options));
   s.env.world = WorldKind::kFixedMap;
 }
@@ -210,7 +243,8 @@ NavEnv Scenario::make_env() const {
   return NavEnv(env, std::move(crowd));
 }
 
-Scenario parse_scenario(const std::string& yaml_text, const std::string& source, const std::filesystem::path& base_dir) {
+Scenario parse_scenario(const std::string& yaml_text, const std::string& source, const std::filesystem::path& base_dir,
+                        const MapSearchPath& map_path) {
   const YamlReader r(source);
   YAML::Node root;
   try {
@@ -231,7 +265,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source,
     if (s.env.cost_map.inflation_radius < 0.0) r.fail("planning_inflation", "must be >= 0");
   }
   if (!root["map"]) r.fail("map", "missing");
-  parse_map(root["map"], r, base_dir, s);
+  parse_map(root["map"], r, base_dir, map_path, s);
   if (root["robot"]) parse_robot(root["robot"], r, s);
   if (root["humans"]) parse_humans(root["humans"], r, s);
   if (root["human_speed"]) {
@@ -261,8 +295,8 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source,
   return s;
 }
 
-Scenario load_scenario(const std::filesystem::path& file) {
-  return parse_scenario(read_file(file), file.string(), file.parent_path());
+Scenario load_scenario(const std::filesystem::path& file, const MapSearchPath& map_path) {
+  return parse_scenario(read_file(file), file.string(), file.parent_path(), map_path);
 }
 
 Scenario training_scenario() {
@@ -278,17 +312,29 @@ std::filesystem::path worlds_dir() {
   return HRLNAV_WORLDS_DIR;
 }
 
-Scenario resolve_scenario(const std::string& name_or_file) {
+std::vector<std::string> builtin_worlds() {
+  std::vector<std::string> names;
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(worlds_dir(), ec)) {
+    if (std::filesystem::is_regular_file(entry.path() / "scenario.yaml", ec)) names.push_back(entry.path().filename().string());
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+Scenario resolve_scenario(const std::string& name_or_file, const MapSearchPath& map_path) {
   if (name_or_file == "training") return training_scenario();
   const std::filesystem::path builtin = worlds_dir() / name_or_file / "scenario.yaml";
   if (name_or_file.find('/') == std::string::npos && name_or_file.find(".yaml") == std::string::npos) {
     if (!std::filesystem::exists(builtin)) {
+      std::string known;
+      for (const auto& n : builtin_worlds()) known += n + ", ";
       throw InputError(name_or_file, "scenario",
-                       "no built-in world of that name in " + worlds_dir().string() + " (corridor, building, mall, training)");
+                       "no built-in world of that name in " + worlds_dir().string() + " (" + known + "training)");
     }
-    return load_scenario(builtin);
+    return load_scenario(builtin, map_path);
   }
-  return load_scenario(name_or_file);
+  return load_scenario(name_or_file, map_path);
 }
 
 }  // namespace hrlnav
