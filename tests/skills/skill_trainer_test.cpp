@@ -103,7 +103,10 @@ TEST(SkillTrainer, ResumeContinuesFromTheCheckpoint) {
   TrainOptions o;
   o.out = fresh_dir("resume");
   o.progress = false;
-  (void)train_skills(tiny(1), small_room(), o);
+  TrainingConfig one = tiny(1);
+  one.save_replay = TrainingConfig{}.save_replay;  // the default: the buffer goes with the checkpoint
+  const TrainSummary before = train_skills(one, small_room(), o);
+  EXPECT_GT(before.replay_transitions, 0);
   const std::string first = learn::Policy::load(o.out / "policy.pt").fingerprint();
   o.resume = true;
   const TrainSummary s = train_skills(tiny(3), small_room(), o);
@@ -112,6 +115,27 @@ TEST(SkillTrainer, ResumeContinuesFromTheCheckpoint) {
   EXPECT_EQ(s.updates, 15);
   EXPECT_EQ(csv_rows(o.out / "metrics.csv"), 3) << "earlier rows are kept";
   EXPECT_NE(learn::Policy::load(o.out / "policy.pt").fingerprint(), first);
+  // The replay buffer carried on: it holds the first run's transitions too, as an
+  // uninterrupted run's does.
+  TrainOptions whole = o;
+  whole.out = fresh_dir("resume_whole");
+  whole.resume = false;
+  const TrainSummary straight = train_skills(tiny(3), small_room(), whole);
+  EXPECT_EQ(s.replay_transitions, straight.replay_transitions);
+  EXPECT_GT(s.replay_transitions, 2 * before.replay_transitions);
+  std::filesystem::remove_all(o.out);
+  std::filesystem::remove_all(whole.out);
+}
+
+TEST(SkillTrainer, ResumeRefusesACheckpointWhoseReplayBufferIsMissing) {
+  TrainOptions o;
+  o.out = fresh_dir("resume_no_replay");
+  o.progress = false;
+  (void)train_skills(tiny(1), small_room(), o);
+  std::filesystem::remove(o.out / "replay.bin");
+  o.resume = true;
+  testing::expect_input_error([&] { (void)train_skills(tiny(2), small_room(), o); }, (o.out / "replay.bin").string(),
+                              "file", "a checkpoint without its replay.bin");
   std::filesystem::remove_all(o.out);
 }
 

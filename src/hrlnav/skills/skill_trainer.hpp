@@ -40,6 +40,7 @@ struct TrainSummary {
   double last_eval_success = -1;  ///< -1 if never evaluated
   int best_eval_epoch = 0;         ///< the epoch of policy_best.pt; 0 if never evaluated
   double best_eval_success = -1;   ///< its evaluation's success rate
+  std::int64_t replay_transitions = 0;  ///< in the replay buffer at the end (a resumed run's included)
   bool interrupted = false;
 };
 

@@ -26,7 +26,9 @@ struct TrainingConfig {
   /// the others, and the actor, following it, collapses (docs/TRAINING.md).
   int critic_warmup_updates = 0;
   std::int64_t replay_capacity = 5'000'000;
-  bool save_replay = false;     ///< keep the buffer in checkpoints (exact resume; large)
+  /// Keep the buffer with every checkpoint, so that a resumed run carries on with
+  /// the same data (large: ~1.1 KB per transition).
+  bool save_replay = true;
   int envs = 8;                 ///< parallel environments
   std::string scenario = "training";
   double reward_scale = 15.0;

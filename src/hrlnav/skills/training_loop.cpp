@@ -118,7 +118,16 @@ TrainSummary run_training(TrainingTask& task, const TrainingConfig& config, cons
     }
     rng = rng_from_json(state.value("rng", nlohmann::json()), checkpoint.string());
     init_policy = state.value("init_policy", "");
-    if (state.value("replay_saved", false) && config.save_replay) buffer.load(replay_file);
+    if (state.value("replay_saved", false)) {
+      if (!std::filesystem::exists(replay_file)) {
+        throw InputError(replay_file.string(), "file",
+                         "the checkpoint was saved with its replay buffer, which is missing: resuming without it would "
+                         "train on new data only (restore the file, or start a new run)");
+      }
+      buffer.load(replay_file);
+    } else {
+      fmt::print(stderr, "warning: {}: saved without its replay buffer; resuming with an empty one\n", checkpoint.string());
+    }
     metrics.keep_rows_before(first_epoch);
   } else {
     if (!options.init_policy.empty()) {
@@ -136,6 +145,7 @@ TrainSummary run_training(TrainingTask& task, const TrainingConfig& config, cons
   }
   summary.epochs_done = first_epoch;
   summary.updates = sac.updates();
+  summary.replay_transitions = buffer.transitions();
   summary.wall_time_s = wall_before;
   BestEvaluation best = options.resume ? read_best(best_file) : BestEvaluation{};
 
@@ -253,6 +263,7 @@ TrainSummary run_training(TrainingTask& task, const TrainingConfig& config, cons
     }
     update_seconds += seconds_since(update_start);
     summary.updates = sac.updates();
+    summary.replay_transitions = buffer.transitions();
     const bool interrupted = options.stop && options.stop->load();
     summary.epochs_done = interrupted ? epoch : epoch + 1;
     summary.wall_time_s = wall_before + seconds_since(start);
