@@ -294,10 +294,11 @@ TEST(Scenario, SameSeedSameEpisodeOnOneOrTwoThreads) {
 }
 
 /// The paper's three scenarios on the real maps (the reference's starts, goals and
-/// people) load, and an episode runs in each.
-TEST(Scenario, PapersScenariosOnTheRealMapsLoadAndRun) {
+/// people) and the development worlds on the other three load, and an episode runs
+/// in each.
+TEST(Scenario, RealMapWorldsLoadAndRun) {
   if (!fs::exists(kShared / "maps" / "atc.yaml")) GTEST_SKIP() << "../shared/maps is not present";
-  for (const char* world : {"paper-corridor", "paper-building", "paper-mall"}) {
+  for (const char* world : {"paper-corridor", "paper-building", "paper-mall", "dev-floor3", "dev-house", "dev-indoor"}) {
     const Scenario s = resolve_scenario(world, {kShared / "maps"});
     EXPECT_EQ(s.env.max_steps, 1000) << world;
     EXPECT_DOUBLE_EQ(s.env.goal_tolerance, 1.0) << world;
