@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include "hrlnav/skills/observation_encoding.hpp"
+#include "hrlnav/skills/skill_agent.hpp"
+
+#include "support/expect_input_error.hpp"
 
 namespace hrlnav {
 namespace {
@@ -90,6 +93,25 @@ TEST(ObservationEncoding, NormalisesAsTheReference) {
   o.velocity = {-0.2, 0.0};
   e.encode_features(o, std::nullopt, f);
   EXPECT_FLOAT_EQ(f[2], -0.5F);
+}
+
+TEST(ObservationEncoding, GoalsBeyondTheClipReadAsTheClipAndOldPoliciesKeepNone) {
+  ObservationEncoding e;
+  std::vector<float> f(2);
+  e.encode_goal(57.0, 0.3, f);
+  EXPECT_FLOAT_EQ(f[0], 0.5F) << "57 m reads as 20 m, the farthest phase 1 trains on";
+  e.encode_goal(12.0, 0.3, f);
+  EXPECT_FLOAT_EQ(f[0], 12.0F / 20.0F - 0.5F);
+  // A policy file from before the clip records none: it reads distances as it was trained.
+  nlohmann::json info = skill_policy_info(e);
+  EXPECT_DOUBLE_EQ(info.at("goal_distance_clip").get<double>(), 20.0);
+  info.erase("goal_distance_clip");
+  const ObservationEncoding old = encoding_from_policy_info(info, "old_skills.pt");
+  old.encode_goal(57.0, 0.3, f);
+  EXPECT_FLOAT_EQ(f[0], 57.0F / 20.0F - 0.5F);
+  info["goal_distance_clip"] = -1.0;
+  testing::expect_input_error([&] { (void)encoding_from_policy_info(info, "bad.pt"); }, "bad.pt",
+                              "info.goal_distance_clip", info.dump());
 }
 
 TEST(ObservationEncoding, ActionsMapOntoTheRobotLimitsAndBack) {

@@ -2,7 +2,9 @@
 // How a navigation observation becomes network input, with the reference's
 // normalisation (PAPER.md §4): scan clipped to 6 m, scan/6 - 0.5; goal
 // distance/20 - 0.5; heading as is (rad); v and w min-max scaled to [-0.5, 0.5];
-// each skill weight scaled from [0, 0.2] to [-0.5, 0.5].
+// each skill weight scaled from [0, 0.2] to [-0.5, 0.5]. Our deviation: the goal
+// distance is clipped (at 20 m), so that a goal 57 m away across a real map reads
+// as the farthest a network was trained on, not as an input it never saw.
 #include <optional>
 #include <span>
 #include <vector>
@@ -16,6 +18,9 @@ namespace hrlnav {
 struct ObservationEncoding {
   double scan_clip = 6.0;       ///< m
   double goal_distance_scale = 20.0;  ///< m
+  /// m; farther goals are encoded as this far. 0: no clip (the reference's, and
+  /// that of policies trained before the clip; their files do not record one).
+  double goal_distance_clip = 20.0;
   RobotConfig robot;            ///< velocity ranges for min-max scaling
 
   /// 4 goal/velocity features, plus 5 when a skill is given.

@@ -2,6 +2,8 @@
 
 #include <torch/torch.h>
 
+#include <cmath>
+
 #include "hrlnav/core/error.hpp"
 
 namespace hrlnav {
@@ -11,6 +13,7 @@ nlohmann::json skill_policy_info(const ObservationEncoding& e) {
           {"skill_names", kSkillNames},
           {"scan_clip", e.scan_clip},
           {"goal_distance_scale", e.goal_distance_scale},
+          {"goal_distance_clip", e.goal_distance_clip},
           {"v_min", e.robot.v_min},
           {"v_max", e.robot.v_max},
           {"w_max", e.robot.w_max}};
@@ -27,6 +30,10 @@ ObservationEncoding skill_encoding_of(const learn::Policy& policy, int rays) {
     throw InputError(source, "signal_length", "the network takes " + std::to_string(policy.observation().signal_length) +
                                                   " rays, this LiDAR has " + std::to_string(rays));
   }
+  return encoding_from_policy_info(info, source);
+}
+
+ObservationEncoding encoding_from_policy_info(const nlohmann::json& info, const std::string& source) {
   ObservationEncoding e;
   const auto number = [&](const char* key) {
     if (!info.contains(key) || !info.at(key).is_number()) throw InputError(source, std::string("info.") + key, "missing");
@@ -34,6 +41,14 @@ ObservationEncoding skill_encoding_of(const learn::Policy& policy, int rays) {
   };
   e.scan_clip = number("scan_clip");
   e.goal_distance_scale = number("goal_distance_scale");
+  // Files from before the clip have none: they keep reading distances unclipped.
+  e.goal_distance_clip = info.contains("goal_distance_clip") ? number("goal_distance_clip") : 0.0;
+  if (!(e.goal_distance_scale > 0.0) || !std::isfinite(e.goal_distance_scale)) {
+    throw InputError(source, "info.goal_distance_scale", "must be a positive number");
+  }
+  if (!(e.goal_distance_clip >= 0.0) || !std::isfinite(e.goal_distance_clip)) {
+    throw InputError(source, "info.goal_distance_clip", "must be a number >= 0 (0: no clip)");
+  }
   e.robot.v_min = number("v_min");
   e.robot.v_max = number("v_max");
   e.robot.w_max = number("w_max");

@@ -17,6 +17,8 @@ nlohmann::json skill_policy_info(const ObservationEncoding& encoding);
 /// Reads the encoding back; InputError naming the file and field if the file is
 /// not a skill family for this robot's LiDAR (`rays`).
 ObservationEncoding skill_encoding_of(const learn::Policy& policy, int rays);
+/// The encoding recorded in a policy file's info (`source` names the file in errors).
+ObservationEncoding encoding_from_policy_info(const nlohmann::json& info, const std::string& source);
 
 class SkillAgent : public Agent {
  public:

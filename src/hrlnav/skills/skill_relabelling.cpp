@@ -18,6 +18,11 @@ void encode_achieved_pose(const Pose2& pose, std::span<float> out) {
   out[2] = static_cast<float>(pose.theta);
 }
 
+void encode_achieved_pose_and_goal_distance(const Pose2& pose, double goal_distance, std::span<float> out) {
+  encode_achieved_pose(pose, out.first(3));
+  out[3] = static_cast<float>(goal_distance);
+}
+
 torch::Tensor relabel_goal_features(const torch::Tensor& features, const torch::Tensor& pose, const torch::Tensor& goal,
                                     const ObservationEncoding& encoding) {
   const torch::Tensor dx = goal.select(1, 0) - pose.select(1, 0);
@@ -27,24 +32,25 @@ torch::Tensor relabel_goal_features(const torch::Tensor& features, const torch::
   torch::Tensor angle = torch::atan2(dy, dx) - pose.select(1, 2);
   angle = torch::remainder(angle + pi, 2 * pi) - pi;
   torch::Tensor out = features.clone();
-  out.select(1, 0).copy_(goal_distance(pose, goal) / encoding.goal_distance_scale - 0.5);
+  torch::Tensor distance = goal_distance(pose, goal);
+  if (encoding.goal_distance_clip > 0.0) distance = distance.clamp_max(encoding.goal_distance_clip);
+  out.select(1, 0).copy_(distance / encoding.goal_distance_scale - 0.5);
   out.select(1, 1).copy_(angle);
   return out;
 }
 
 std::pair<torch::Tensor, torch::Tensor> relabelled_skill_reward(const learn::RelabelledTransitions& t,
-                                                                const ObservationEncoding& encoding,
                                                                 const SkillRewardTerms& terms) {
-  const double scale = encoding.goal_distance_scale;
   const auto k = ObservationEncoding::kBaseFeatures;
   // Skill weights back from their [-0.5, 0.5] encoding.
   const torch::Tensor w_progress = (t.features.select(1, k + 1) + 0.5) * kSkillWeightMax;
   const torch::Tensor w_forward = (t.features.select(1, k + 2) + 0.5) * kSkillWeightMax;
   const torch::Tensor arrival_value = 1.0 + w_forward * terms.arrival_credit;
 
-  // The stored step's goal terms, from its own goal features.
-  const torch::Tensor old_before = (t.features.select(1, 0) + 0.5) * scale;
-  const torch::Tensor old_after = (t.next_features.select(1, 0) + 0.5) * scale;
+  // The stored step's goal terms, from the distances to its own goal.
+  TORCH_CHECK(t.achieved.size(1) >= kSkillAchievedDim, "phase-1 relabelling needs the achieved goal distance");
+  const torch::Tensor old_before = t.achieved.select(1, 3);
+  const torch::Tensor old_after = t.next_achieved.select(1, 3);
   const torch::Tensor old_success = (t.terminal > 0.5).logical_and(old_after < terms.goal_tolerance);
   const torch::Tensor crashed = (t.terminal > 0.5).logical_and(old_success.logical_not());
   // The same terms towards the new goal, from the poses.
@@ -64,8 +70,8 @@ learn::GoalRelabelling skill_relabelling(double ratio, const ObservationEncoding
   her.relabel_features = [encoding](const torch::Tensor& f, const torch::Tensor& pose, const torch::Tensor& goal) {
     return relabel_goal_features(f, pose, goal, encoding);
   };
-  her.reward = [encoding, terms](const learn::RelabelledTransitions& t) {
-    return relabelled_skill_reward(t, encoding, terms);
+  her.reward = [terms](const learn::RelabelledTransitions& t) {
+    return relabelled_skill_reward(t, terms);
   };
   return her;
 }

@@ -18,6 +18,11 @@ namespace hrlnav {
 /// (x, y, heading) into `out` [3].
 void encode_achieved_pose(const Pose2& pose, std::span<float> out);
 
+/// Phase 1's achieved vector: the pose, then the distance to the episode's own goal
+/// (the goal feature is clipped, so the distance cannot be read back from it), into `out` [4].
+void encode_achieved_pose_and_goal_distance(const Pose2& pose, double goal_distance, std::span<float> out);
+inline constexpr int kSkillAchievedDim = 4;
+
 /// Distance [n] from robots at `pose` [n, >= 2] (x, y first) to goals [n, 2].
 torch::Tensor goal_distance(const torch::Tensor& pose, const torch::Tensor& goal);
 
@@ -36,13 +41,13 @@ struct SkillRewardTerms {
 /// (reward, terminal) [n] of phase-1 transitions under new goals: the stored
 /// reward minus its progress and arrival terms plus those towards the new goal;
 /// terminal where the new goal is reached or the stored step crashed. The skill
-/// is read back from the features, the original goal distance from the goal features.
+/// is read back from the features, the original goal distance from the achieved
+/// vectors [n, 4] (encode_achieved_pose_and_goal_distance).
 std::pair<torch::Tensor, torch::Tensor> relabelled_skill_reward(const learn::RelabelledTransitions& t,
-                                                                const ObservationEncoding& encoding,
                                                                 const SkillRewardTerms& terms);
 
 /// The phase-1 relabelling setup for the learning core's replay buffer (achieved
-/// goal: the robot's pose x, y, heading).
+/// goal: the robot's pose x, y, heading and its distance to the episode's goal).
 learn::GoalRelabelling skill_relabelling(double ratio, const ObservationEncoding& encoding, const SkillRewardTerms& terms);
 
 }  // namespace hrlnav

@@ -31,7 +31,7 @@ class SkillTask : public TrainingTask {
   const ObservationEncoding& encoding() const override { return encoding_; }
   int feature_dim() const override { return ObservationEncoding::kBaseFeatures + 5; }
   int action_dim() const override { return 2; }
-  int achieved_dim() const override { return relabelling_ ? 3 : 0; }
+  int achieved_dim() const override { return relabelling_ ? kSkillAchievedDim : 0; }
 
   void begin_episode(int env, Rng& rng) override {
     skills_[static_cast<std::size_t>(env)] = random_skill(rng, config_.skill_low, config_.skill_high);
@@ -40,7 +40,7 @@ class SkillTask : public TrainingTask {
   void encode(int env, const Observation& obs, const Pose2& pose, std::span<float> features,
               std::span<float> achieved) const override {
     encoding_.encode_features(obs, skills_[static_cast<std::size_t>(env)], features);
-    if (!achieved.empty()) encode_achieved_pose(pose, achieved);
+    if (!achieved.empty()) encode_achieved_pose_and_goal_distance(pose, obs.goal_distance, achieved);
   }
 
   std::vector<Twist> commands(const torch::Tensor& actions, const torch::Tensor&, const torch::Tensor&) override {
