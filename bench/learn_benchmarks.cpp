@@ -1,6 +1,11 @@
 #include "learn_benchmarks.hpp"
 
 #include <benchmark/benchmark.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
 
 #include <torch/torch.h>
 
@@ -54,6 +59,60 @@ void sac_update(benchmark::State& state, learn::Precision precision) {
   state.counters["threads"] = torch::get_num_threads();
 }
 
+/// A process that keeps one core busy for as long as it lives (another user of the
+/// machine: a build, a second training run).
+class BusyProcess {
+ public:
+  BusyProcess() : pid_(::fork()) {
+    if (pid_ == 0) {
+      volatile unsigned long spin = 0;
+      for (;;) spin = spin + 1;
+    }
+  }
+  ~BusyProcess() {
+    if (pid_ > 0) {
+      ::kill(pid_, SIGKILL);
+      ::waitpid(pid_, nullptr, 0);
+    }
+  }
+  BusyProcess(const BusyProcess&) = delete;
+  BusyProcess& operator=(const BusyProcess&) = delete;
+  bool running() const noexcept { return pid_ > 0; }
+
+ private:
+  pid_t pid_;
+};
+
+/// The update while another process keeps a core busy, with the thread count the
+/// training loop would choose (ThreadTuner; its probe runs before the timing).
+void sac_update_busy(benchmark::State& state) {
+  learn::configure_runtime();
+  const int threads = torch::get_num_threads();
+  const learn::ReplayBuffer buffer = random_replay_buffer(0);
+  learn::Sac sac(kShape, kActions, {}, 1);
+  Rng rng(2);
+  for (int i = 0; i < 3; ++i) sac.update(buffer.sample(256, rng), rng);
+  const BusyProcess busy;
+  if (!busy.running()) {
+    state.SkipWithError("cannot start the busy process");
+    return;
+  }
+  learn::ThreadTuner tuner(threads);
+  while (tuner.probing()) {
+    tuner.before_unit();
+    const auto start = std::chrono::steady_clock::now();
+    sac.update(buffer.sample(256, rng), rng);
+    tuner.after_unit(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  }
+  for (auto _ : state) {
+    tuner.before_unit();
+    benchmark::DoNotOptimize(sac.update(buffer.sample(256, rng), rng));
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["threads"] = tuner.chosen();
+  torch::set_num_threads(threads);
+}
+
 void actor_forward_batch1(benchmark::State& state) {
   learn::configure_runtime();
   learn::Sac sac(kShape, kActions, {}, 1);
@@ -104,6 +163,7 @@ void register_learn_benchmarks() {
   benchmark::RegisterBenchmark("learn/sac_update_bf16", sac_update, learn::Precision::bfloat16)
       ->Unit(benchmark::kMillisecond)
       ->UseRealTime();
+  benchmark::RegisterBenchmark("learn/sac_update_busy", sac_update_busy)->Unit(benchmark::kMillisecond)->UseRealTime();
   benchmark::RegisterBenchmark("learn/actor_forward_batch1", actor_forward_batch1)->Unit(benchmark::kMicrosecond)->UseRealTime();
   benchmark::RegisterBenchmark("learn/replay_sample_batch256", replay_sample_batch256)->Unit(benchmark::kMicrosecond)->UseRealTime();
 }

@@ -10,7 +10,7 @@ namespace hrlnav::bench {
 namespace {
 
 void replay_sample_her_batch256(benchmark::State& state) {
-  const learn::ReplayBuffer buffer = random_replay_buffer(3);
+  const learn::ReplayBuffer buffer = random_replay_buffer(kSkillAchievedDim);
   const learn::GoalRelabelling her = skill_relabelling(0.5, ObservationEncoding{}, {15.0, 50.0, 0.5});
   Rng rng(4);
   for (auto _ : state) benchmark::DoNotOptimize(buffer.sample(256, rng, &her));

@@ -66,7 +66,7 @@ add_test(NAME cli.sim_back_up_speed_zero COMMAND hrlnav sim --scenario mall --ag
   --back-up --back-up-speed 0)
 set_tests_properties(cli.sim_back_up_speed_zero PROPERTIES PASS_REGULAR_EXPRESSION "--back-up-speed: Value 0 not in range")
 hrlnav_test(ros_bridge SOURCES ros_bridge/controller_core_test.cpp DEPS hrlnav::ros_bridge)
-hrlnav_test(learn SOURCES learn/tanh_gaussian_test.cpp learn/networks_test.cpp learn/replay_buffer_test.cpp
+hrlnav_test(learn SOURCES learn/runtime_test.cpp learn/tanh_gaussian_test.cpp learn/networks_test.cpp learn/replay_buffer_test.cpp
   learn/sac_test.cpp DEPS hrlnav::learn)
 hrlnav_test(skills SOURCES skills/skill_vector_test.cpp skills/training_config_test.cpp skills/skill_trainer_test.cpp
   skills/skill_relabelling_test.cpp

@@ -29,12 +29,12 @@ class CollectingReporter : public benchmark::BenchmarkReporter {
       seconds_per_iter[run.benchmark_name()] =
           run.GetAdjustedRealTime() / benchmark::GetTimeUnitMultiplier(run.time_unit);
       const auto t = run.counters.find("threads");
-      if (t != run.counters.end()) threads = t->second.value;
+      if (t != run.counters.end()) threads[run.benchmark_name()] = t->second.value;
     }
   }
   std::map<std::string, double> items_per_s;
   std::map<std::string, double> seconds_per_iter;
-  double threads = 0;
+  std::map<std::string, double> threads;  ///< the "threads" counter, by benchmark
 };
 
 /// Runs the registered benchmarks matching `filter` and returns their figures.
@@ -91,7 +91,7 @@ void add_bench_command(CLI::App& app) {
         {"vecenv_scaling_2threads", vec2 / vec1},
     }, *json);
   });
-  auto* learn = bench->add_subcommand("learn", "Learning core: SAC updates/s (paper network, batch 256), actor and replay");
+  auto* learn = bench->add_subcommand("learn", "Learning core: SAC updates/s (paper network, batch 256; idle and beside a busy process), actor and replay");
   learn->add_flag("--json", *json, "print JSON");
   learn->add_option("--min-time", *min_time, "seconds per benchmark")->capture_default_str();
   learn->callback([json, min_time] {
@@ -102,10 +102,14 @@ void add_bench_command(CLI::App& app) {
     print_figures({
         {"sac_updates_per_s", reporter.items_per_s.at("learn/sac_update/real_time")},
         {"sac_updates_per_s_bf16", reporter.items_per_s.at("learn/sac_update_bf16/real_time")},
+        {"sac_updates_per_s_busy", reporter.items_per_s.at("learn/sac_update_busy/real_time")},
+        {"busy_over_idle", reporter.items_per_s.at("learn/sac_update_busy/real_time") /
+                               reporter.items_per_s.at("learn/sac_update/real_time")},
         {"actor_forward_us_batch1", spi.at("learn/actor_forward_batch1/real_time") * 1e6},
         {"replay_sample_us_batch256", spi.at("learn/replay_sample_batch256/real_time") * 1e6},
         {"replay_sample_her_us_batch256", spi.at("skills/replay_sample_her_batch256/real_time") * 1e6},
-        {"torch_threads", reporter.threads},
+        {"torch_threads", reporter.threads.at("learn/sac_update/real_time")},
+        {"busy_threads", reporter.threads.at("learn/sac_update_busy/real_time")},
     }, *json);
   });
 }

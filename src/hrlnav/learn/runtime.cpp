@@ -2,6 +2,7 @@
 
 #include <malloc.h>
 
+#include <algorithm>
 #include <stdexcept>
 #include <thread>
 
@@ -18,6 +19,37 @@ void configure_runtime(int threads) {
   if (threads <= 0) threads = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
   // torch::get_num_threads() reports 1 on some VMs: set it explicitly.
   if (torch::get_num_threads() != threads) torch::set_num_threads(threads);
+}
+
+ThreadTuner::ThreadTuner(int max_threads, int units_per_candidate)
+    : units_per_candidate_(std::max(1, units_per_candidate)), chosen_(std::max(1, max_threads)) {
+  for (int t = chosen_; t > 1; t /= 2) candidates_.push_back(t);
+  candidates_.push_back(1);
+  seconds_.assign(candidates_.size(), 0.0);
+  probing_ = candidates_.size() > 1;
+}
+
+void ThreadTuner::reprobe() {
+  probing_ = candidates_.size() > 1;
+  candidate_ = 0;
+  unit_ = 0;
+  std::fill(seconds_.begin(), seconds_.end(), 0.0);
+}
+
+void ThreadTuner::before_unit() {
+  const int want = probing_ ? candidates_[candidate_] : chosen_;
+  if (torch::get_num_threads() != want) torch::set_num_threads(want);
+}
+
+void ThreadTuner::after_unit(double seconds) {
+  if (!probing_) return;
+  if (unit_ > 0) seconds_[candidate_] += seconds;  // the units after the warm-up
+  if (++unit_ <= units_per_candidate_) return;
+  unit_ = 0;
+  if (++candidate_ < candidates_.size()) return;
+  const auto fastest = std::min_element(seconds_.begin(), seconds_.end());  // equal unit counts: least total
+  chosen_ = candidates_[static_cast<std::size_t>(fastest - seconds_.begin())];
+  probing_ = false;
 }
 
 torch::Device parse_device(const std::string& name) {

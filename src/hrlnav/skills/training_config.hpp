@@ -52,7 +52,10 @@ struct TrainingConfig {
   /// Unset: 0.8 in phase 2 (the paper), none in phase 1 (the paper relabels no
   /// low-level goals); her_ratio_for() applies the default.
   std::optional<double> her_ratio;
-  int threads = 0;              ///< torch and environment threads (0: all cores)
+  /// Torch and environment threads. 0: all cores, with the updates' thread count
+  /// chosen by measurement each epoch (fewer on a busy machine; learn::ThreadTuner);
+  /// N: fixed, for bit-reproducible runs.
+  int threads = 0;
 };
 
 /// The share of relabelled goals for `phase` ("low" or "high"), defaults applied.

@@ -1,6 +1,7 @@
 #include "hrlnav/skills/training_loop.hpp"
 
 #include <chrono>
+#include <optional>
 #include <fstream>
 #include <sstream>
 #include <vector>
@@ -177,7 +178,16 @@ TrainSummary run_training(TrainingTask& task, const TrainingConfig& config, cons
 
   // Environments run on across epochs, as in the reference; a resumed run starts
   // fresh episodes from seeds of its resume point.
-  VecEnv envs(prototype, config.envs, {std::max(1, torch::get_num_threads()), true});
+  const int threads = std::max(1, torch::get_num_threads());
+  VecEnv envs(prototype, config.envs, {threads, true});
+  // `threads: 0` (all cores): the updates' thread count follows the machine's load.
+  // So does the actor's while collecting (16 ms a call on 2 threads beside a busy
+  // process, 0.3 ms on 1).
+  std::optional<learn::ThreadTuner> tuner, act_tuner;
+  if (config.threads == 0 && device.is_cpu()) {
+    tuner.emplace(threads);
+    act_tuner.emplace(threads);
+  }
   const auto goal_range = [&](int epoch) {
     return goal_distance_range(config.goal_curriculum, prototype.config().min_goal_distance,
                                prototype.config().max_goal_distance, epoch);
@@ -211,6 +221,7 @@ TrainSummary run_training(TrainingTask& task, const TrainingConfig& config, cons
   for (int epoch = first_epoch; epoch < config.epochs; ++epoch) {
     if (epoch > first_epoch) apply_goal_range(epoch);
     EpochStats stats;
+    if (act_tuner) act_tuner->reprobe();
     const auto collect_start = Clock::now();
     const int rounds = (config.steps_per_epoch + config.envs - 1) / config.envs;
     int round = 0;
@@ -222,7 +233,10 @@ TrainSummary run_training(TrainingTask& task, const TrainingConfig& config, cons
         actions = torch::empty({config.envs, actions_n});
         for (std::int64_t k = 0; k < actions.numel(); ++k) actions.data_ptr<float>()[k] = static_cast<float>(rng.uniform(-1, 1));
       } else {
+        if (act_tuner) act_tuner->before_unit();
+        const auto act_start = Clock::now();
         actions = sac.act(s, f, false, rng).contiguous();
+        if (act_tuner) act_tuner->after_unit(seconds_since(act_start));
       }
       const std::vector<StepResult> results = envs.step(task.commands(actions, s, f));
       for (std::size_t i = 0; i < results.size(); ++i) {
@@ -255,11 +269,16 @@ TrainSummary run_training(TrainingTask& task, const TrainingConfig& config, cons
 
     const auto update_start = Clock::now();
     if (summary.env_steps >= config.warmup_steps) {
+      if (tuner) tuner->reprobe();  // each epoch: the machine's load may have changed
       for (int u = 0; u < config.updates_per_epoch && !(options.stop && options.stop->load()); ++u) {
         const bool train_actor = init_policy.empty() || sac.updates() >= config.critic_warmup_updates;
+        if (tuner) tuner->before_unit();
+        const auto unit_start = Clock::now();
         stats.add_update(sac.update(buffer.sample(config.sac.batch_size, rng, task.relabelling()), rng, train_actor));
+        if (tuner) tuner->after_unit(seconds_since(unit_start));
         ++updates_timed;
       }
+      if (tuner) torch::set_num_threads(threads);  // collection steps the environments on all of them
     }
     update_seconds += seconds_since(update_start);
     summary.updates = sac.updates();
