@@ -15,7 +15,8 @@ endfunction()
 hrlnav_test(core SOURCES core/random_test.cpp core/atomic_file_test.cpp core/thread_pool_test.cpp core/progress_test.cpp DEPS hrlnav::core)
 hrlnav_test(geometry SOURCES geometry/shapes_test.cpp DEPS hrlnav::geometry)
 hrlnav_test(map SOURCES map/gray_image_test.cpp map/ros_map_test.cpp map/distance_transform_test.cpp
-  map/cost_map_test.cpp map/grid_planner_test.cpp map/procedural_worlds_test.cpp map/rooms_world_test.cpp DEPS hrlnav::map PNG::PNG)
+  map/cost_map_test.cpp map/grid_planner_test.cpp map/procedural_worlds_test.cpp map/rooms_world_test.cpp
+  map/slam_artifacts_test.cpp DEPS hrlnav::map PNG::PNG)
 hrlnav_test(planning SOURCES planning/route_guide_test.cpp DEPS hrlnav::planning)
 hrlnav_test(sensor SOURCES sensor/grid_ray_caster_test.cpp sensor/real_map_ray_caster_test.cpp sensor/lidar_test.cpp sensor/scan_noise_test.cpp sensor/scan_change_test.cpp DEPS hrlnav::sensor)
 hrlnav_test(sim SOURCES sim/robot_test.cpp sim/nav_env_test.cpp sim/vec_env_test.cpp DEPS hrlnav::sim)

@@ -139,6 +139,24 @@ TEST(Scenario, GeneratedWorldsTakeTheirCorridorWidthAndIndoorShare) {
   EXPECT_LT(free_share("1"), 0.7 * free_share("[3, 4]"));
 }
 
+TEST(Scenario, GeneratedWorldsTakeSlamLikeClutter) {
+  const auto occupied_share = [](const std::string& slam) {
+    const Scenario s = parse_scenario("map: {generate: {type: outdoor, seed: 4" + slam + "}}\n", "t.yaml", kData);
+    const auto c = s.env.fixed_map->counts();
+    return static_cast<double>(c.occupied) / static_cast<double>(s.env.fixed_map->cells().size());
+  };
+  const double plain = occupied_share("");
+  const double slam = occupied_share(", slam: {ragged: 0.3, speckle: 0.01, clutter_per_100m2: 2}");
+  EXPECT_GT(slam, plain + 0.005);
+  EXPECT_LT(slam, plain + 0.1);
+  // The training world with them: episodes still find starts and goals.
+  NavEnv env = resolve_scenario("training-slam").make_env();
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) EXPECT_NO_THROW(env.reset(seed)) << seed;
+  expect_error("map: {generate: {type: indoor, slam: {speckle: 2}}}\n", "map.generate.slam.speckle");
+  expect_error("map: {generate: {type: indoor, slam: {speckle_band: 0}}}\n", "map.generate.slam.speckle_band");
+  expect_error("map: {generate: {type: indoor, slam: {dust: 1}}}\n", "map.generate.slam.dust");
+}
+
 TEST(Scenario, MapFileRelativeToTheScenario) {
   const Scenario s = parse_scenario(
       "map: {file: small_map.yaml, resolution_scale: 2.0, origin: [0, 0], unknown_is_occupied: false}\n", "m.yaml", kData);

@@ -58,7 +58,8 @@ void parse_map(const YAML::Node& node, const YamlReader& r, const std::filesyste
   if (node["generate"]) {
     if (node["file"]) r.fail("map", "give either 'file' or 'generate', not both");
     const YAML::Node gen = node["generate"];
-    r.only_keys(gen, "map.generate", {"type", "seed", "indoor_probability", "rooms_probability", "corridor_radius", "door_width"});
+    r.only_keys(gen, "map.generate",
+                {"type", "seed", "indoor_probability", "rooms_probability", "corridor_radius", "door_width", "slam"});
     const std::string type = gen["type"] ? r.text(gen["type"], "map.generate.type") : "mixed";
     WorldKind kind = WorldKind::kMixed;
     if (type == "indoor") kind = WorldKind::kIndoor;
@@ -94,6 +95,21 @@ void parse_map(const YAML::Node& node, const YamlReader& r, const std::filesyste
       }
       s.env.indoor.min_corridor_radius = static_cast<int>(lo);
       s.env.indoor.max_corridor_radius = static_cast<int>(hi);
+    }
+    if (const YAML::Node slam = gen["slam"]) {  // SLAM-like clutter, drawn per world
+      r.only_keys(slam, "map.generate.slam", {"ragged", "speckle", "speckle_band", "clutter_per_100m2"});
+      SlamArtifactsConfig& c = s.env.slam;
+      const auto value = [&](const char* key, double& out, double hi, const char* range) {
+        if (!slam[key]) return;
+        const std::string field = std::string("map.generate.slam.") + key;
+        out = r.number(slam[key], field);
+        if (!(out >= 0.0 && out <= hi)) r.fail(field, std::string("must be in ") + range);
+      };
+      value("ragged", c.ragged, 1.0, "[0, 1]");
+      value("speckle", c.speckle, 1.0, "[0, 1]");
+      value("speckle_band", c.speckle_band_m, 10.0, "(0, 10] m");
+      if (!(c.speckle_band_m > 0.0)) r.fail("map.generate.slam.speckle_band", "must be in (0, 10] m");
+      value("clutter_per_100m2", c.clutter_per_100m2, 100.0, "[0, 100]");
     }
     if (gen["seed"]) {  // one fixed world
       const auto seed = static_cast<std::uint64_t>(r.integer(gen["seed"], "map.generate.seed"));

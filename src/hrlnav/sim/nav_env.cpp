@@ -27,12 +27,16 @@ OccupancyGrid generate_world(WorldKind kind, const NavEnvConfig& config, Rng& rn
       kind = rng.bernoulli(config.indoor_probability) ? WorldKind::kIndoor : WorldKind::kOutdoor;
     }
   }
-  switch (kind) {
-    case WorldKind::kIndoor: return generate_indoor_world(config.indoor, rng);
-    case WorldKind::kOutdoor: return generate_outdoor_world(config.outdoor, rng);
-    case WorldKind::kRooms: return generate_rooms_world(config.rooms, rng);
-    default: throw std::invalid_argument("generate_world: not a random world kind");
-  }
+  OccupancyGrid grid = [&] {
+    switch (kind) {
+      case WorldKind::kIndoor: return generate_indoor_world(config.indoor, rng);
+      case WorldKind::kOutdoor: return generate_outdoor_world(config.outdoor, rng);
+      case WorldKind::kRooms: return generate_rooms_world(config.rooms, rng);
+      default: throw std::invalid_argument("generate_world: not a random world kind");
+    }
+  }();
+  add_slam_artifacts(grid, config.slam, rng);  // draws nothing unless asked for
+  return grid;
 }
 
 namespace {

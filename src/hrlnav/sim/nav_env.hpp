@@ -10,6 +10,7 @@
 
 #include "hrlnav/map/procedural_worlds.hpp"
 #include "hrlnav/map/rooms_world.hpp"
+#include "hrlnav/map/slam_artifacts.hpp"
 #include "hrlnav/sim/population.hpp"
 #include "hrlnav/sim/robot.hpp"
 #include "hrlnav/sim/world.hpp"
@@ -29,6 +30,7 @@ struct NavEnvConfig {
   IndoorWorldConfig indoor;
   OutdoorWorldConfig outdoor;
   RoomsWorldConfig rooms;
+  SlamArtifactsConfig slam;  ///< SLAM-like clutter on generated worlds (our extension; off: the paper's)
   std::shared_ptr<const OccupancyGrid> fixed_map;  ///< for kFixedMap
   CostMapConfig cost_map;
 
