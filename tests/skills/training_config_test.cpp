@@ -44,15 +44,22 @@ TEST(TrainingConfig, PresetsLoadAndThePaperPresetIsTheReference) {
 
 TEST(TrainingConfig, EveryDocumentedConfigLoads) {
   // The configs docs/TRAINING.md tells people to run must not drift from the parser.
-  const std::filesystem::path docs = std::filesystem::path(HRLNAV_TEST_DATA_DIR).parent_path().parent_path() / "docs" / "training";
+  const std::filesystem::path root = std::filesystem::path(HRLNAV_TEST_DATA_DIR).parent_path().parent_path();
+  const std::filesystem::path docs = root / "docs" / "training";
   int loaded = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(docs)) {
-    if (entry.path().extension() != ".yaml") continue;
-    const std::string phase = entry.path().stem().string().starts_with("high") ? "high" : "low";
-    EXPECT_NO_THROW((void)load_training_config(phase, entry.path().string())) << entry.path();
-    ++loaded;
+  for (const auto& dir : {docs, root / "configs"}) {
+    for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+      if (entry.path().extension() != ".yaml") continue;
+      const std::string phase = entry.path().stem().string().starts_with("high") ? "high" : "low";
+      EXPECT_NO_THROW((void)load_training_config(phase, entry.path().string())) << entry.path();
+      ++loaded;
+    }
   }
-  EXPECT_GE(loaded, 7);
+  EXPECT_GE(loaded, 13);
+  const TrainingConfig slam = load_training_config("low", (root / "configs" / "low_slam.yaml").string());
+  EXPECT_EQ(slam.scenario, "training-slam");
+  EXPECT_EQ(static_cast<std::int64_t>(slam.epochs) * slam.updates_per_epoch * slam.sac.batch_size, 121LL * 1000 * 256)
+      << "the reference's phase-1 budget";
   const TrainingConfig scratch = load_training_config("low", (docs / "low_cpu_narrow_scratch.yaml").string());
   EXPECT_TRUE(scratch.save_replay) << "a run meant to span sessions keeps its replay buffer";
 }
