@@ -35,47 +35,42 @@ TEST(SlamArtifacts, OffDrawsNothingAndChangesNothing) {
   EXPECT_EQ(rng.uniform(), untouched.uniform()) << "generated worlds keep their draws when the artifacts are off";
 }
 
+/// Share of the free cells of `before` within `band` cells of a wall that `after`
+/// made obstacles; expects none farther out to have changed.
+double added_share_within(const OccupancyGrid& before, const OccupancyGrid& after, float band) {
+  const std::vector<float> d = clearance(before);
+  int region = 0, added = 0;
+  for (std::size_t i = 0; i < after.cells().size(); ++i) {
+    if (before.cells()[i] == OccupancyGrid::kOccupied) continue;
+    region += d[i] <= band ? 1 : 0;
+    if (after.cells()[i] == OccupancyGrid::kOccupied) {
+      ++added;
+      EXPECT_LE(d[i], band) << "cell " << i << " changed " << d[i] << " cells from any wall";
+    }
+  }
+  return static_cast<double>(added) / region;
+}
+
 TEST(SlamArtifacts, RaggedEdgesGrowOnlyBesideWallsAndAboutAsOftenAsAsked) {
   const OccupancyGrid before = room();
-  const std::vector<float> d = clearance(before);
   OccupancyGrid g = before;
   Rng rng(2);
   SlamArtifactsConfig c;
   c.ragged = 0.3;
   c.ragged_passes = 1;
   add_slam_artifacts(g, c, rng);
-  int edge = 0, grown = 0;
-  for (std::size_t i = 0; i < g.cells().size(); ++i) {
-    if (before.cells()[i] == OccupancyGrid::kOccupied) continue;
-    const bool touches = d[i] <= 1.0F;  // a 4-neighbour of a wall
-    edge += touches ? 1 : 0;
-    if (g.cells()[i] == OccupancyGrid::kOccupied) {
-      ++grown;
-      EXPECT_TRUE(touches) << "cell " << i << " grew away from any wall";
-    }
-  }
-  EXPECT_NEAR(static_cast<double>(grown) / edge, 0.3, 0.04);
+  EXPECT_NEAR(added_share_within(before, g, 1.0F), 0.3, 0.04);  // 1 cell: the walls' 4-neighbours
 }
 
 TEST(SlamArtifacts, SpeckleStaysInItsBandAndClutterMatchesTheFreeArea) {
   const OccupancyGrid before = room();
-  const std::vector<float> d = clearance(before);
   OccupancyGrid g = before;
   Rng rng(3);
   SlamArtifactsConfig c;
   c.speckle = 0.02;
   c.speckle_band_m = 0.5;
   add_slam_artifacts(g, c, rng);
-  int in_band = 0, specks = 0;
-  for (std::size_t i = 0; i < g.cells().size(); ++i) {
-    if (before.cells()[i] == OccupancyGrid::kOccupied) continue;
-    in_band += d[i] <= 10.0F ? 1 : 0;  // 0.5 m
-    if (g.cells()[i] == OccupancyGrid::kOccupied) {
-      ++specks;
-      EXPECT_LE(d[i], 10.0F) << "a speck outside the band";
-    }
-  }
-  EXPECT_NEAR(static_cast<double>(specks) / in_band, 0.02, 0.006);
+  EXPECT_NEAR(added_share_within(before, g, 10.0F), 0.02, 0.006);  // 0.5 m
 
   // Clutter: 2 blobs per 100 m² over the room's ~89 m² of free space.
   OccupancyGrid cluttered = before;
