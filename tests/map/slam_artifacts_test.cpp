@@ -81,7 +81,12 @@ TEST(SlamArtifacts, SpeckleStaysInItsBandAndClutterMatchesTheFreeArea) {
   const auto occupied = [](const OccupancyGrid& x) { return x.counts().occupied; };
   const std::size_t added = occupied(cluttered) - occupied(before);
   EXPECT_GT(added, 0U);
-  EXPECT_LE(added, 2U * 16U);  // two blobs, overlapping walls or each other at most
+  EXPECT_LE(added, 2U * 16U);  // two blobs, overlapping each other at most
+  // Each blob starts 1.5 m or more from the walls (clutter_clearance_m): none closes a passage.
+  const std::vector<float> d = clearance(before);
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    if (cluttered.cells()[i] != before.cells()[i]) EXPECT_GE(d[i], 30.0F - 4.0F) << "cell " << i;
+  }
 }
 
 TEST(SlamArtifacts, SameSeedSameMapAndBadValuesAreNamed) {

@@ -36,6 +36,7 @@ void SlamArtifactsConfig::validate() const {
   check(clutter_per_100m2 >= 0.0 && clutter_per_100m2 <= 100.0, "clutter_per_100m2", "must be in [0, 100]");
   check(clutter_size_min_m > 0.0 && clutter_size_min_m <= clutter_size_max_m && clutter_size_max_m <= 5.0,
         "clutter_size_min_m", "need 0 < min <= max <= 5 m");
+  check(clutter_clearance_m >= 0.0 && clutter_clearance_m <= 20.0, "clutter_clearance_m", "must be in [0, 20] m");
 }
 
 void add_slam_artifacts(OccupancyGrid& grid, const SlamArtifactsConfig& config, Rng& rng) {
@@ -62,11 +63,16 @@ void add_slam_artifacts(OccupancyGrid& grid, const SlamArtifactsConfig& config, 
       }
     }
   }
-  // Speckle: lone cells within the band beside the (now ragged) walls.
-  if (config.speckle > 0.0) {
+  // Distances (cells) to the (now ragged) walls, for the speckle's band and the
+  // clutter's clearance.
+  std::vector<float> clearance;
+  if (config.speckle > 0.0 || config.clutter_per_100m2 > 0.0) {
     std::vector<std::uint8_t> wall(cells.size());
     for (std::size_t i = 0; i < cells.size(); ++i) wall[i] = cells[i] == OccupancyGrid::kOccupied ? 1 : 0;
-    const std::vector<float> clearance = distance_transform(w, h, wall);  // cells
+    clearance = distance_transform(w, h, wall);
+  }
+  // Speckle: lone cells within the band beside the walls.
+  if (config.speckle > 0.0) {
     const auto band = static_cast<float>(config.speckle_band_m / res);
     for (int y = 0; y < h; ++y) {
       for (int x = 0; x < w; ++x) {
@@ -77,14 +83,19 @@ void add_slam_artifacts(OccupancyGrid& grid, const SlamArtifactsConfig& config, 
   }
   // Clutter: small squares dropped on free cells.
   if (config.clutter_per_100m2 > 0.0) {
+    const auto open = static_cast<float>(config.clutter_clearance_m / res);
     std::vector<CellIndex> free;
+    std::size_t free_cells = 0;
     for (int y = 0; y < h; ++y) {
       for (int x = 0; x < w; ++x) {
-        if (at(x, y) != OccupancyGrid::kOccupied) free.push_back({x, y});
+        if (at(x, y) == OccupancyGrid::kOccupied) continue;
+        ++free_cells;
+        const float d = clearance[static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x)];
+        if (d >= open) free.push_back({x, y});
       }
     }
     if (free.empty()) return;
-    const double free_m2 = static_cast<double>(free.size()) * res * res;
+    const double free_m2 = static_cast<double>(free_cells) * res * res;
     const auto blobs = static_cast<int>(std::lround(config.clutter_per_100m2 * free_m2 / 100.0));
     for (int b = 0; b < blobs; ++b) {
       const CellIndex c = free[static_cast<std::size_t>(rng.uniform_int(0, static_cast<std::int64_t>(free.size()) - 1))];

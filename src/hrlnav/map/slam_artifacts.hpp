@@ -18,10 +18,13 @@ struct SlamArtifactsConfig {
   double speckle = 0.0;
   double speckle_band_m = 1.0;
   /// Small clutter blobs per 100 m² of free space (chairs, bins, plants), each a
-  /// square of `clutter_size_m` drawn per blob.
+  /// square of `clutter_size_m` drawn per blob, only where the walls are at least
+  /// `clutter_clearance_m` away: clutter narrows the open, it does not close
+  /// corridors (which would leave start/goal sampling searching for routes).
   double clutter_per_100m2 = 0.0;
   double clutter_size_min_m = 0.1;
   double clutter_size_max_m = 0.4;
+  double clutter_clearance_m = 1.5;
 
   bool any() const noexcept { return ragged > 0.0 || speckle > 0.0 || clutter_per_100m2 > 0.0; }
   /// Throws std::invalid_argument naming the field if a value is out of range.
