@@ -5,8 +5,6 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <chrono>
-
 #include <torch/torch.h>
 
 #include "hrlnav/learn/runtime.hpp"
@@ -98,12 +96,7 @@ void sac_update_busy(benchmark::State& state) {
     return;
   }
   learn::ThreadTuner tuner(threads);
-  while (tuner.probing()) {
-    tuner.before_unit();
-    const auto start = std::chrono::steady_clock::now();
-    sac.update(buffer.sample(256, rng), rng);
-    tuner.after_unit(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-  }
+  while (tuner.probing()) tuner.run([&] { return sac.update(buffer.sample(256, rng), rng); });
   for (auto _ : state) {
     tuner.before_unit();
     benchmark::DoNotOptimize(sac.update(buffer.sample(256, rng), rng));

@@ -20,13 +20,6 @@ OccupancyGrid room() {
   return g;
 }
 
-/// Distance (cells) from each cell to the nearest obstacle of `g`.
-std::vector<float> clearance(const OccupancyGrid& g) {
-  std::vector<std::uint8_t> wall(g.cells().size());
-  for (std::size_t i = 0; i < wall.size(); ++i) wall[i] = g.cells()[i] == OccupancyGrid::kOccupied ? 1 : 0;
-  return distance_transform(g.width(), g.height(), wall);
-}
-
 TEST(SlamArtifacts, OffDrawsNothingAndChangesNothing) {
   OccupancyGrid g = room();
   Rng rng(1), untouched(1);
@@ -38,7 +31,7 @@ TEST(SlamArtifacts, OffDrawsNothingAndChangesNothing) {
 /// Share of the free cells of `before` within `band` cells of a wall that `after`
 /// made obstacles; expects none farther out to have changed.
 double added_share_within(const OccupancyGrid& before, const OccupancyGrid& after, float band) {
-  const std::vector<float> d = clearance(before);
+  const std::vector<float> d = distance_to_obstacles(before);
   int region = 0, added = 0;
   for (std::size_t i = 0; i < after.cells().size(); ++i) {
     if (before.cells()[i] == OccupancyGrid::kOccupied) continue;
@@ -83,7 +76,7 @@ TEST(SlamArtifacts, SpeckleStaysInItsBandAndClutterMatchesTheFreeArea) {
   EXPECT_GT(added, 0U);
   EXPECT_LE(added, 2U * 16U);  // two blobs, overlapping each other at most
   // Each blob starts 1.5 m or more from the walls (clutter_clearance_m): none closes a passage.
-  const std::vector<float> d = clearance(before);
+  const std::vector<float> d = distance_to_obstacles(before);
   for (std::size_t i = 0; i < d.size(); ++i) {
     if (cluttered.cells()[i] != before.cells()[i]) EXPECT_GE(d[i], 30.0F - 4.0F) << "cell " << i;
   }

@@ -3,6 +3,7 @@
 // count and glibc's habit of returning large blocks to the kernel after every
 // free (each SAC update allocates and frees tens of MB of activations; letting
 // glibc keep them is a 3-4x speed-up here).
+#include <chrono>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,17 @@ class ThreadTuner {
   void after_unit(double seconds);
   /// Probes again from the next unit (the machine's load may have changed).
   void reprobe();
+
+  /// Runs one unit, `unit()`, on the thread count for it, timed: before_unit(),
+  /// the call, after_unit(). Returns what `unit()` returns.
+  template <typename Unit>
+  decltype(auto) run(Unit&& unit) {
+    before_unit();
+    const auto start = std::chrono::steady_clock::now();
+    decltype(auto) result = unit();
+    after_unit(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    return result;
+  }
 
   bool probing() const noexcept { return probing_; }
   /// The thread count chosen by the last probe (all threads before any).

@@ -90,4 +90,10 @@ std::vector<float> distance_transform(int width, int height, std::span<const std
   return d;
 }
 
+std::vector<float> distance_to_obstacles(const OccupancyGrid& grid) {
+  std::vector<std::uint8_t> obstacle(grid.cells().size());
+  for (std::size_t i = 0; i < obstacle.size(); ++i) obstacle[i] = grid.cells()[i] == OccupancyGrid::kOccupied ? 1 : 0;
+  return distance_transform(grid.width(), grid.height(), obstacle);
+}
+
 }  // namespace hrlnav

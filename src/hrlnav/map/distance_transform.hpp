@@ -5,6 +5,8 @@
 #include <span>
 #include <vector>
 
+#include "hrlnav/map/occupancy_grid.hpp"
+
 namespace hrlnav {
 
 /// Squared distances in cells; +inf everywhere if there is no site. `is_site` is
@@ -13,5 +15,9 @@ std::vector<float> squared_distance_transform(int width, int height, std::span<c
 
 /// Distances in cells (square roots of the above).
 std::vector<float> distance_transform(int width, int height, std::span<const std::uint8_t> is_site);
+
+/// Distances in cells from every cell of `grid` to its nearest obstacle cell (0 on
+/// obstacles), row-major as the grid's cells.
+std::vector<float> distance_to_obstacles(const OccupancyGrid& grid);
 
 }  // namespace hrlnav

@@ -20,8 +20,7 @@ void ObservationEncoding::encode_scan(const Observation& obs, std::span<float> o
 }
 
 void ObservationEncoding::encode_goal(double distance, double angle, std::span<float> out) const {
-  const double d = goal_distance_clip > 0.0 ? std::min(distance, goal_distance_clip) : distance;
-  out[0] = static_cast<float>(d / goal_distance_scale - 0.5);
+  out[0] = static_cast<float>(std::min(distance, goal_distance_limit()) / goal_distance_scale - 0.5);
   out[1] = static_cast<float>(angle);
 }
 

@@ -5,6 +5,7 @@
 // each skill weight scaled from [0, 0.2] to [-0.5, 0.5]. Our deviation: the goal
 // distance is clipped (at 20 m), so that a goal 57 m away across a real map reads
 // as the farthest a network was trained on, not as an input it never saw.
+#include <limits>
 #include <optional>
 #include <span>
 #include <vector>
@@ -21,6 +22,11 @@ struct ObservationEncoding {
   /// m; farther goals are encoded as this far. 0: no clip (the reference's, and
   /// that of policies trained before the clip; their files do not record one).
   double goal_distance_clip = 20.0;
+  /// The largest goal distance the encoding distinguishes (m): the clip, or
+  /// infinity where there is none.
+  double goal_distance_limit() const noexcept {
+    return goal_distance_clip > 0.0 ? goal_distance_clip : std::numeric_limits<double>::infinity();
+  }
   RobotConfig robot;            ///< velocity ranges for min-max scaling
 
   /// 4 goal/velocity features, plus 5 when a skill is given.

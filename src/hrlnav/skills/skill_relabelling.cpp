@@ -32,8 +32,7 @@ torch::Tensor relabel_goal_features(const torch::Tensor& features, const torch::
   torch::Tensor angle = torch::atan2(dy, dx) - pose.select(1, 2);
   angle = torch::remainder(angle + pi, 2 * pi) - pi;
   torch::Tensor out = features.clone();
-  torch::Tensor distance = goal_distance(pose, goal);
-  if (encoding.goal_distance_clip > 0.0) distance = distance.clamp_max(encoding.goal_distance_clip);
+  const torch::Tensor distance = goal_distance(pose, goal).clamp_max(encoding.goal_distance_limit());
   out.select(1, 0).copy_(distance / encoding.goal_distance_scale - 0.5);
   out.select(1, 1).copy_(angle);
   return out;

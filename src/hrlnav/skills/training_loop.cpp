@@ -1,8 +1,8 @@
 #include "hrlnav/skills/training_loop.hpp"
 
 #include <chrono>
-#include <optional>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <vector>
 
@@ -233,10 +233,8 @@ TrainSummary run_training(TrainingTask& task, const TrainingConfig& config, cons
         actions = torch::empty({config.envs, actions_n});
         for (std::int64_t k = 0; k < actions.numel(); ++k) actions.data_ptr<float>()[k] = static_cast<float>(rng.uniform(-1, 1));
       } else {
-        if (act_tuner) act_tuner->before_unit();
-        const auto act_start = Clock::now();
-        actions = sac.act(s, f, false, rng).contiguous();
-        if (act_tuner) act_tuner->after_unit(seconds_since(act_start));
+        const auto act = [&] { return sac.act(s, f, false, rng).contiguous(); };
+        actions = act_tuner ? act_tuner->run(act) : act();
       }
       const std::vector<StepResult> results = envs.step(task.commands(actions, s, f));
       for (std::size_t i = 0; i < results.size(); ++i) {
@@ -272,13 +270,13 @@ TrainSummary run_training(TrainingTask& task, const TrainingConfig& config, cons
       if (tuner) tuner->reprobe();  // each epoch: the machine's load may have changed
       for (int u = 0; u < config.updates_per_epoch && !(options.stop && options.stop->load()); ++u) {
         const bool train_actor = init_policy.empty() || sac.updates() >= config.critic_warmup_updates;
-        if (tuner) tuner->before_unit();
-        const auto unit_start = Clock::now();
-        stats.add_update(sac.update(buffer.sample(config.sac.batch_size, rng, task.relabelling()), rng, train_actor));
-        if (tuner) tuner->after_unit(seconds_since(unit_start));
+        const auto update = [&] {
+          return sac.update(buffer.sample(config.sac.batch_size, rng, task.relabelling()), rng, train_actor);
+        };
+        stats.add_update(tuner ? tuner->run(update) : update());
         ++updates_timed;
       }
-      if (tuner) torch::set_num_threads(threads);  // collection steps the environments on all of them
+      if (tuner) torch::set_num_threads(threads);  // what runs between tuned units (evaluation) keeps all of them
     }
     update_seconds += seconds_since(update_start);
     summary.updates = sac.updates();
