@@ -12,7 +12,7 @@ function(hrlnav_test name)
   gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${name} RUN_SERIAL ${ARG_SERIAL})
 endfunction()
 
-hrlnav_test(core SOURCES core/random_test.cpp core/atomic_file_test.cpp core/thread_pool_test.cpp core/progress_test.cpp DEPS hrlnav::core)
+hrlnav_test(core SOURCES core/random_test.cpp core/atomic_file_test.cpp core/file_reading_test.cpp core/thread_pool_test.cpp core/progress_test.cpp DEPS hrlnav::core)
 hrlnav_test(geometry SOURCES geometry/shapes_test.cpp DEPS hrlnav::geometry)
 hrlnav_test(map SOURCES map/gray_image_test.cpp map/ros_map_test.cpp map/distance_transform_test.cpp
   map/cost_map_test.cpp map/grid_planner_test.cpp map/procedural_worlds_test.cpp map/rooms_world_test.cpp
@@ -68,7 +68,7 @@ add_test(NAME cli.sim_back_up_speed_zero COMMAND hrlnav sim --scenario mall --ag
 set_tests_properties(cli.sim_back_up_speed_zero PROPERTIES PASS_REGULAR_EXPRESSION "--back-up-speed: Value 0 not in range")
 hrlnav_test(ros_bridge SOURCES ros_bridge/controller_core_test.cpp DEPS hrlnav::ros_bridge)
 hrlnav_test(learn SOURCES learn/runtime_test.cpp learn/tanh_gaussian_test.cpp learn/networks_test.cpp learn/replay_buffer_test.cpp
-  learn/sac_test.cpp DEPS hrlnav::learn)
+  learn/sac_test.cpp learn/policy_file_test.cpp DEPS hrlnav::learn)
 hrlnav_test(skills SOURCES skills/skill_vector_test.cpp skills/training_config_test.cpp skills/skill_trainer_test.cpp
   skills/skill_relabelling_test.cpp
   DEPS hrlnav::skills)
@@ -165,3 +165,22 @@ add_test(NAME cli.eval_back_up_people_wait_too_short COMMAND hrlnav eval --scena
   --back-up-people-wait 1 --episodes 1)
 set_tests_properties(cli.eval_back_up_people_wait_too_short PROPERTIES
   PASS_REGULAR_EXPRESSION "people_wait_s must be at least stuck_time_s")
+
+# Hostile inputs at the command line: each is refused at once, naming the option or file
+# (the whole campaign: scripts/hostile_inputs, docs/RELIABILITY.md).
+function(hrlnav_cli_refuses name regex)
+  add_test(NAME cli.refuses_${name} COMMAND hrlnav ${ARGN})
+  set_tests_properties(cli.refuses_${name} PROPERTIES PASS_REGULAR_EXPRESSION "${regex}" TIMEOUT 30)
+endfunction()
+hrlnav_cli_refuses(negative_seed "--seed: expected a whole number" eval --seed -1 --episodes 1)
+hrlnav_cli_refuses(seed_past_2_64 "--seed: expected a whole number" eval --seed 18446744073709551616 --episodes 1)
+hrlnav_cli_refuses(jobs_past_bound "--jobs: .*not in range" eval --jobs 100000 --episodes 4)
+hrlnav_cli_refuses(episodes_past_bound "--episodes: .*not in range" eval --episodes 2000000000)
+hrlnav_cli_refuses(out_that_is_a_file "--out: .* exists and is not a folder" eval --episodes 1
+  --out ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt)
+hrlnav_cli_refuses(nan_scale "--scale: expected a finite number > 0" render --world indoor --scale nan
+  --out ${CMAKE_CURRENT_BINARY_DIR}/never.png)
+hrlnav_cli_refuses(scenario_device "/dev/zero: file: is a device" eval --scenario /dev/zero --episodes 1)
+hrlnav_cli_refuses(model_device "/dev/zero: file: is a device" eval --agent skill:/dev/zero:safe --episodes 1)
+hrlnav_cli_refuses(train_threads_past_bound "--threads: .*not in range" train low --threads 100000
+  --out ${CMAKE_CURRENT_BINARY_DIR}/never_trained)

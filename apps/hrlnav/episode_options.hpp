@@ -13,6 +13,7 @@
 #include "hrlnav/hierarchy/hrl_agent.hpp"
 #include "hrlnav/planning/route_guide.hpp"
 #include "hrlnav/scenario/scenario.hpp"
+#include "option_checks.hpp"
 
 namespace hrlnav::cli {
 
@@ -65,8 +66,8 @@ inline void add_episode_options(CLI::App* cmd, EpisodeOptions& o) {
                   "folder (repeatable; e.g. the paper's maps/)")
       ->check(CLI::ExistingDirectory);
   cmd->add_option("--agent", o.agent, "agent spec: idle, random, straight, dwa[:key=value,...], skill:POLICY.pt:SKILL, hrl:HIGH.pt[:LOW.pt]")->capture_default_str();
-  cmd->add_option("--episodes", o.episodes, "number of episodes")->check(CLI::PositiveNumber)->capture_default_str();
-  cmd->add_option("--seed", o.seed, "run seed; episode k uses derive_seed(seed, 0, k)")->capture_default_str();
+  cmd->add_option("--episodes", o.episodes, "number of episodes")->check(CLI::Range(1, kMaxEpisodes))->capture_default_str();
+  cmd->add_option("--seed", o.seed, "run seed; episode k uses derive_seed(seed, 0, k)")->check(seed_check())->capture_default_str();
   cmd->add_flag("--route-guide", o.route_guide,
                 "guide the agent along an A* route on the scenario's map: it sees a waypoint --lookahead "
                 "metres ahead as its goal (off: the paper's protocol, no global planner)");

@@ -1,6 +1,7 @@
 // hrlnav eval --agent SPEC --scenario NAME|FILE --episodes N --seed S --jobs J --out DIR [--json]
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <memory>
 #include <thread>
 
@@ -25,8 +26,9 @@ void add_eval_command(CLI::App& app) {
   };
   auto args = std::make_shared<Args>();
   add_episode_options(cmd, *args);
-  cmd->add_option("--jobs", args->jobs, "parallel episodes (default: all cores)")->check(CLI::NonNegativeNumber);
-  cmd->add_option("--out", args->out, "output folder: episodes.csv, trajectories.csv, summary.json");
+  cmd->add_option("--jobs", args->jobs, "parallel episodes (default: all cores; never more than --episodes)")
+      ->check(CLI::Range(0, kMaxJobs));
+  cmd->add_option("--out", args->out, "output folder: episodes.csv, trajectories.csv, summary.json")->check(output_folder());
   cmd->add_flag("--json", args->json, "print the summary as JSON");
   cmd->add_flag("--quiet", args->quiet, "no progress line");
   cmd->callback([args] {
@@ -35,7 +37,8 @@ void add_eval_command(CLI::App& app) {
     EvalOptions options;
     options.episodes = args->episodes;
     options.seed = args->seed;
-    options.jobs = args->jobs > 0 ? args->jobs : static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
+    options.jobs = std::min(args->episodes,
+                            args->jobs > 0 ? args->jobs : static_cast<int>(std::max(1U, std::thread::hardware_concurrency())));
     options.progress = !args->quiet;
     options.route = args->route_or_none();
     const EvalRun run = evaluate(scenario, *agent, options);

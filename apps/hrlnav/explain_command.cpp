@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "option_checks.hpp"
 #include "hrlnav/core/atomic_file.hpp"
 #include "hrlnav/report/charts.hpp"
 #include "hrlnav/report/report.hpp"
@@ -37,7 +38,9 @@ void add_explain_command(CLI::App& app) {
   cmd->add_option("--goal-topic", args->goal_topic, "geometry_msgs/PoseStamped goal topic (if --goal is not given)")
       ->capture_default_str();
   cmd->add_option("--goal", args->goal, "goal x,y in the odometry frame")->delimiter(',')->expected(2);
-  cmd->add_option("--out", args->out, "output folder: explanation.csv and explanation.png")->capture_default_str();
+  cmd->add_option("--out", args->out, "output folder: explanation.csv and explanation.png")
+      ->check(output_folder())
+      ->capture_default_str();
   cmd->callback([args] {
 #ifndef HRLNAV_HAVE_ROS
     throw std::runtime_error("hrlnav was built without ROS 1: `explain` needs the rosbag library (scripts/setup installs it)");

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "option_checks.hpp"
 #include "hrlnav/report/report.hpp"
 
 namespace hrlnav::cli {
@@ -13,7 +14,7 @@ void add_report_command(CLI::App& app) {
   auto dirs = std::make_shared<std::vector<std::string>>();
   auto out = std::make_shared<std::string>("report");
   cmd->add_option("dirs", *dirs, "folders written by `hrlnav eval --out`")->required();
-  cmd->add_option("--out", *out, "output folder")->capture_default_str();
+  cmd->add_option("--out", *out, "output folder")->check(output_folder())->capture_default_str();
   cmd->callback([dirs, out] {
     std::vector<EvalData> runs;
     for (const std::string& d : *dirs) runs.push_back(load_eval_dir(d));

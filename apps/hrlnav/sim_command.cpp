@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "commands.hpp"
+#include "option_checks.hpp"
 #include "episode_options.hpp"
 #include "hrlnav/eval/episode.hpp"
 #include "hrlnav/render/gif_writer.hpp"
@@ -32,13 +33,13 @@ void add_sim_command(CLI::App& app) {
   };
   auto args = std::make_shared<Args>();
   add_episode_options(cmd, *args);
-  cmd->add_option("--gif", args->gif, "animated GIF of one episode (--record)");
-  cmd->add_option("--png", args->png, "final frame of that episode");
+  cmd->add_option("--gif", args->gif, "animated GIF of one episode (--record)")->check(output_file());
+  cmd->add_option("--png", args->png, "final frame of that episode")->check(output_file());
   cmd->add_option("--record", args->record,
                   "which episode the GIF and PNG show (0 = the first; the same seeds as `eval` with the same --seed)")
       ->check(CLI::NonNegativeNumber)->capture_default_str();
   cmd->add_option("--gif-every", args->gif_every, "record every K-th step")->check(CLI::PositiveNumber)->capture_default_str();
-  cmd->add_option("--scale", args->scale, "pixels per metre (default: fit about 800 px)");
+  cmd->add_option("--scale", args->scale, "pixels per metre (default: fit about 800 px)")->check(positive_finite());
   cmd->add_option("--max-steps", args->max_steps, "override the scenario's step limit")->check(CLI::PositiveNumber);
   cmd->callback([args] {
     if (args->record >= args->episodes && (!args->gif.empty() || !args->png.empty())) {

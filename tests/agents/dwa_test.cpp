@@ -65,6 +65,9 @@ TEST(Dwa, SpecOverridesAndErrors) {
   EXPECT_THROW(parse_dwa_config("speed=3"), std::invalid_argument);
   EXPECT_THROW(parse_dwa_config("sim_time=fast"), std::invalid_argument);
   EXPECT_THROW(parse_dwa_config("sim_time=-1"), std::invalid_argument);
+  EXPECT_THROW(parse_dwa_config("sim_time=nan"), std::invalid_argument);
+  EXPECT_THROW(parse_dwa_config("sim_step=1e-9"), std::invalid_argument);  // a billion rollout steps per sample
+  EXPECT_THROW(parse_dwa_config("v_samples=1e9"), std::invalid_argument);
   EXPECT_THROW(parse_dwa_config("sim_time"), std::invalid_argument);
   EXPECT_EQ(make_agent("dwa:sim_time=2")->spec(), "dwa:sim_time=2");
 }

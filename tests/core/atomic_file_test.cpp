@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "hrlnav/core/error.hpp"
+#include "hrlnav/core/file_reading.hpp"
 
 namespace hrlnav {
 namespace {
@@ -41,15 +42,6 @@ TEST_F(AtomicFileTest, FailedWriteLeavesOldFileAndNoTemporary) {
   int entries = 0;
   for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir_)) ++entries;
   EXPECT_EQ(entries, 1);
-}
-
-TEST_F(AtomicFileTest, MissingFileErrorNamesTheFile) {
-  try {
-    read_file(dir_ / "nope.yaml");
-    FAIL() << "expected InputError";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("nope.yaml"), std::string::npos);
-  }
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include "explaining_agent.hpp"
 #include "hrlnav/agents/deployment_layers.hpp"
 #include "hrlnav/core/atomic_file.hpp"
+#include "hrlnav/core/file_reading.hpp"
 
 namespace hrlnav {
 namespace {
@@ -26,6 +27,14 @@ TEST(Stats, WilsonIntervalKnownValues) {
   const Rate all = wilson_interval(100, 100);
   EXPECT_NEAR(all.lo, 0.9630, 1e-4);
   EXPECT_EQ(all.hi, 1.0);
+  // Rounding never puts a bound on the wrong side of the rate (0 of 3 once gave lo = 5.6e-17).
+  for (int n = 1; n <= 200; ++n) {
+    for (const int k : {0, n / 3, n}) {
+      const Rate r = wilson_interval(k, n);
+      EXPECT_LE(r.lo, r.value) << k << "/" << n;
+      EXPECT_GE(r.hi, r.value) << k << "/" << n;
+    }
+  }
 }
 
 TEST(Stats, DescribeMeanStdAndStudentInterval) {

@@ -2,6 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdlib>
+#include <string>
+#include <thread>
+
 #include <torch/torch.h>
 
 namespace hrlnav::learn {
@@ -41,6 +46,21 @@ TEST(ThreadTuner, KeepsTheFastestThreadCountAndProbesAgainOnRequest) {
   ThreadTuner single(1);
   EXPECT_FALSE(single.probing()) << "nothing to choose on one core";
   torch::set_num_threads(before);
+}
+
+TEST(Runtime, TheThreadCountFollowsOmpNumThreadsWhenItIsAWholeNumber) {
+  const char* before = std::getenv("OMP_NUM_THREADS");
+  const std::string saved = before != nullptr ? before : "";
+  const int cores = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
+  ::setenv("OMP_NUM_THREADS", "3", 1);
+  EXPECT_EQ(default_thread_count(), 3);
+  for (const char* bad : {"", "two", "0", "-1", "4x"}) {
+    ::setenv("OMP_NUM_THREADS", bad, 1);
+    EXPECT_EQ(default_thread_count(), cores) << "'" << bad << "'";
+  }
+  ::unsetenv("OMP_NUM_THREADS");
+  EXPECT_EQ(default_thread_count(), cores);
+  if (before != nullptr) ::setenv("OMP_NUM_THREADS", saved.c_str(), 1);
 }
 
 }  // namespace

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace hrlnav {
 namespace {
 
@@ -9,6 +11,17 @@ OccupancyGrid empty_room(int cells, double res) {
   GridGeometry g{cells, cells, res, {0, 0}};
   OccupancyGrid grid(g, OccupancyGrid::kFree);
   return grid;
+}
+
+TEST(GridGeometry, PointsTooFarToIndexOrNaNLieOutsideTheGrid) {
+  GridGeometry g;
+  g.width = g.height = 100;
+  g.resolution = 0.05;
+  for (const Vec2 p : {Vec2{6.7e35, 3.0}, Vec2{-6.7e35, 3.0}, Vec2{3.0, 1e300}, Vec2{std::nan(""), 3.0}}) {
+    EXPECT_FALSE(g.contains(g.world_to_cell(p))) << p.x << ", " << p.y;  // and no int overflow (UBSan)
+  }
+  EXPECT_EQ(g.world_to_cell({1.01, 2.01}).x, 20);
+  EXPECT_EQ(g.world_to_cell({-0.01, 2.01}).x, -1);
 }
 
 TEST(CostMap, InflatesObstaclesByTheRadius) {

@@ -93,6 +93,9 @@ TEST(ParseRosMapYaml, BadInputNamesTheField) {
   expect_yaml_error("image: m.pgm\nresolution: abc\norigin: [0, 0, 0]\n", "resolution");
   expect_yaml_error("image: m.pgm\nresolution: .nan\norigin: [0, 0, 0]\n", "resolution");
   expect_yaml_error("image: m.pgm\nresolution: 1e9\norigin: [0, 0, 0]\n", "resolution");
+  expect_yaml_error("image: m.pgm\nresolution: 1e-300\norigin: [0, 0, 0]\n", "resolution");
+  expect_yaml_error("image: m.pgm\nresolution: 999\norigin: [0, 0, 0]\n", "resolution");
+  expect_yaml_error("image: m.pgm\nresolution: 0.05\nresolution: 5\norigin: [0, 0, 0]\n", "resolution");
   expect_yaml_error("image: m.pgm\nresolution: 0.05\n", "origin");
   expect_yaml_error("image: m.pgm\nresolution: 0.05\norigin: 3\n", "origin");
   expect_yaml_error("image: m.pgm\nresolution: 0.05\norigin: [0, 0, 0.5]\n", "origin");

@@ -3,12 +3,16 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <functional>
 #include <memory>
+
+#include <nlohmann/json.hpp>
 
 #include "../eval/explaining_agent.hpp"
 #include "hrlnav/agents/back_up_recovery.hpp"
 #include "hrlnav/agents/rotation_shim.hpp"
 #include "hrlnav/core/atomic_file.hpp"
+#include "hrlnav/core/file_reading.hpp"
 #include "hrlnav/core/error.hpp"
 #include "hrlnav/eval/evaluation.hpp"
 
@@ -147,6 +151,54 @@ TEST(Report, BadEvaluationFoldersNameTheFile) {
     EXPECT_NE(e.source().find("trajectories.csv"), std::string::npos);
     EXPECT_NE(e.field().find("goal_distance_m (line 2)"), std::string::npos) << e.what();
   }
+}
+
+/// Loads the evaluation folder after `edit` rewrote one of its files, expecting an
+/// InputError naming that file and a field containing `field`.
+void expect_refused(const std::string& name, const std::string& file,
+                    const std::function<std::string(std::string)>& edit, const std::string& field) {
+  const testing::ExplainingAgent explaining;
+  const fs::path dir = eval_to("mall", explaining, name);
+  write_file_atomically(dir / file, edit(read_file(dir / file)));
+  try {
+    load_eval_dir(dir);
+    ADD_FAILURE() << name << ": accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(e.source().find(file), std::string::npos) << e.what();
+    EXPECT_NE(e.field().find(field), std::string::npos) << e.what();
+  }
+}
+
+/// `csv` with field `column` of its second line (the first row) replaced by `value`.
+std::string with_field(const std::string& csv, std::size_t column, const std::string& value) {
+  const std::size_t row = csv.find('\n') + 1;
+  std::size_t begin = row;
+  for (std::size_t c = 0; c < column; ++c) begin = csv.find(',', begin) + 1;
+  const std::size_t end = csv.find_first_of(",\n", begin);
+  return csv.substr(0, begin) + value + csv.substr(end);
+}
+
+/// `json` with `edit` applied to its parsed form.
+std::string with_json(const std::string& json, const std::function<void(nlohmann::json&)>& edit) {
+  nlohmann::json j = nlohmann::json::parse(json);
+  edit(j);
+  return j.dump(2);
+}
+
+TEST(Report, ImpossibleValuesAreRefusedWithFileRowAndColumn) {
+  // A weight of inf (the axis loop once hung on it), and a table without weights.
+  expect_refused("inf_weight", "explanations.csv", [](const std::string& csv) { return with_field(csv, 2, "inf"); },
+                 "(line 2)");
+  expect_refused("one_column", "explanations.csv", [](const std::string&) { return std::string("episode\n0\n"); },
+                 "header");
+  expect_refused("banana", "episodes.csv", [](const std::string& csv) { return with_field(csv, 2, "banana"); },
+                 "outcome (line 2)");
+  expect_refused("rate_above_one", "summary.json", [](const std::string& json) {
+    return with_json(json, [](nlohmann::json& j) { j["success_rate"]["value"] = 1.5; });
+  }, "success_rate");
+  expect_refused("negative_episodes", "summary.json", [](const std::string& json) {
+    return with_json(json, [](nlohmann::json& j) { j["episodes"] = -3; });
+  }, "episodes");
 }
 
 }  // namespace

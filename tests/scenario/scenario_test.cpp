@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <optional>
@@ -281,6 +282,27 @@ TEST(Scenario, ValidationErrorsNameTheKey) {
   expect_error("map: {generate: {type: indoor}}\nrobot: [\n", "yaml");
 }
 
+TEST(Scenario, SizesPastTheirBoundsAreRefusedByName) {
+  expect_error("map: {file: small_map.yaml, resolution_scale: 1e6}\n", "map.resolution_scale");
+  expect_error(outdoor("max_steps: 1e12\n"), "max_steps");
+  expect_error(outdoor("max_steps: 2000000\n"), "max_steps");
+  expect_error(outdoor("robot: {start: [10, 10, 0], goal: [15, 10], goal_tolerance: 1e9}\n"), "robot.goal_tolerance");
+  expect_error(outdoor("humans: {count: 201}\n"), "humans.count");
+  std::string crowd = "humans:\n";
+  for (int i = 0; i < 201; ++i) crowd += "  - {start: [10, 10], goal: [12, 10]}\n";
+  expect_error(outdoor(crowd), "humans");
+}
+
+TEST(Scenario, ARepeatedKeyIsRefusedNotSilentlyShadowed) {
+  expect_error(outdoor("max_steps: 10\nmax_steps: 20\n"), "max_steps");
+  expect_error(outdoor("robot: {start: [10, 10, 0], goal: [15, 10], goal: [12, 10]}\n"), "robot.goal");
+}
+
+TEST(Scenario, ScenarioFileThatIsADeviceOrFolderIsRefused) {
+  testing::expect_input_error([] { load_scenario("/dev/zero"); }, "/dev/zero", "file", "/dev/zero");
+  testing::expect_input_error([] { load_scenario(kData); }, kData.string(), "file", "a folder");
+}
+
 TEST(Scenario, UnreachableGoalIsRefused) {
   // A wall right across the outdoor world.
   const std::string yaml =
@@ -289,6 +311,57 @@ TEST(Scenario, UnreachableGoalIsRefused) {
 }
 
 TEST(Scenario, UnknownBuiltInNameIsAnError) { EXPECT_THROW(resolve_scenario("atlantis"), InputError); }
+
+Twist restore_action(int env, int step) { return {0.5, 0.64 * std::sin(0.05 * step + env)}; }
+
+TEST(Scenario, ARestoredVecEnvContinuesExactlyWhereTheSavedOneStood) {
+  // SLAM-like generated worlds with people, whose steps must replay too.
+  Scenario scenario = resolve_scenario("training-slam");
+  scenario.env.max_steps = 60;
+  const NavEnv prototype = scenario.make_env();
+  VecEnv original(prototype, 3, {.threads = 2});
+  original.set_goal_distance_range(2.0, 4.0);
+  (void)original.reset(99);
+  std::vector<std::vector<Twist>> open(3);  // each slot's open episode's commands
+  std::vector<Twist> actions(3);
+  const auto step = [&](VecEnv& vec, int s, std::vector<std::vector<Twist>>* record) {
+    for (int i = 0; i < 3; ++i) actions[static_cast<std::size_t>(i)] = restore_action(i, s);
+    std::vector<StepResult> results = vec.step(actions);
+    for (std::size_t i = 0; record != nullptr && i < results.size(); ++i) {
+      (*record)[i].push_back(actions[i]);
+      if (results[i].terminated || results[i].truncated) (*record)[i].clear();
+    }
+    return results;
+  };
+  for (int s = 0; s < 130; ++s) {
+    if (s == 70) original.set_goal_distance_range(3.0, 6.0);  // the curriculum moves on midway
+    (void)step(original, s, &open);
+  }
+  const std::vector<VecEnvSlotState> states = original.slot_states();
+  VecEnv restored(prototype, 3, {.threads = 1});
+  restored.set_goal_distance_range(3.0, 6.0);
+  const std::vector<Observation> now = restored.restore(original.seed(), states, open);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(now[static_cast<std::size_t>(i)].scan, original.env(i).observation().scan) << "slot " << i;
+    EXPECT_EQ(restored.env(i).pose().x, original.env(i).pose().x);
+    EXPECT_EQ(restored.episodes_started(i), original.episodes_started(i));
+  }
+  int ends = 0;
+  for (int s = 130; s < 260; ++s) {
+    const std::vector<StepResult> a = step(original, s, nullptr), b = step(restored, s, nullptr);
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      ASSERT_EQ(a[i].observation.scan, b[i].observation.scan) << "step " << s << ", slot " << i;
+      ASSERT_EQ(a[i].terminated, b[i].terminated);
+      ends += a[i].terminated || a[i].truncated ? 1 : 0;
+    }
+  }
+  EXPECT_GT(ends, 3) << "episodes prepared before and after the restore were compared";
+  // Commands that end the episode early are not this simulator's record.
+  std::vector<std::vector<Twist>> too_long = open;
+  too_long[0].assign(200, Twist{0.5, 0.0});
+  VecEnv other(prototype, 3);
+  EXPECT_THROW((void)other.restore(original.seed(), states, too_long), std::runtime_error);
+}
 
 TEST(Scenario, SameSeedSameEpisodeOnOneOrTwoThreads) {
   const Scenario s = resolve_scenario("building");

@@ -23,8 +23,9 @@ DwaConfig parse_dwa_config(const std::string& overrides) {
       std::size_t used = 0;
       value = std::stod(item.substr(eq + 1), &used);
       if (used != item.size() - eq - 1) throw std::invalid_argument("trailing text");
+      if (!std::isfinite(value)) throw std::invalid_argument("not finite");
     } catch (const std::exception&) {
-      throw std::invalid_argument("dwa: '" + key + "' needs a number, got '" + item.substr(eq + 1) + "'");
+      throw std::invalid_argument("dwa: '" + key + "' needs a finite number, got '" + item.substr(eq + 1) + "'");
     }
     if (key == "sim_time") c.sim_time = value;
     else if (key == "sim_step") c.sim_step = value;
@@ -47,6 +48,11 @@ DwaConfig parse_dwa_config(const std::string& overrides) {
   }
   if (c.sim_time <= 0 || c.sim_step <= 0 || c.v_samples < 1 || c.w_samples < 1 || c.acc_v <= 0 || c.acc_w <= 0) {
     throw std::invalid_argument("dwa: sim_time, sim_step, samples and accelerations must be positive");
+  }
+  // Bounds on the work per step: sim_time / sim_step rollout steps for each sample.
+  if (c.sim_time > 30 || c.sim_time / c.sim_step > 1000 || c.v_samples > 200 || c.w_samples > 200) {
+    throw std::invalid_argument("dwa: at most sim_time 30 s, 1000 rollout steps (sim_time / sim_step) and 200 samples "
+                                "per axis");
   }
   return c;
 }

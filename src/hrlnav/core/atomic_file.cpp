@@ -1,16 +1,24 @@
 #include "hrlnav/core/atomic_file.hpp"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
 #include <fstream>
-#include <sstream>
 #include <string>
 
-#include "hrlnav/core/error.hpp"
-
 namespace hrlnav {
+
+void sync_to_disk(const std::filesystem::path& path) {
+  // fsync works on a read-only descriptor too, for files and for directories.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw std::runtime_error(path.string() + ": cannot open to sync: " + std::strerror(errno));
+  const int rc = ::fsync(fd);
+  const int error = errno;
+  ::close(fd);
+  if (rc != 0) throw std::runtime_error(path.string() + ": cannot sync to disk: " + std::strerror(error));
+}
 
 void write_atomically(const std::filesystem::path& path,
                       const std::function<void(const std::filesystem::path& tmp_path)>& write) {
@@ -20,7 +28,9 @@ void write_atomically(const std::filesystem::path& path,
   tmp += ".tmp." + std::to_string(::getpid());
   try {
     write(tmp);
+    sync_to_disk(tmp);  // the data first, or a power cut could leave the new name on empty blocks
     fs::rename(tmp, path);
+    sync_to_disk(path.has_parent_path() ? path.parent_path() : fs::path("."));  // the rename itself
   } catch (...) {
     std::error_code ignored;
     fs::remove(tmp, ignored);
@@ -36,15 +46,6 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
     out.flush();
     if (!out) throw std::runtime_error(tmp.string() + ": write failed: " + std::strerror(errno));
   });
-}
-
-std::string read_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string(), "", std::string("cannot open file: ") + std::strerror(errno));
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw InputError(path.string(), "", "read failed");
-  return std::move(ss).str();
 }
 
 }  // namespace hrlnav

@@ -143,7 +143,8 @@ Rate wilson_interval(int k, int n) {
   const double denom = 1.0 + z * z / n;
   const double centre = (p + z * z / (2.0 * n)) / denom;
   const double half = z * std::sqrt(p * (1.0 - p) / n + z * z / (4.0 * n * n)) / denom;
-  return {p, std::max(0.0, centre - half), std::min(1.0, centre + half)};
+  // At k = 0 or k = n the bound is p itself; rounding must not put it on the wrong side.
+  return {p, std::clamp(centre - half, 0.0, p), std::clamp(centre + half, p, 1.0)};
 }
 
 Stat describe(const std::vector<double>& xs) {

@@ -6,6 +6,7 @@
 
 #include "hrlnav/core/atomic_file.hpp"
 #include "hrlnav/core/error.hpp"
+#include "hrlnav/core/zip_integrity.hpp"
 
 namespace hrlnav::learn {
 
@@ -16,7 +17,7 @@ void save_archive_atomically(torch::serialize::OutputArchive& archive, const std
 }
 
 void open_archive(torch::serialize::InputArchive& archive, const std::filesystem::path& path, torch::Device device) {
-  if (!std::filesystem::is_regular_file(path)) throw InputError(path.string(), "file", "does not exist");
+  check_zip_archive(path);
   try {
     archive.load_from(path.string(), device);
   } catch (const c10::Error& e) {

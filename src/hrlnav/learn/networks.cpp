@@ -41,6 +41,15 @@ int encoder_output_size(int signal_length, int channels) {
   return channels * l2;
 }
 
+std::int64_t parameter_count(int members, ObservationShape obs, int extra_dim, int out_dim, NetworkShape shape) {
+  const std::int64_t c = shape.channels, h = shape.encoder_hidden, hidden = shape.hidden;
+  const auto conv = [](std::int64_t length, int kernel) { return (length + 2 - kernel) / 2 + 1; };  // stride 2, pad 1
+  const std::int64_t flat = c * conv(conv(obs.signal_length, 5), 3);
+  const std::int64_t member = (c * 5 + c) + (c * c * 3 + c) + (flat * h + h) + ((h + extra_dim) * hidden + hidden) +
+                              (hidden * out_dim + out_dim);
+  return members * member;
+}
+
 EnsembleNetImpl::EnsembleNetImpl(int members, ObservationShape obs, int extra_dim, int out_dim, NetworkShape shape)
     : members_(members), obs_(obs), shape_(shape) {
   if (members < 1 || extra_dim < 0 || out_dim < 1 || shape.channels < 1 || shape.encoder_hidden < 1 || shape.hidden < 1) {

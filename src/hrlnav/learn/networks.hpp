@@ -40,6 +40,10 @@ Precision parse_precision(const std::string& text);
 /// Length of the flattened convolution output for a signal length (4096 for 512).
 int encoder_output_size(int signal_length, int channels);
 
+/// Parameters an EnsembleNet of these dimensions holds, in 64 bits, so that a file's
+/// declared dimensions can be checked against its size before anything is allocated.
+std::int64_t parameter_count(int members, ObservationShape obs, int extra_dim, int out_dim, NetworkShape shape);
+
 /// K encoders + K MLP heads. forward() gives [K, B, out].
 class EnsembleNetImpl : public torch::nn::Module {
  public:

@@ -1,5 +1,8 @@
 #include "hrlnav/learn/policy.hpp"
 
+#include <cmath>
+#include <cstdint>
+
 #include <torch/torch.h>
 
 #include "hrlnav/core/error.hpp"
@@ -10,15 +13,18 @@ namespace hrlnav::learn {
 
 namespace {
 
-int positive_int(const nlohmann::json& header, const std::string& field, const std::string& source) {
-  if (!header.contains(field) || !header.at(field).is_number_integer() || header.at(field).get<int>() < 1) {
-    throw InputError(source, field, "missing or not a positive integer");
+int bounded_int(const nlohmann::json& header, const std::string& field, int max, const std::string& source) {
+  if (!header.contains(field) || !header.at(field).is_number_integer() || header.at(field).get<std::int64_t>() < 1 ||
+      header.at(field).get<std::int64_t>() > max) {
+    throw InputError(source, field, "missing or not an integer in 1-" + std::to_string(max));
   }
   return header.at(field).get<int>();
 }
 
-double number(const nlohmann::json& header, const std::string& field, const std::string& source) {
-  if (!header.contains(field) || !header.at(field).is_number()) throw InputError(source, field, "missing or not a number");
+double finite_number(const nlohmann::json& header, const std::string& field, const std::string& source) {
+  if (!header.contains(field) || !header.at(field).is_number() || !std::isfinite(header.at(field).get<double>())) {
+    throw InputError(source, field, "missing or not a finite number");
+  }
   return header.at(field).get<double>();
 }
 
@@ -41,10 +47,23 @@ Policy Policy::load(const std::filesystem::path& path, torch::Device device) {
   const nlohmann::json head = read_json(archive, "header", source);
   expect_header(head, "format", "hrlnav-sac", source);
   expect_header(head, "version", 1, source);
-  ObservationShape obs{positive_int(head, "signal_length", source), positive_int(head, "feature_dim", source)};
-  NetworkShape shape{positive_int(head, "channels", source), positive_int(head, "encoder_hidden", source),
-                     positive_int(head, "hidden", source)};
-  const int action_dim = positive_int(head, "action_dim", source);
+  // Each dimension within what any LiDAR network needs; together they must fit the file
+  // (float32 weights), so that a forged header cannot drive a huge allocation.
+  const ObservationShape obs{bounded_int(head, "signal_length", 1 << 16, source),
+                             bounded_int(head, "feature_dim", 1 << 12, source)};
+  const NetworkShape shape{bounded_int(head, "channels", 1 << 10, source),
+                           bounded_int(head, "encoder_hidden", 1 << 16, source), bounded_int(head, "hidden", 1 << 16, source)};
+  const int action_dim = bounded_int(head, "action_dim", 1 << 8, source);
+  const std::int64_t parameters = parameter_count(1, obs, obs.feature_dim, 2 * action_dim, shape);
+  const auto file_bytes = static_cast<std::int64_t>(std::filesystem::file_size(path));
+  if (parameters > file_bytes / 4) {
+    throw InputError(source, "header",
+                     "declares an actor of " + std::to_string(parameters) + " weights, more than the file's " +
+                         std::to_string(file_bytes) + " bytes hold");
+  }
+  const double log_std_min = finite_number(head, "log_std_min", source);
+  const double log_std_max = finite_number(head, "log_std_max", source);
+  if (!(log_std_min < log_std_max)) throw InputError(source, "log_std_min", "must be below log_std_max");
   nlohmann::json info = read_policy_info(archive, head, source);
   EnsembleNet actor = [&] {
     try {
@@ -57,8 +76,7 @@ Policy Policy::load(const std::filesystem::path& path, torch::Device device) {
   load_module(*actor, archive, "actor", source);
   actor->eval();
   for (auto& p : actor->parameters()) p.set_requires_grad(false);
-  return Policy(std::move(actor), action_dim, number(head, "log_std_min", source), number(head, "log_std_max", source),
-                std::move(info), source, device);
+  return Policy(std::move(actor), action_dim, log_std_min, log_std_max, std::move(info), source, device);
 }
 
 torch::Tensor Policy::act(const torch::Tensor& signal, const torch::Tensor& features) const {

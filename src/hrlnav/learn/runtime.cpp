@@ -3,6 +3,7 @@
 #include <malloc.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <stdexcept>
 #include <thread>
 
@@ -11,12 +12,22 @@
 
 namespace hrlnav::learn {
 
+int default_thread_count() {
+  // The user's OpenMP setting wins over the core count, as it does for PyTorch.
+  if (const char* omp = std::getenv("OMP_NUM_THREADS")) {
+    char* end = nullptr;
+    const long n = std::strtol(omp, &end, 10);
+    if (end != omp && *end == '\0' && n >= 1 && n <= 4096) return static_cast<int>(n);
+  }
+  return static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
+}
+
 void configure_runtime(int threads) {
   // Keep freed activations in the heap: the largest mmap threshold glibc accepts
   // on 64-bit (32 MiB) and a trim threshold far above a training step's peak.
   mallopt(M_MMAP_THRESHOLD, 32 * 1024 * 1024);
   mallopt(M_TRIM_THRESHOLD, 1024 * 1024 * 1024);
-  if (threads <= 0) threads = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
+  if (threads <= 0) threads = default_thread_count();
   // torch::get_num_threads() reports 1 on some VMs: set it explicitly.
   if (torch::get_num_threads() != threads) torch::set_num_threads(threads);
 }

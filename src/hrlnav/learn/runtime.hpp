@@ -11,7 +11,10 @@
 
 namespace hrlnav::learn {
 
-/// Sets torch's intra-op threads (0: all hardware threads) and the malloc
+/// OMP_NUM_THREADS where it is set to a whole number, else the hardware threads.
+int default_thread_count();
+
+/// Sets torch's intra-op threads (0: default_thread_count()) and the malloc
 /// thresholds. Idempotent; call before the first tensor operation.
 void configure_runtime(int threads = 0);
 

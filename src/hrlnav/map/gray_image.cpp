@@ -6,7 +6,7 @@
 #include <charconv>
 #include <cstring>
 
-#include "hrlnav/core/atomic_file.hpp"
+#include "hrlnav/core/file_reading.hpp"
 #include "hrlnav/core/error.hpp"
 
 namespace hrlnav {
@@ -165,7 +165,7 @@ GrayImage decode_gray_image(std::string_view bytes, const std::string& source) {
 }
 
 GrayImage load_gray_image(const std::filesystem::path& path) {
-  const std::string bytes = read_file(path);
+  const std::string bytes = read_file(path, kMaxImageFileBytes);
   return decode_gray_image(bytes, path.string());
 }
 

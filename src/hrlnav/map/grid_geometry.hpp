@@ -30,10 +30,16 @@ struct GridGeometry {
   CellIndex cell_of(std::size_t i) const noexcept {
     return {static_cast<int>(i % static_cast<std::size_t>(width)), static_cast<int>(i / static_cast<std::size_t>(width))};
   }
-  /// The cell containing world point p (may be outside the grid).
+  /// The cell containing world point p (may be outside the grid; a point too far away to
+  /// index, or NaN, gives a cell outside every grid rather than an int overflow).
   CellIndex world_to_cell(Vec2 p) const noexcept {
-    return {static_cast<int>(std::floor((p.x - origin.x) / resolution)),
-            static_cast<int>(std::floor((p.y - origin.y) / resolution))};
+    return {cell_coordinate((p.x - origin.x) / resolution), cell_coordinate((p.y - origin.y) / resolution)};
+  }
+  static int cell_coordinate(double cells) noexcept {
+    constexpr double kFar = 1 << 30;
+    if (!(cells > -kFar)) return -(1 << 30);  // also NaN
+    if (cells > kFar) return 1 << 30;
+    return static_cast<int>(std::floor(cells));
   }
   Vec2 cell_center(CellIndex c) const noexcept {
     return {origin.x + (c.x + 0.5) * resolution, origin.y + (c.y + 0.5) * resolution};

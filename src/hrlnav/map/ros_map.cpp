@@ -3,8 +3,10 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <set>
+#include <string>
 
-#include "hrlnav/core/atomic_file.hpp"
+#include "hrlnav/core/file_reading.hpp"
 #include "hrlnav/core/error.hpp"
 
 namespace hrlnav {
@@ -37,6 +39,12 @@ RosMapMetadata parse_ros_map_yaml(const std::string& yaml_text, const std::strin
     throw InputError(source, "yaml", "invalid YAML at line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
   }
   if (!root.IsMap()) throw InputError(source, "", "the map YAML must be a mapping of keys to values");
+  // yaml-cpp keeps both entries of a repeated key and finds the first: refuse it.
+  std::set<std::string> seen;
+  for (const auto& kv : root) {
+    const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string("(non-scalar key)");
+    if (!seen.insert(key).second) throw InputError(source, key, "duplicate key");
+  }
 
   RosMapMetadata meta;
   const YAML::Node image = root["image"];
@@ -48,7 +56,9 @@ RosMapMetadata parse_ros_map_yaml(const std::string& yaml_text, const std::strin
   if (!res) throw InputError(source, "resolution", "missing");
   meta.resolution = finite_number(res, "resolution", source);
   if (meta.resolution <= 0.0) throw InputError(source, "resolution", "must be positive, got " + res.Scalar());
-  if (meta.resolution > 1000.0) throw InputError(source, "resolution", "absurd value " + res.Scalar() + " m/cell");
+  if (meta.resolution < kMinResolution || meta.resolution > kMaxResolution) {
+    throw InputError(source, "resolution", "is " + res.Scalar() + " m/cell, outside the plausible 0.001-10 m/cell");
+  }
 
   const YAML::Node origin = root["origin"];
   if (!origin) throw InputError(source, "origin", "missing ([x, y, yaw])");
@@ -88,8 +98,9 @@ RosMapMetadata parse_ros_map_yaml(const std::string& yaml_text, const std::strin
 
 OccupancyGrid occupancy_from_image(const GrayImage& image, const RosMapMetadata& meta, const MapLoadOptions& options,
                                    const std::string& source) {
-  if (!(options.resolution_scale > 0.0) || !std::isfinite(options.resolution_scale)) {
-    throw InputError(source, "resolution_scale", "must be a positive finite number");
+  if (!(options.resolution_scale >= kMinResolutionScale && options.resolution_scale <= kMaxResolutionScale)) {
+    throw InputError(source, "resolution_scale",
+                     "must be a number in 0.01-100");
   }
   GridGeometry g;
   g.width = image.width;

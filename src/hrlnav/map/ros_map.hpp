@@ -9,6 +9,12 @@
 
 namespace hrlnav {
 
+/// Plausible map resolutions (m/cell) and resolution scales; files outside are refused.
+inline constexpr double kMinResolution = 1e-3;
+inline constexpr double kMaxResolution = 10.0;
+inline constexpr double kMinResolutionScale = 0.01;
+inline constexpr double kMaxResolutionScale = 100.0;
+
 struct MapLoadOptions {
   /// Unknown cells become obstacles (the paper's reference does this: any pixel
   /// darker than free counts as wall).

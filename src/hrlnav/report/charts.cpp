@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <cstdio>
 #include <numbers>
 
@@ -58,9 +59,15 @@ ChartBox axes(cairo_t* cr, const ChartBox& box, const std::string& title, const 
   const ChartBox plot{box.x + 58, box.y + 30, box.width - 72, box.height - 70};
   cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
   text(cr, box.x + box.width / 2, box.y + 18, title, 14, 0.5, true);
+  if (!(std::isfinite(y_min) && std::isfinite(y_max) && y_max > y_min)) {
+    throw std::invalid_argument("chart '" + title + "': the y axis needs a finite range");
+  }
   const double step = nice_step(y_max - y_min, 5);
   cairo_set_line_width(cr, 1.0);
-  for (double v = y_min; v <= y_max + 1e-9; v += step) {
+  // Counted, not stepped by addition: a step too small for y_min's magnitude cannot stall it.
+  const int ticks = static_cast<int>(std::floor((y_max - y_min) / step + 1e-9));
+  for (int i = 0; i <= ticks; ++i) {
+    const double v = y_min + i * step;
     const double y = plot.y + plot.height * (1.0 - (v - y_min) / (y_max - y_min));
     cairo_set_source_rgb(cr, 0.88, 0.88, 0.88);
     cairo_move_to(cr, plot.x, y);

@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "hrlnav/core/atomic_file.hpp"
+#include "hrlnav/core/file_reading.hpp"
 #include "hrlnav/core/error.hpp"
 #include "hrlnav/render/scene_renderer.hpp"
 #include "hrlnav/report/charts.hpp"
@@ -71,10 +72,11 @@ struct Csv {
       std::size_t used = 0;
       const double v = std::stod(rows[row][col], &used);
       if (used != rows[row][col].size()) throw std::invalid_argument("trailing");
+      if (!std::isfinite(v)) throw std::invalid_argument("not finite");
       return v;
     } catch (const std::exception&) {
       throw InputError(source, header[col] + " (line " + std::to_string(row + 2) + ")",
-                       "not a number: '" + rows[row][col] + "'");
+                       "not a finite number: '" + rows[row][col] + "'");
     }
   }
 };
@@ -82,7 +84,7 @@ struct Csv {
 Csv read_csv(const std::filesystem::path& path) {
   Csv csv;
   csv.source = path.string();
-  std::istringstream in(read_file(path));
+  std::istringstream in(read_file(path, kMaxTableFileBytes));
   std::string line;
   if (!std::getline(in, line)) throw InputError(csv.source, "header", "empty file");
   csv.header = split_csv_line(line);
@@ -101,9 +103,16 @@ Csv read_csv(const std::filesystem::path& path) {
 EvalData::Metric rate(const nlohmann::json& j, const std::string& key, const std::string& source) {
   try {
     const auto& r = j.at(key);
+    const double value = r.at("value").get<double>();
     const double lo = r.at("ci95").at(0).get<double>();
     const double hi = r.at("ci95").at(1).get<double>();
-    return {r.at("value").get<double>(), lo, hi, 0.0, 0};
+    // A rate and its interval lie in [0, 1], the rate inside its interval.
+    constexpr double kRounding = 1e-9;  // summaries written before the interval was clamped to its rate
+    if (!(lo >= 0.0 && lo <= value + kRounding && value <= hi + kRounding && hi <= 1.0)) {
+      throw InputError(source, key, "value " + r.at("value").dump() + " and ci95 " + r.at("ci95").dump() +
+                                        " are not a rate in [0, 1] inside its interval");
+    }
+    return {value, lo, hi, 0.0, 0};
   } catch (const nlohmann::json::exception& e) {
     throw InputError(source, key, std::string("missing or malformed: ") + e.what());
   }
@@ -114,7 +123,12 @@ EvalData::Metric stat(const nlohmann::json& j, const std::string& key, const std
     const auto& s = j.at(key);
     const double mean = s.at("mean").get<double>();
     const double ci = s.at("ci95").get<double>();
-    return {mean, mean - ci, mean + ci, s.at("std").get<double>(), s.at("n").get<int>()};
+    const double sd = s.at("std").get<double>();
+    const int n = s.at("n").get<int>();
+    if (n < 0 || (n > 0 && !(std::isfinite(mean) && ci >= 0.0 && std::isfinite(ci) && sd >= 0.0 && std::isfinite(sd)))) {
+      throw InputError(source, key, "needs n >= 0 and, where n > 0, a finite mean and finite ci95 and std >= 0");
+    }
+    return {mean, mean - ci, mean + ci, sd, n};
   } catch (const nlohmann::json::exception& e) {
     throw InputError(source, key, std::string("missing or malformed: ") + e.what());
   }
@@ -209,6 +223,7 @@ EvalData load_eval_dir(const std::filesystem::path& dir) {
     d.scenario = j.at("scenario").get<std::string>();
     d.scenario_source = j.value("scenario_source", std::string());
     d.episodes = j.at("episodes").get<int>();
+    if (d.episodes < 1) throw InputError(source, "episodes", "must be at least 1, got " + std::to_string(d.episodes));
     d.wall_time_s = j.value("wall_time_s", 0.0);
   } catch (const nlohmann::json::exception& e) {
     throw InputError(source, "agent/scenario/episodes", std::string("missing or malformed: ") + e.what());
@@ -229,7 +244,18 @@ EvalData load_eval_dir(const std::filesystem::path& dir) {
 
   const Csv episodes = read_csv(dir / "episodes.csv");
   const std::size_t outcome_col = episodes.column("outcome");
-  for (const auto& row : episodes.rows) d.outcomes.push_back(row[outcome_col]);
+  for (std::size_t i = 0; i < episodes.rows.size(); ++i) {
+    const std::string& outcome = episodes.rows[i][outcome_col];
+    if (outcome != "success" && outcome != "collision" && outcome != "timeout") {
+      throw InputError(episodes.source, "outcome (line " + std::to_string(i + 2) + ")",
+                       "'" + outcome + "' is not success, collision or timeout");
+    }
+    d.outcomes.push_back(outcome);
+  }
+  if (static_cast<int>(d.outcomes.size()) != d.episodes) {
+    throw InputError(episodes.source, "rows",
+                     std::to_string(d.outcomes.size()) + " episodes, summary.json says " + std::to_string(d.episodes));
+  }
   d.trajectories.resize(d.outcomes.size());
   if (std::filesystem::exists(dir / "trajectories.csv")) {
     const Csv tr = read_csv(dir / "trajectories.csv");
@@ -255,6 +281,9 @@ EvalData load_eval_dir(const std::filesystem::path& dir) {
   if (std::filesystem::exists(dir / "explanations.csv")) {
     const Csv ex = read_csv(dir / "explanations.csv");
     const std::size_t ec = ex.column("episode");
+    if (ex.header.size() < 3 || ec != 0 || ex.header[1] != "step") {
+      throw InputError(ex.source, "header", "expected episode, step and at least one weight column");
+    }
     d.explanation_names.assign(ex.header.begin() + 2, ex.header.end());
     d.explanations.resize(d.outcomes.size());
     for (std::size_t i = 0; i < ex.rows.size(); ++i) {

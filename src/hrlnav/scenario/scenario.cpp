@@ -11,7 +11,7 @@
 #include <string_view>
 #include <vector>
 
-#include "hrlnav/core/atomic_file.hpp"
+#include "hrlnav/core/file_reading.hpp"
 #include "hrlnav/core/error.hpp"
 #include "hrlnav/map/grid_planner.hpp"
 #include "hrlnav/map/ros_map.hpp"
@@ -125,7 +125,9 @@ void parse_map(const YAML::Node& node, const YamlReader& r, const std::filesyste
   MapLoadOptions options;
   if (node["resolution_scale"]) {
     options.resolution_scale = r.number(node["resolution_scale"], "map.resolution_scale");
-    if (options.resolution_scale <= 0.0) r.fail("map.resolution_scale", "must be positive");
+    if (options.resolution_scale < kMinResolutionScale || options.resolution_scale > kMaxResolutionScale) {
+      r.fail("map.resolution_scale", "must be in 0.01-100");
+    }
   }
   if (node["origin"]) options.origin = r.point(node["origin"], "map.origin");
   if (node["unknown_is_occupied"]) options.unknown_is_occupied = r.boolean(node["unknown_is_occupied"], "map.unknown_is_occupied");
@@ -148,7 +150,9 @@ void parse_robot(const YAML::Node& node, const YamlReader& r, Scenario& s) {
   const bool random = node["random"] && r.boolean(node["random"], "robot.random");
   if (node["goal_tolerance"]) {
     s.env.goal_tolerance = r.number(node["goal_tolerance"], "robot.goal_tolerance");
-    if (s.env.goal_tolerance <= 0.0) r.fail("robot.goal_tolerance", "must be positive");
+    if (s.env.goal_tolerance <= 0.0 || s.env.goal_tolerance > kMaxGoalTolerance) {
+      r.fail("robot.goal_tolerance", "must be in (0, 10] m");
+    }
   }
   if (node["min_goal_distance"]) s.env.min_goal_distance = r.number(node["min_goal_distance"], "robot.min_goal_distance");
   if (node["max_goal_distance"]) s.env.max_goal_distance = r.number(node["max_goal_distance"], "robot.max_goal_distance");
@@ -172,6 +176,9 @@ void parse_humans(const YAML::Node& node, const YamlReader& r, Scenario& s) {
   if (node.IsSequence()) {
     // A list is the whole crowd: `humans: []` means nobody, not the random default.
     s.humans.min_count = s.humans.max_count = 0;
+    if (node.size() > static_cast<std::size_t>(kMaxHumans)) {
+      r.fail("humans", "lists " + std::to_string(node.size()) + " people, at most 200");
+    }
     for (std::size_t i = 0; i < node.size(); ++i) {
       const std::string key = "humans[" + std::to_string(i) + "]";
       r.only_keys(node[i], key, {"start", "goal", "speed"});
@@ -190,7 +197,9 @@ void parse_humans(const YAML::Node& node, const YamlReader& r, Scenario& s) {
   r.only_keys(node, "humans", {"count", "legs_fraction"});
   if (!node["count"]) r.fail("humans", "expected a list of {start, goal} or {count: N | [lo, hi]}");
   const auto [lo, hi] = r.range(node["count"], "humans.count");
-  if (lo < 0 || lo != std::floor(lo) || hi != std::floor(hi) || hi > 200) r.fail("humans.count", "expected whole numbers in 0..200");
+  if (lo < 0 || lo != std::floor(lo) || hi != std::floor(hi) || hi > kMaxHumans) {
+    r.fail("humans.count", "expected whole numbers in 0..200");
+  }
   s.humans.min_count = static_cast<int>(lo);
   s.humans.max_count = static_cast<int>(hi);
   if (node["legs_fraction"]) {
@@ -304,7 +313,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source,
   }
   if (root["max_steps"]) {
     s.env.max_steps = r.integer(root["max_steps"], "max_steps");
-    if (s.env.max_steps < 1) r.fail("max_steps", "must be >= 1");
+    if (s.env.max_steps < 1 || s.env.max_steps > kMaxSteps) r.fail("max_steps", "must be in 1-1000000");
   }
   if (root["end_on_crash"]) s.env.end_on_crash = r.boolean(root["end_on_crash"], "end_on_crash");
   validate_fixed_world(r, s);

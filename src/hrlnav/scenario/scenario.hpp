@@ -11,6 +11,11 @@
 
 namespace hrlnav {
 
+/// Upper bounds on what a scenario file may ask for (docs/SCENARIOS.md).
+inline constexpr int kMaxHumans = 200;
+inline constexpr int kMaxSteps = 1'000'000;
+inline constexpr double kMaxGoalTolerance = 10.0;
+
 struct Scenario {
   std::string name;
   std::string source;  ///< file it came from, for messages

@@ -25,8 +25,12 @@ class YamlReader {
 
   void only_keys(const YAML::Node& node, const std::string& key, const std::set<std::string>& allowed) const {
     if (!node.IsMap()) fail(key, "expected a mapping");
+    std::set<std::string> seen;
     for (const auto& kv : node) {
-      const std::string k = kv.first.as<std::string>();
+      if (!kv.first.IsScalar()) fail(key, "keys must be plain names");
+      const std::string k = kv.first.Scalar();
+      // yaml-cpp keeps both entries of a repeated key and lookups find the first: refuse it.
+      if (!seen.insert(k).second) fail(key.empty() ? k : key + "." + k, "duplicate key");
       if (allowed.count(k) == 0) {
         std::string list;
         for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
@@ -49,7 +53,8 @@ class YamlReader {
 
   int integer(const YAML::Node& node, const std::string& key) const {
     const double v = number(node, key);
-    if (v != std::floor(v) || std::abs(v) > 1e9) fail(key, "expected an integer");
+    if (v != std::floor(v)) fail(key, "expected a whole number");
+    if (std::abs(v) > 1e9) fail(key, "is out of range (at most 1e9 in size)");
     return static_cast<int>(v);
   }
 
