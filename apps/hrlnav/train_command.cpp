@@ -1,15 +1,17 @@
 // hrlnav train low|high: phase-1 training of the skill family (PAPER.md §4) and
 // phase-2 training of the high-level policy on top of it (§5).
-// Ctrl-C writes a checkpoint and exits; --resume continues from it.
+// Ctrl-C or SIGTERM writes a checkpoint and exits with 130; --resume continues from it.
 #include <fmt/core.h>
 
 #include <atomic>
 #include <csignal>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "commands.hpp"
+#include "option_checks.hpp"
 #include "hrlnav/scenario/scenario.hpp"
 #include "hrlnav/hierarchy/hierarchy_trainer.hpp"
 #include "hrlnav/skills/skill_trainer.hpp"
@@ -29,6 +31,7 @@ struct TrainArgs {
   std::string device = "cpu";
   std::string low;  ///< phase 2: the skill family's policy file
   std::string init;  ///< fine-tuning: the policy the actor starts from
+  std::optional<int> threads;  ///< replaces the config's `threads`
 };
 
 void report(const TrainSummary& s, const std::string& out) {
@@ -44,10 +47,16 @@ void report(const TrainSummary& s, const std::string& out) {
 
 void add_common(CLI::App* cmd, TrainArgs& a) {
   cmd->add_option("--config", a.config, "preset (paper, cpu) or a YAML file")->capture_default_str();
-  cmd->add_option("--out", a.out, "output folder (checkpoint, policy, metrics, curves)")->required();
-  cmd->add_flag("--resume", a.resume, "continue from OUT/checkpoint.pt");
-  cmd->add_option("--seed", a.seed, "run seed")->capture_default_str();
+  cmd->add_option("--out", a.out, "output folder (checkpoint, policy, metrics, curves)")
+      ->required()
+      ->check(output_folder());
+  cmd->add_flag("--resume", a.resume, "continue from OUT/checkpoint/ where the run stopped, with its replay buffer");
+  cmd->add_option("--seed", a.seed, "run seed")->check(seed_check())->capture_default_str();
   cmd->add_option("--device", a.device, "cpu, cuda or cuda:N")->capture_default_str();
+  cmd->add_option("--threads", a.threads,
+                  "CPU threads for the updates (replaces the config's `threads`; 0: $OMP_NUM_THREADS or all cores, "
+                  "fewer while another process is busy)")
+      ->check(CLI::Range(0, kMaxJobs));
   cmd->add_option("--init", a.init,
                   "fine-tune: start the actor from this policy file (same phase; its critics first learn alone "
                   "for schedule.critic_warmup_updates)");
@@ -56,11 +65,15 @@ void add_common(CLI::App* cmd, TrainArgs& a) {
 /// Loads the phase's config and scenario, arms Ctrl-C, trains and reports.
 void run_phase(const std::string& phase, const TrainArgs& a,
                const std::function<TrainSummary(const TrainingConfig&, const Scenario&, const TrainOptions&)>& train) {
-  const TrainingConfig config = load_training_config(phase, a.config);
+  TrainingConfig config = load_training_config(phase, a.config);
+  if (a.threads) config.threads = *a.threads;
   const Scenario scenario = resolve_scenario(config.scenario);
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
-  report(train(config, scenario, TrainOptions{a.out, a.resume, a.seed, a.device, true, &g_stop, a.init}), a.out);
+  const TrainSummary summary = train(config, scenario, TrainOptions{a.out, a.resume, a.seed, a.device, true, &g_stop, a.init});
+  report(summary, a.out);
+  // 130, as shells report a SIGINT: scripts can tell a stopped run from a finished one.
+  if (summary.interrupted) throw CLI::RuntimeError(130);
 }
 
 }  // namespace

@@ -284,6 +284,25 @@ TEST(Sac, ADecayingAnchorLetsGoOverItsUpdatesAndCountsOnAfterAResume) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(Sac, UpdatesReportHowFarThePolicyHasRunIntoItsBounds) {
+  const ReplayBuffer buffer = random_buffer(3);
+  Sac sac(kObs, 2, small_config(), 1);
+  Rng rng(4);
+  const UpdateMetrics fresh = sac.update(buffer.sample(32, rng), rng);
+  EXPECT_LT(fresh.saturated_share, 0.05) << "a new actor's means sit near 0";
+  EXPECT_GE(fresh.pre_tanh_abs_mean, 0.0);
+  // Push the mean head's biases far out: every action component pins to a bound.
+  {
+    torch::NoGradGuard no_grad;
+    for (auto& p : sac.actor()->named_parameters()) {
+      if (p.key().find("out_b") != std::string::npos) p.value().narrow(0, 0, 2).fill_(8.0);
+    }
+  }
+  const UpdateMetrics pinned = sac.update(buffer.sample(32, rng), rng);
+  EXPECT_GT(pinned.saturated_share, 0.95);
+  EXPECT_GT(pinned.pre_tanh_abs_mean, 5.0);
+}
+
 TEST(Sac, CorruptOrMismatchedCheckpointsAreClearErrors) {
   const auto dir = temp_dir("bad");
   Sac sac(kObs, 2, small_config(), 1);

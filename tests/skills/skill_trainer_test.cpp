@@ -36,6 +36,11 @@ std::filesystem::path fresh_dir(const std::string& name) {
   return dir;
 }
 
+/// The run's current checkpoint generation folder (OUT/checkpoint/NNNNNN).
+std::filesystem::path generation(const std::filesystem::path& out, int n) {
+  return out / "checkpoint" / (std::string(6 - std::to_string(n).size(), '0') + std::to_string(n));
+}
+
 int csv_rows(const std::filesystem::path& file) {
   std::ifstream in(file);
   int n = -1;  // header
@@ -52,13 +57,15 @@ TEST(SkillTrainer, WritesCheckpointPolicyMetricsAndCurves) {
   EXPECT_EQ(s.env_steps, 120);
   EXPECT_EQ(s.updates, 10);
   EXPECT_GE(s.last_eval_success, 0.0);
-  for (const char* f : {"checkpoint.pt", "policy.pt", "replay.bin", "metrics.csv", "learning_curve.png", "learning_returns.png"}) {
+  for (const char* f : {"checkpoint/CURRENT", "checkpoint/000002/state.pt", "checkpoint/000002/replay.bin", "policy.pt",
+                        "metrics.csv", "learning_curve.png", "learning_returns.png"}) {
     EXPECT_TRUE(std::filesystem::exists(o.out / f)) << f;
   }
+  EXPECT_FALSE(std::filesystem::exists(generation(o.out, 1))) << "the previous generation goes once the new one is complete";
   EXPECT_EQ(csv_rows(o.out / "metrics.csv"), 2);
   const learn::Policy policy = learn::Policy::load(o.out / "policy.pt");
   EXPECT_EQ(policy.info().at("kind"), "skill-family");
-  EXPECT_LT(std::filesystem::file_size(o.out / "policy.pt"), std::filesystem::file_size(o.out / "checkpoint.pt"));
+  EXPECT_LT(std::filesystem::file_size(o.out / "policy.pt"), std::filesystem::file_size(generation(o.out, 2) / "state.pt"));
   std::filesystem::remove_all(o.out);
 }
 
@@ -132,10 +139,11 @@ TEST(SkillTrainer, ResumeRefusesACheckpointWhoseReplayBufferIsMissing) {
   o.out = fresh_dir("resume_no_replay");
   o.progress = false;
   (void)train_skills(tiny(1), small_room(), o);
-  std::filesystem::remove(o.out / "replay.bin");
+  const std::filesystem::path replay = generation(o.out, 1) / "replay.bin";
+  std::filesystem::remove(replay);
   o.resume = true;
-  testing::expect_input_error([&] { (void)train_skills(tiny(2), small_room(), o); }, (o.out / "replay.bin").string(),
-                              "file", "a checkpoint without its replay.bin");
+  testing::expect_input_error([&] { (void)train_skills(tiny(2), small_room(), o); }, replay.string(), "file",
+                              "a checkpoint without its replay.bin");
   std::filesystem::remove_all(o.out);
 }
 
@@ -173,6 +181,106 @@ TEST(SkillTrainer, AStopInsideAnEpochLeavesNoMetricsRowForIt) {
   ASSERT_TRUE(s.interrupted);
   EXPECT_GE(s.epochs_done, 1);  // 1 unless the watcher slept through the whole second epoch
   EXPECT_EQ(csv_rows(o.out / "metrics.csv"), s.epochs_done) << "the rows match the checkpoint's complete epochs";
+  std::filesystem::remove_all(o.out);
+}
+
+/// metrics.csv without the columns that time the run (rates and wall time differ run to run).
+std::vector<std::string> learning_columns(const std::filesystem::path& csv) {
+  std::ifstream in(csv);
+  std::vector<std::string> rows;
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> fields;
+    std::stringstream ss(line);
+    for (std::string f; std::getline(ss, f, ',');) fields.push_back(f);
+    // epoch ... alpha (0-11), eval_success and eval_crash (14, 15): not the rates (12, 13) nor wall_s (16).
+    std::string kept;
+    for (const std::size_t c : {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 14, 15}) kept += (c < fields.size() ? fields[c] : "") + ",";
+    rows.push_back(kept);
+  }
+  return rows;
+}
+
+TEST(SkillTrainer, ARunStoppedAnywhereAndResumedIsTheRunThatWasNotStopped) {
+  TrainingConfig c = tiny(4);
+  c.steps_per_epoch = 400;  // episodes of up to 40 steps run across the stop
+  c.updates_per_epoch = 30;
+  TrainOptions whole;
+  whole.out = fresh_dir("exact_whole");
+  whole.progress = false;
+  const TrainSummary straight = train_skills(c, small_room(), whole);
+  const std::vector<std::string> expected = learning_columns(whole.out / "metrics.csv");
+  ASSERT_EQ(expected.size(), 5U);
+  const std::string policy = learn::Policy::load(whole.out / "policy.pt").fingerprint();
+
+  // Stops at steps, updates and epoch boundaries that a watcher thread happens to hit,
+  // each followed by a resume, until the run is done.
+  TrainOptions o;
+  o.out = fresh_dir("exact_stopped");
+  o.progress = false;
+  int stops = 0;
+  for (int attempt = 0; attempt < 50; ++attempt) {
+    std::atomic<bool> stop{false}, done{false};
+    o.stop = &stop;
+    std::thread watcher([&, attempt] {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20 + 37 * (attempt % 5)));
+      stop = true;
+      done = true;
+    });
+    const TrainSummary s = train_skills(c, small_room(), o);
+    watcher.join();
+    o.resume = true;
+    if (!s.interrupted) {
+      EXPECT_EQ(s.env_steps, straight.env_steps);
+      EXPECT_EQ(s.updates, straight.updates);
+      break;
+    }
+    ++stops;
+  }
+  EXPECT_GE(stops, 2) << "the watcher should have stopped the run more than once";
+  EXPECT_EQ(learning_columns(o.out / "metrics.csv"), expected);
+  EXPECT_EQ(learn::Policy::load(o.out / "policy.pt").fingerprint(), policy);
+  std::filesystem::remove_all(o.out);
+  std::filesystem::remove_all(whole.out);
+}
+
+TEST(SkillTrainer, AKilledSaveLeavesTheLastCompleteGenerationAndIsCleanedUp) {
+  TrainOptions o;
+  o.out = fresh_dir("killed_save");
+  o.progress = false;
+  (void)train_skills(tiny(1), small_room(), o);
+  // What a kill -9 during the second save leaves: a staging folder and temporary files.
+  std::filesystem::create_directories(o.out / "checkpoint" / "000002.tmp");
+  std::ofstream(o.out / "checkpoint" / "000002.tmp" / "replay.bin") << "half";
+  std::ofstream(o.out / "policy.pt.tmp.12345") << "half";
+  o.resume = true;
+  const TrainSummary s = train_skills(tiny(2), small_room(), o);
+  EXPECT_EQ(s.epochs_done, 2);
+  EXPECT_EQ(s.env_steps, 120);
+  EXPECT_FALSE(std::filesystem::exists(o.out / "checkpoint" / "000002.tmp"));
+  EXPECT_FALSE(std::filesystem::exists(o.out / "policy.pt.tmp.12345"));
+  // A generation whose file no longer has the size CURRENT recorded is refused by name.
+  const std::filesystem::path state = generation(o.out, 2) / "state.pt";
+  std::filesystem::resize_file(state, std::filesystem::file_size(state) - 1);
+  testing::expect_input_error([&] { (void)train_skills(tiny(3), small_room(), o); }, state.string(), "file",
+                              "a shortened state.pt");
+  std::filesystem::remove_all(o.out);
+}
+
+TEST(SkillTrainer, AGarbledMetricsFileOrBestPolicyDoesNotBlockOrCorruptAResume) {
+  TrainOptions o;
+  o.out = fresh_dir("garbled_outputs");
+  o.progress = false;
+  (void)train_skills(tiny(2), small_room(), o);  // evaluates at epoch 2: policy_best.pt
+  ASSERT_TRUE(std::filesystem::exists(o.out / "policy_best.pt"));
+  const std::vector<std::string> rows = learning_columns(o.out / "metrics.csv");
+  std::ofstream(o.out / "metrics.csv") << "garbage\n\x01\x02,,\n";
+  std::filesystem::resize_file(o.out / "policy_best.pt", 100);
+  o.resume = true;
+  const TrainSummary s = train_skills(tiny(3), small_room(), o);
+  EXPECT_EQ(s.epochs_done, 3);
+  const std::vector<std::string> after = learning_columns(o.out / "metrics.csv");
+  ASSERT_EQ(after.size(), 4U);
+  EXPECT_EQ(std::vector<std::string>(after.begin(), after.begin() + 3), rows) << "the rows come from the checkpoint";
   std::filesystem::remove_all(o.out);
 }
 
@@ -276,12 +384,14 @@ TEST(SkillTrainer, KeepsThePolicyOfItsBestEvaluationAcrossResumes) {
   c.epochs = 8;
   check(train_skills(c, small_room(), o), 8);
 
-  // A damaged one is named on resume.
+  // A damaged one does not block a resume: the next evaluation writes it again.
   const std::filesystem::path kept = o.out / "kept_best.pt";
   std::filesystem::copy_file(best_file, kept);
   { std::ofstream(best_file) << "not a policy"; }
   c.epochs = 9;
-  testing::expect_input_error([&] { (void)train_skills(c, small_room(), o); }, best_file.string(), "file", "garbage");
+  const TrainSummary after_damage = train_skills(c, small_room(), o);
+  EXPECT_EQ(after_damage.best_eval_epoch, 9);
+  EXPECT_EQ(learn::Policy::load(best_file).fingerprint(), learn::Policy::load(o.out / "policy.pt").fingerprint());
 
   // It is a policy like policy.pt: a fine-tuning run starts from it, also in its own
   // folder, and a fresh run without evaluations leaves no previous run's best behind.
@@ -301,8 +411,9 @@ TEST(SkillTrainer, ResumeWithoutOrWithAForeignCheckpointIsAnError) {
   o.out = fresh_dir("foreign");
   o.progress = false;
   o.resume = true;
-  const std::string ckpt = (o.out / "checkpoint.pt").string();
-  testing::expect_input_error([&] { (void)train_skills(tiny(1), small_room(), o); }, ckpt, "file", "no checkpoint");
+  testing::expect_input_error([&] { (void)train_skills(tiny(1), small_room(), o); }, (o.out / "checkpoint").string(),
+                              "file", "no checkpoint");
+  const std::string ckpt = (generation(o.out, 1) / "state.pt").string();
   o.resume = false;
   (void)train_skills(tiny(1), small_room(), o);
   TrainingConfig other = tiny(2);

@@ -114,6 +114,23 @@ TEST(ObservationEncoding, GoalsBeyondTheClipReadAsTheClipAndOldPoliciesKeepNone)
                               "info.goal_distance_clip", info.dump());
 }
 
+TEST(ObservationEncoding, PolicyInfoOutOfItsBoundsIsNamed) {
+  const nlohmann::json good = skill_policy_info(ObservationEncoding{});
+  const auto expect_refused = [&](const std::string& key, const nlohmann::json& value) {
+    nlohmann::json info = good;
+    info[key] = value;
+    testing::expect_input_error([&] { (void)encoding_from_policy_info(info, "bad.pt"); }, "bad.pt", "info." + key,
+                                key + " = " + value.dump());
+  };
+  expect_refused("v_max", 1e9);
+  expect_refused("v_min", 5.0);  // above v_max
+  expect_refused("w_max", 0.0);
+  expect_refused("scan_clip", -6.0);
+  expect_refused("goal_distance_scale", 0.0);
+  expect_refused("skill_names", nlohmann::json::array({"crash"}));
+  EXPECT_NO_THROW((void)encoding_from_policy_info(good, "good.pt"));
+}
+
 TEST(ObservationEncoding, ActionsMapOntoTheRobotLimitsAndBack) {
   ObservationEncoding e;
   const Twist lo = e.action_to_twist(-1, -1), hi = e.action_to_twist(1, 1), mid = e.action_to_twist(0, 0);

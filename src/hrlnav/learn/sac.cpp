@@ -21,6 +21,25 @@ torch::optim::Adam make_adam(std::vector<torch::Tensor> params, double lr) {
   return torch::optim::Adam(std::move(params), torch::optim::AdamOptions(lr));
 }
 
+/// LibTorch loads Adam's moments as stored; a forged or damaged file must not hand the
+/// next step moments of another shape or non-finite ones.
+void check_adam_state(torch::optim::Adam& optim, const std::string& source, const std::string& key) {
+  auto& state = optim.state();
+  for (const auto& group : optim.param_groups()) {
+    for (const torch::Tensor& p : group.params()) {
+      const auto it = state.find(c10::guts::to_string(p.unsafeGetTensorImpl()));
+      if (it == state.end()) continue;
+      const auto& s = static_cast<const torch::optim::AdamParamState&>(*it->second);
+      for (const torch::Tensor* moment : {&s.exp_avg(), &s.exp_avg_sq()}) {
+        if (moment->sizes() != p.sizes() || !moment->isfinite().all().item<bool>()) {
+          throw InputError(source, key, "optimiser moments do not match the network (corrupt or from another run)");
+        }
+      }
+      if (s.step() < 0) throw InputError(source, key, "negative optimiser step count");
+    }
+  }
+}
+
 }  // namespace
 
 std::pair<torch::Tensor, torch::Tensor> split_actor_output(const torch::Tensor& out, int action_dim,
@@ -148,6 +167,9 @@ UpdateMetrics Sac::update(const TransitionBatch& host_batch, Rng& rng, bool trai
   m.anchor_loss = anchor_loss.item<double>();
   m.q_mean = q.mean().item<double>();
   m.log_prob_mean = pi.log_prob.mean().item<double>();
+  const torch::Tensor means = mean.detach();
+  m.pre_tanh_abs_mean = means.abs().mean().item<double>();
+  m.saturated_share = (torch::tanh(means).abs() > 0.98).to(torch::kFloat).mean().item<double>();
   return m;
 }
 
@@ -213,7 +235,7 @@ nlohmann::json Sac::load(const std::filesystem::path& path) {
   } else {
     anchor_ = nullptr;
   }
-  const auto load_optim = [&](torch::optim::Optimizer& optim, const std::string& key) {
+  const auto load_optim = [&](torch::optim::Adam& optim, const std::string& key) {
     torch::serialize::InputArchive a;
     try {
       if (!archive.try_read(key, a)) throw InputError(source, key, "missing");
@@ -221,6 +243,7 @@ nlohmann::json Sac::load(const std::filesystem::path& path) {
     } catch (const c10::Error&) {
       throw InputError(source, key, "unreadable optimiser state");
     }
+    check_adam_state(optim, source, key);
   };
   load_optim(*actor_optim_, "actor_optim");
   load_optim(*critic_optim_, "critic_optim");

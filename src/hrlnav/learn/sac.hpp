@@ -52,6 +52,11 @@ struct UpdateMetrics {
   double alpha = 0;
   double q_mean = 0;
   double log_prob_mean = 0;
+  /// The actor's pre-tanh means on the batch: their mean magnitude, and the share of
+  /// action components whose tanh lies within 1 % of a bound (|tanh| > 0.98). Where
+  /// the critic's slope never turns, means run off and the policy pins to a bound.
+  double pre_tanh_abs_mean = 0;
+  double saturated_share = 0;
 };
 
 class Sac {

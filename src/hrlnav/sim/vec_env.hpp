@@ -24,6 +24,14 @@ struct VecEnvOptions {
   bool auto_reset = true;
 };
 
+/// Where one slot of a VecEnv stands: enough, with the commands its open episode has
+/// taken, to put it back exactly (episodes are functions of their seed and commands).
+struct VecEnvSlotState {
+  std::uint64_t episode = 0;  ///< index of the active episode
+  /// Goal-distance ranges the active and the prepared episode were sampled with (none: the env's own).
+  std::optional<std::pair<double, double>> active_range, next_range;
+};
+
 class VecEnv {
  public:
   VecEnv(const NavEnv& prototype, int count, const VecEnvOptions& options = {});
@@ -52,12 +60,23 @@ class VecEnv {
   /// Episodes started so far in slot i.
   std::uint64_t episodes_started(int i) const { return slots_.at(static_cast<std::size_t>(i)).episode + 1; }
 
+  /// The seed of the last reset() or restore(), and each slot's state.
+  std::uint64_t seed() const noexcept { return seed_; }
+  std::vector<VecEnvSlotState> slot_states() const;
+  /// Puts every slot where `slots` says, replaying `commands[i]` (the twists slot i's
+  /// open episode had taken) from the episode's start; returns the observations the
+  /// slots are at. Throws std::runtime_error where an episode ends during its replay
+  /// (the simulation differs from the one that recorded it).
+  std::vector<Observation> restore(std::uint64_t seed, std::span<const VecEnvSlotState> slots,
+                                   std::span<const std::vector<Twist>> commands);
+
  private:
   struct Slot {
     std::unique_ptr<NavEnv> active;
     std::unique_ptr<NavEnv> next;      ///< being reset for episode+1 (auto_reset only)
     std::shared_ptr<DeferredJob> prepare;
     std::uint64_t episode = 0;         ///< index of the active episode
+    std::optional<std::pair<double, double>> active_range, next_range;
   };
   void prepare_next(std::size_t k);
   void cancel_pending();

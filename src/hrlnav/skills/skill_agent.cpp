@@ -35,23 +35,27 @@ ObservationEncoding skill_encoding_of(const learn::Policy& policy, int rays) {
 
 ObservationEncoding encoding_from_policy_info(const nlohmann::json& info, const std::string& source) {
   ObservationEncoding e;
-  const auto number = [&](const char* key) {
-    if (!info.contains(key) || !info.at(key).is_number()) throw InputError(source, std::string("info.") + key, "missing");
-    return info.at(key).get<double>();
+  // Bounds wide enough for any wheeled robot and LiDAR, narrow enough to refuse garbage.
+  const auto number = [&](const char* key, double lo, double hi, const char* rule) {
+    const std::string field = std::string("info.") + key;
+    if (!info.contains(key) || !info.at(key).is_number()) throw InputError(source, field, "missing");
+    const double v = info.at(key).get<double>();
+    if (!std::isfinite(v) || v < lo || v > hi) throw InputError(source, field, "is " + info.at(key).dump() + ", " + rule);
+    return v;
   };
-  e.scan_clip = number("scan_clip");
-  e.goal_distance_scale = number("goal_distance_scale");
+  e.scan_clip = number("scan_clip", 0.1, 100.0, "expected 0.1-100 m");
+  e.goal_distance_scale = number("goal_distance_scale", 1e-3, 1e4, "must be a positive number (up to 1e4 m)");
   // Files from before the clip have none: they keep reading distances unclipped.
-  e.goal_distance_clip = info.contains("goal_distance_clip") ? number("goal_distance_clip") : 0.0;
-  if (!(e.goal_distance_scale > 0.0) || !std::isfinite(e.goal_distance_scale)) {
-    throw InputError(source, "info.goal_distance_scale", "must be a positive number");
+  e.goal_distance_clip =
+      info.contains("goal_distance_clip") ? number("goal_distance_clip", 0.0, 1e4, "must be 0-1e4 m (0: no clip)") : 0.0;
+  e.robot.v_max = number("v_max", 1e-3, 10.0, "expected 0.001-10 m/s");
+  e.robot.v_min = number("v_min", -10.0, e.robot.v_max - 1e-6, "expected -10 m/s up to below v_max");
+  e.robot.w_max = number("w_max", 1e-3, 20.0, "expected 0.001-20 rad/s");
+  // The network's skill inputs are these five in this order; a file naming others is not ours.
+  if (info.contains("skill_names") && info.at("skill_names") != nlohmann::json(kSkillNames)) {
+    throw InputError(source, "info.skill_names",
+                     "is " + info.at("skill_names").dump() + ", expected " + nlohmann::json(kSkillNames).dump());
   }
-  if (!(e.goal_distance_clip >= 0.0) || !std::isfinite(e.goal_distance_clip)) {
-    throw InputError(source, "info.goal_distance_clip", "must be a number >= 0 (0: no clip)");
-  }
-  e.robot.v_min = number("v_min");
-  e.robot.v_max = number("v_max");
-  e.robot.w_max = number("w_max");
   return e;
 }
 

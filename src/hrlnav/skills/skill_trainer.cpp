@@ -4,6 +4,7 @@
 
 #include <torch/torch.h>
 
+#include "hrlnav/core/error.hpp"
 #include "hrlnav/skills/observation_encoding.hpp"
 #include "hrlnav/skills/skill_agent.hpp"
 #include "hrlnav/skills/skill_relabelling.hpp"
@@ -35,6 +36,15 @@ class SkillTask : public TrainingTask {
 
   void begin_episode(int env, Rng& rng) override {
     skills_[static_cast<std::size_t>(env)] = random_skill(rng, config_.skill_low, config_.skill_high);
+  }
+
+  nlohmann::json episode_state(int env) const override { return skills_[static_cast<std::size_t>(env)]; }
+  void restore_episode_state(int env, const nlohmann::json& state, const std::string& source) override {
+    try {
+      skills_[static_cast<std::size_t>(env)] = state.get<SkillVector>();
+    } catch (const nlohmann::json::exception&) {
+      throw InputError(source, "state.envs.task", "expected the episode's skill vector (5 numbers)");
+    }
   }
 
   void encode(int env, const Observation& obs, const Pose2& pose, std::span<float> features,

@@ -2,7 +2,7 @@
 
 #include <cstdlib>
 
-#include "hrlnav/core/atomic_file.hpp"
+#include "hrlnav/core/file_reading.hpp"
 #include "hrlnav/scenario/yaml_reader.hpp"
 
 #ifndef HRLNAV_CONFIGS_DIR
@@ -135,7 +135,7 @@ TrainingConfig parse_training_config(const std::string& yaml_text, const std::st
   }
   if (root["her_ratio"]) c.her_ratio = in_range(root["her_ratio"], "her_ratio", 0.0, 1.0);
   if (root["threads"]) c.threads = r.integer(root["threads"], "threads");
-  if (c.threads < 0) r.fail("threads", "must not be negative");
+  if (c.threads < 0 || c.threads > 1024) r.fail("threads", "must be 0 (all cores) to 1024");
   if (static_cast<std::int64_t>(c.envs) * 4 > c.replay_capacity) r.fail("replay.capacity", "too small for env.envs");
   return c;
 }

@@ -34,6 +34,10 @@ class TrainingTask {
   virtual int achieved_dim() const { return 0; }
   /// Environment i starts an episode (e.g. draws its skill vector).
   virtual void begin_episode(int env, Rng& rng) = 0;
+  /// What begin_episode decided for environment i's open episode, saved with a
+  /// checkpoint so that a resumed run continues the episode exactly (null: nothing).
+  virtual nlohmann::json episode_state(int /*env*/) const { return nullptr; }
+  virtual void restore_episode_state(int /*env*/, const nlohmann::json& /*state*/, const std::string& /*source*/) {}
   /// Writes environment i's features (and achieved goal) for an observation taken at `pose`.
   virtual void encode(int env, const Observation& obs, const Pose2& pose, std::span<float> features,
                       std::span<float> achieved) const = 0;

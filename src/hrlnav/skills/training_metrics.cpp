@@ -6,6 +6,7 @@
 #include <fmt/core.h>
 
 #include "hrlnav/core/atomic_file.hpp"
+#include "hrlnav/core/error.hpp"
 #include "hrlnav/report/report.hpp"
 
 namespace hrlnav {
@@ -27,6 +28,9 @@ void EpochStats::add_update(const learn::UpdateMetrics& m) {
   critic_sum_ += m.critic_loss;
   actor_sum_ += m.actor_loss;
   q_sum_ += m.q_mean;
+  log_prob_sum_ += m.log_prob_mean;
+  pre_tanh_sum_ += m.pre_tanh_abs_mean;
+  saturated_sum_ += m.saturated_share;
 }
 
 double EpochStats::mean_return() const { return ratio(return_sum_, episodes_); }
@@ -36,12 +40,44 @@ double EpochStats::crash_rate() const { return ratio(crashes_, episodes_); }
 double EpochStats::critic_loss() const { return ratio(critic_sum_, updates_); }
 double EpochStats::actor_loss() const { return ratio(actor_sum_, updates_); }
 double EpochStats::q_mean() const { return ratio(q_sum_, updates_); }
+double EpochStats::entropy() const { return -ratio(log_prob_sum_, updates_); }
+double EpochStats::pre_tanh_abs_mean() const { return ratio(pre_tanh_sum_, updates_); }
+double EpochStats::saturated_share() const { return ratio(saturated_sum_, updates_); }
+
+nlohmann::json EpochStats::to_json() const {
+  return {{"episodes", episodes_}, {"successes", successes_}, {"crashes", crashes_}, {"updates", updates_},
+          {"return_sum", return_sum_}, {"length_sum", length_sum_}, {"critic_sum", critic_sum_},
+          {"actor_sum", actor_sum_}, {"q_sum", q_sum_}, {"log_prob_sum", log_prob_sum_},
+          {"pre_tanh_sum", pre_tanh_sum_}, {"saturated_sum", saturated_sum_}};
+}
+
+EpochStats EpochStats::from_json(const nlohmann::json& j, const std::string& source) {
+  EpochStats s;
+  try {
+    s.episodes_ = j.at("episodes").get<int>();
+    s.successes_ = j.at("successes").get<int>();
+    s.crashes_ = j.at("crashes").get<int>();
+    s.updates_ = j.at("updates").get<int>();
+    s.return_sum_ = j.at("return_sum").get<double>();
+    s.length_sum_ = j.at("length_sum").get<double>();
+    s.critic_sum_ = j.at("critic_sum").get<double>();
+    s.actor_sum_ = j.at("actor_sum").get<double>();
+    s.q_sum_ = j.at("q_sum").get<double>();
+    s.log_prob_sum_ = j.value("log_prob_sum", 0.0);
+    s.pre_tanh_sum_ = j.value("pre_tanh_sum", 0.0);
+    s.saturated_sum_ = j.value("saturated_sum", 0.0);
+  } catch (const nlohmann::json::exception&) {
+    throw InputError(source, "state.epoch_stats", "missing or malformed");
+  }
+  return s;
+}
 
 TrainingMetrics::TrainingMetrics(std::filesystem::path csv) : csv_(std::move(csv)) {}
 
 const char* TrainingMetrics::header() {
   return "epoch,env_steps,updates,episodes,return_mean,episode_length_mean,success_rate,crash_rate,critic_loss,"
-         "actor_loss,q_mean,alpha,updates_per_s,env_steps_per_s,eval_success,eval_crash,wall_s";
+         "actor_loss,q_mean,alpha,updates_per_s,env_steps_per_s,eval_success,eval_crash,wall_s,entropy,pre_tanh_abs_mean,"
+         "saturated_share";
 }
 
 void TrainingMetrics::start_new() {
@@ -56,12 +92,23 @@ void TrainingMetrics::keep_rows_before(int epochs_done) {
   std::getline(in, line);  // header
   while (std::getline(in, line)) {
     if (line.empty()) continue;
+    int epoch = 0;
     try {
-      if (std::stoi(line.substr(0, line.find(','))) <= epochs_done) rows_.push_back(line);
+      std::size_t used = 0;
+      const std::string first = line.substr(0, line.find(','));
+      epoch = std::stoi(first, &used);
+      if (used != first.size()) throw std::invalid_argument("trailing text");
     } catch (const std::exception&) {
-      // A row we cannot read is dropped; the CSV is ours and rewritten below.
+      throw InputError(csv_.string(), "epoch (line " + std::to_string(rows_.size() + 2) + ")",
+                       "not an epoch number: '" + line.substr(0, 40) + "' (restore the file or start a new run)");
     }
+    if (epoch <= epochs_done) rows_.push_back(line);
   }
+  write();
+}
+
+void TrainingMetrics::restore(std::vector<std::string> rows) {
+  rows_ = std::move(rows);
   write();
 }
 
@@ -69,10 +116,11 @@ void TrainingMetrics::append(int epoch, std::int64_t env_steps, std::int64_t upd
                              double updates_per_s, double env_steps_per_s, double eval_success, double eval_crash,
                              double wall_s) {
   const auto optional = [](double v) { return v < 0 ? std::string() : fmt::format("{:.4f}", v); };
-  rows_.push_back(fmt::format("{},{},{},{},{:.4f},{:.1f},{:.4f},{:.4f},{:.5g},{:.5g},{:.5g},{:.5g},{:.2f},{:.1f},{},{},{:.1f}",
-                              epoch, env_steps, updates, s.episodes(), s.mean_return(), s.mean_length(),
-                              s.success_rate(), s.crash_rate(), s.critic_loss(), s.actor_loss(), s.q_mean(), alpha,
-                              updates_per_s, env_steps_per_s, optional(eval_success), optional(eval_crash), wall_s));
+  rows_.push_back(fmt::format(
+      "{},{},{},{},{:.4f},{:.1f},{:.4f},{:.4f},{:.5g},{:.5g},{:.5g},{:.5g},{:.2f},{:.1f},{},{},{:.1f},{:.4g},{:.4g},{:.4f}",
+      epoch, env_steps, updates, s.episodes(), s.mean_return(), s.mean_length(), s.success_rate(), s.crash_rate(),
+      s.critic_loss(), s.actor_loss(), s.q_mean(), alpha, updates_per_s, env_steps_per_s, optional(eval_success),
+      optional(eval_crash), wall_s, s.entropy(), s.pre_tanh_abs_mean(), s.saturated_share()));
   write();
 }
 

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "hrlnav/learn/sac.hpp"
 
 namespace hrlnav {
@@ -23,18 +25,30 @@ class EpochStats {
   double critic_loss() const;
   double actor_loss() const;
   double q_mean() const;
+  double entropy() const;            ///< minus the mean log-probability of the actor's samples
+  double pre_tanh_abs_mean() const;  ///< see learn::UpdateMetrics
+  double saturated_share() const;
+  /// The running sums, so that an epoch interrupted midway is continued exactly.
+  nlohmann::json to_json() const;
+  static EpochStats from_json(const nlohmann::json& j, const std::string& source);
 
  private:
   int episodes_ = 0, successes_ = 0, crashes_ = 0, updates_ = 0;
   double return_sum_ = 0, length_sum_ = 0, critic_sum_ = 0, actor_sum_ = 0, q_sum_ = 0;
+  double log_prob_sum_ = 0, pre_tanh_sum_ = 0, saturated_sum_ = 0;
 };
 
 class TrainingMetrics {
  public:
   explicit TrainingMetrics(std::filesystem::path csv);
   void start_new();
-  /// On resume: keeps the rows of epochs <= `epochs_done` from an existing file.
+  /// On resume from a checkpoint that holds no rows (saved before they were kept
+  /// there): keeps the rows of epochs <= `epochs_done` from the existing file, whose
+  /// every row must read (InputError naming the file and line).
   void keep_rows_before(int epochs_done);
+  /// The rows so far; a checkpoint keeps them, so the CSV is only ever an output.
+  const std::vector<std::string>& rows() const noexcept { return rows_; }
+  void restore(std::vector<std::string> rows);
   void append(int epoch, std::int64_t env_steps, std::int64_t updates, const EpochStats& stats, double alpha,
               double updates_per_s, double env_steps_per_s, double eval_success, double eval_crash, double wall_s);
   /// learning_curve.png (success/crash rates) and learning_returns.png into `dir`.
