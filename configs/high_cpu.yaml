@@ -4,7 +4,7 @@
 # crash_cost (our extension; the reference prices a crash only by the time it
 # loses): a crash step costs 10 more than a step, so the high level learns to
 # avoid what ends an evaluation episode. With it the mall went from 81 % / 4 %
-# collisions to 92 % / 1 % (docs/RESULTS.md).
+# collisions to 92 % / 1 % (docs/experiments/2026-12-18-built-in-worlds-with-and-without-layers.md).
 sac: {actor_lr: 3.0e-4, critic_lr: 3.0e-4, alpha_lr: 3.0e-4, tau: 5.0e-3, gamma: 0.99, batch_size: 128, initial_alpha: 0.2}
 schedule: {epochs: 20, steps_per_epoch: 5000, updates_per_epoch: 1000, warmup_steps: 5000}
 replay: {capacity: 1000000, save_with_checkpoint: true}

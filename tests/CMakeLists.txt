@@ -96,13 +96,13 @@ set_tests_properties(cli.sim_skill_agent PROPERTIES FIXTURES_REQUIRED tiny_skill
 add_test(NAME cli.shipped_models_drive COMMAND hrlnav sim --scenario mall --episodes 1 --seed 1 --max-steps 40
   --agent hrl:${PROJECT_SOURCE_DIR}/models/high.pt:${PROJECT_SOURCE_DIR}/models/skills.pt)
 set_tests_properties(cli.shipped_models_drive PROPERTIES PASS_REGULAR_EXPRESSION "mall: 1 episodes of 'hrl:")
-# ... and navigate: the shipped pair reaches 86 % of mall goals (docs/RESULTS.md), so at
+# ... and navigate: the shipped pair reaches 86 % of mall goals (docs/experiments/2026-12-18-built-in-worlds-with-and-without-layers.md), so at
 # least one arrival in four episodes (all four fail with < 0.1 % chance at that rate).
 add_test(NAME cli.shipped_models_reach_mall_goals COMMAND hrlnav eval --scenario mall --episodes 4 --seed 1 --jobs 2
   --quiet --agent hrl:${PROJECT_SOURCE_DIR}/models/high.pt:${PROJECT_SOURCE_DIR}/models/skills.pt
   --out ${CMAKE_CURRENT_BINARY_DIR}/cli_shipped_mall)
 set_tests_properties(cli.shipped_models_reach_mall_goals PROPERTIES PASS_REGULAR_EXPRESSION "success +[1-9][0-9.]* %")
-# The longer pair (docs/RESULTS.md: 80 % of random training-distribution goals, its
+# The longer pair (docs/experiments/2026-12-15-the-longer-pair.md: 80 % of random training-distribution goals, its
 # skill family's goal-oriented skill 81 %) reaches goals: at least one in four
 # episodes each (all four fail with ~0.2 % chance at those rates).
 add_test(NAME cli.shipped_long_skills_reach_goals COMMAND hrlnav eval --scenario training --episodes 4 --seed 1
@@ -114,7 +114,7 @@ add_test(NAME cli.shipped_long_pair_reaches_goals COMMAND hrlnav eval --scenario
   --out ${CMAKE_CURRENT_BINARY_DIR}/cli_shipped_long_pair)
 set_tests_properties(cli.shipped_long_pair_reaches_goals PROPERTIES PASS_REGULAR_EXPRESSION "success +[1-9][0-9.]* %")
 # The pair trained on the worlds with doors crosses the paper-scale building along a
-# route (docs/RESULTS.md: 97 % of 100 episodes): at least two of four here (at that
+# route (docs/experiments/2026-12-16-route-guide-and-wider-maps.md: 97 % of 100 episodes): at least two of four here (at that
 # rate one or none with ~0.01 % chance).
 add_test(NAME cli.shipped_doors_pair_crosses_building_wide COMMAND hrlnav eval --scenario building-wide --episodes 4
   --seed 1 --jobs 2 --quiet --route-guide
@@ -123,7 +123,7 @@ add_test(NAME cli.shipped_doors_pair_crosses_building_wide COMMAND hrlnav eval -
 set_tests_properties(cli.shipped_doors_pair_crosses_building_wide PROPERTIES
   PASS_REGULAR_EXPRESSION "success +(5[0-9]|[6-9][0-9]|100)[0-9.]* %")
 # The high level trained on far goals crosses the built-in corridor along a route
-# behind the safety shield (docs/RESULTS.md: 95 % of 100 episodes, no collision): at
+# behind the safety shield (docs/experiments/2026-12-17-a-safety-shield.md: 95 % of 100 episodes, no collision): at
 # least two of four here.
 add_test(NAME cli.shipped_far_pair_crosses_corridor COMMAND hrlnav eval --scenario corridor --episodes 4
   --seed 1 --jobs 2 --quiet --route-guide --shield
@@ -131,8 +131,8 @@ add_test(NAME cli.shipped_far_pair_crosses_corridor COMMAND hrlnav eval --scenar
   --out ${CMAKE_CURRENT_BINARY_DIR}/cli_shipped_far_pair)
 set_tests_properties(cli.shipped_far_pair_crosses_corridor PROPERTIES
   PASS_REGULAR_EXPRESSION "success +(5[0-9]|[6-9][0-9]|100)[0-9.]* %")
-# The doors pair behind the deployment stack in the built-in building (docs/RESULTS.md,
-# "The back-up recovery": 94 % of 100 episodes with all four layers); at least 4 of
+# The doors pair behind the deployment stack in the built-in building
+# (docs/experiments/2026-12-18-the-back-up-recovery.md: 94 % of 100 episodes with all four layers); at least 4 of
 # these 6 must arrive (5 here; 4 without the back-up recovery).
 add_test(NAME cli.shipped_doors_pair_crosses_building_behind_the_stack COMMAND hrlnav eval --scenario building
   --episodes 6 --seed 1 --jobs 2 --quiet --route-guide --rotation-shim --shield --shield-margin 0.1 --back-up

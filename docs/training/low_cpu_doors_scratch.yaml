@@ -1,6 +1,6 @@
 # Phase 1 from scratch on the training worlds with doors (worlds/training-doors: 40 %
 # office floors of rooms joined by 1.6-2.6 m doors, the rest narrow corridors of
-# 2.5-4.5 m; docs/RESULTS.md's door check shows no agent passing a 1.8 m door),
+# 2.5-4.5 m; the door check (docs/experiments/2026-12-17-doors-and-narrow-worlds.md) shows no agent passing a 1.8 m door),
 # otherwise configs/low_cpu.yaml (the preset behind models/skills_long.pt) with its
 # epochs raised to the 165 that family took:
 #   hrlnav train low --config docs/training/low_cpu_doors_scratch.yaml --out runs/low_doors_scratch --seed 1

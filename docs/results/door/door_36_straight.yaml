@@ -1,4 +1,4 @@
-# Door check (docs/RESULTS.md): a 3.6 m door in a wall across a 20 m x 10 m room,
+# Door check (docs/experiments/2026-12-17-doors-and-narrow-worlds.md): a 3.6 m door in a wall across a 20 m x 10 m room,
 # the door straight ahead of the robot, the goal 5 m beyond it; no pedestrians. Deterministic: one episode is the whole result.
 name: door_36_straight
 map:

@@ -1,6 +1,6 @@
 # Ablation: the building-wide world with pedestrians that keep 0.4 m (not 0.2 m) from the disc
 # round the robot's body, the least that keeps them out of its collision footprint
-# (docs/RESULTS.md, "A safety shield"). Everything else as worlds/building-wide/scenario.yaml.
+# (docs/experiments/2026-12-17-a-safety-shield.md). Everything else as worlds/building-wide/scenario.yaml.
 # The building world with its map's resolution multiplied by 2, as the paper
 # widened the passages of its building (asl_office_j, x2.0) map (PAPER.md §8): every passage, door and
 # distance 2x, the same people on the same routes; twice the steps for the longer way.

@@ -1,6 +1,6 @@
 # Ablation: the building world with pedestrians that keep 0.4 m (not 0.2 m) from the disc
 # round the robot's body, the least that keeps them out of its collision footprint
-# (docs/RESULTS.md, "A safety shield"). Everything else as worlds/building/scenario.yaml.
+# (docs/experiments/2026-12-17-a-safety-shield.md). Everything else as worlds/building/scenario.yaml.
 # The building world: an office floor with a cross of corridors and twelve offices;
 # the robot drives from a south-west office to a north-east one (paper: world (b)).
 name: building-polite

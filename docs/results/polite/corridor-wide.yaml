@@ -1,6 +1,6 @@
 # Ablation: the corridor-wide world with pedestrians that keep 0.4 m (not 0.2 m) from the disc
 # round the robot's body, the least that keeps them out of its collision footprint
-# (docs/RESULTS.md, "A safety shield"). Everything else as worlds/corridor-wide/scenario.yaml.
+# (docs/experiments/2026-12-17-a-safety-shield.md). Everything else as worlds/corridor-wide/scenario.yaml.
 # The corridor world with its map's resolution multiplied by 1.5, as the paper
 # widened the passages of its corridor (keti4floor, x1.5) map (PAPER.md §8): every passage, door and
 # distance 1.5x, the same people on the same routes; twice the steps for the longer way.

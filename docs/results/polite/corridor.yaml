@@ -1,6 +1,6 @@
 # Ablation: the corridor world with pedestrians that keep 0.4 m (not 0.2 m) from the disc
 # round the robot's body, the least that keeps them out of its collision footprint
-# (docs/RESULTS.md, "A safety shield"). Everything else as worlds/corridor/scenario.yaml.
+# (docs/experiments/2026-12-17-a-safety-shield.md). Everything else as worlds/corridor/scenario.yaml.
 # The corridor world: two 3 m corridors joined only at the far end, so a long wall
 # stands between start and goal and forces a ~60 m detour (paper: world (a)).
 name: corridor-polite

@@ -1,6 +1,6 @@
 # Ablation: the mall world with pedestrians that keep 0.4 m (not 0.2 m) from the disc
 # round the robot's body, the least that keeps them out of its collision footprint
-# (docs/RESULTS.md, "A safety shield"). Everything else as worlds/mall/scenario.yaml.
+# (docs/experiments/2026-12-17-a-safety-shield.md). Everything else as worlds/mall/scenario.yaml.
 # The mall world: a 60 m hall with pillars, an atrium, kiosks and open shop fronts;
 # the robot crosses it from east to west through shoppers (paper: world (c)).
 name: mall-polite

@@ -1,5 +1,5 @@
 # U-turn check: a 3.0 m wide corridor, no pedestrians, the goal 6 m straight behind the robot
-# (docs/RESULTS.md). Deterministic: one episode is the whole result.
+# (docs/experiments/2026-12-17-doors-and-narrow-worlds.md). Deterministic: one episode is the whole result.
 name: corridor_30_goal_behind
 map:
   file: corridor_30.yaml

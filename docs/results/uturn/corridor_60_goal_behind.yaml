@@ -1,5 +1,5 @@
 # U-turn check: a 6.0 m wide corridor, no pedestrians, the goal 6 m straight behind the robot
-# (docs/RESULTS.md). Deterministic: one episode is the whole result.
+# (docs/experiments/2026-12-17-doors-and-narrow-worlds.md). Deterministic: one episode is the whole result.
 name: corridor_60_goal_behind
 map:
   file: corridor_60.yaml

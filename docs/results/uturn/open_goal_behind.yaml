@@ -1,5 +1,5 @@
 # U-turn check: an open 20 m square, no pedestrians, the goal 6 m straight behind the robot
-# (docs/RESULTS.md). Deterministic: one episode is the whole result.
+# (docs/experiments/2026-12-17-doors-and-narrow-worlds.md). Deterministic: one episode is the whole result.
 name: open_goal_behind
 map:
   file: open.yaml

@@ -13,7 +13,7 @@
 namespace hrlnav {
 
 struct DwaConfig {
-  // Defaults tuned on the built-in worlds (docs/RESULTS.md); the ROS
+  // Defaults tuned on the built-in worlds (docs/experiments/2026-12-12-dwas-parameters.md); the ROS
   // dwa_local_planner's were the starting point (sim time 1.7 s, 20 angular samples).
   double sim_time = 2.5;       ///< s of look-ahead per trajectory
   double sim_step = 0.2;       ///< s between checked poses
