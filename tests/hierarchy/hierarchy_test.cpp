@@ -80,6 +80,25 @@ TEST(GoalRelabelling, RelabelledRewardsKeepTheCrashCost) {
   EXPECT_TRUE(torch::equal(terminal, torch::tensor({1.0F, 0.0F, 1.0F, 0.0F})));
 }
 
+TEST(GoalRelabelling, ACrashThatEndedItsEpisodeStaysTerminalUnderAnyGoal) {
+  // Crash rule cost 99, ending: stored a crash short of its goal (-100, terminal), a
+  // crash on arrival (-99, terminal), an arrival (0, terminal) and a plain step.
+  const CrashRule rule{99.0, true};
+  EXPECT_EQ(step_reward(false, true, rule.cost), -100.0);
+  learn::RelabelledTransitions t;
+  t.next_achieved = torch::tensor({{0.0F, 0.0F, 0.0F}, {0.0F, 0.0F, 0.0F}, {0.0F, 0.0F, 0.0F},
+                                   {2.0F, 0.0F, 0.0F}, {2.0F, 0.0F, 0.0F}, {2.0F, 0.0F, 0.0F}});
+  t.reward = torch::tensor({-100.0F, -100.0F, -99.0F, 0.0F, 0.0F, -1.0F});
+  t.terminal = torch::tensor({1.0F, 1.0F, 1.0F, 1.0F, 1.0F, 0.0F});
+  t.goal = torch::tensor({{5.0F, 0.0F}, {0.1F, 0.0F}, {5.0F, 0.0F}, {9.0F, 9.0F}, {2.0F, 0.1F}, {2.0F, 0.2F}});
+  const auto [reward, terminal] = relabelled_goal_reward(t, 0.5, rule);
+  EXPECT_TRUE(torch::equal(reward, torch::tensor({-100.0F, -99.0F, -100.0F, -1.0F, 0.0F, 0.0F}))) << reward;
+  EXPECT_TRUE(torch::equal(terminal, torch::tensor({1.0F, 1.0F, 1.0F, 0.0F, 1.0F, 1.0F}))) << terminal;
+  // Without the rule the same stored crash would read as an arrival and lose its end.
+  const auto [reward_reference, terminal_reference] = relabelled_goal_reward(t, 0.5);
+  EXPECT_EQ(terminal_reference[0].item<float>(), 0.0F);
+}
+
 TEST(Hierarchy, SkillFromActionMapsOntoTheSkillRange) {
   const float lo[5] = {-1, -1, -1, -1, -1}, hi[5] = {1, 1, 1, 1, 1}, mid[5] = {0, 0.5F, -0.5F, 2, -3};
   EXPECT_EQ(skill_from_action(lo), (SkillVector{0, 0, 0, 0, 0}));

@@ -79,7 +79,8 @@ sac: {actor_lr: 0.001, batch_size: 64, hidden: 32, auto_entropy: false, encoder_
       anchor_decay_updates: 500}
 schedule: {epochs: 3, steps_per_epoch: 100, updates_per_epoch: 0, warmup_steps: 0, critic_warmup_updates: 40}
 replay: {capacity: 5000, save_with_checkpoint: true}
-env: {envs: 2, scenario: mall, reward_scale: 10, arrival_credit: true, crash_cost: 5, goal_curriculum: {epochs: 7, start: [1, 3]}}
+env: {envs: 2, scenario: mall, reward_scale: 10, arrival_credit: true, crash_cost: 5, crash_ends_episode: true,
+      goal_curriculum: {epochs: 7, start: [1, 3]}}
 skills: {low: [0.1, 0.2, 0, 0, 0], high: [0.1, 0.2, 0, 0, 0.2]}
 eval: {every: 0, episodes: 3, skill: safe}
 threads: 1
@@ -97,6 +98,7 @@ threads: 1
   EXPECT_EQ(c.scenario, "mall");
   EXPECT_TRUE(c.arrival_credit);
   EXPECT_DOUBLE_EQ(c.crash_cost, 5.0);
+  EXPECT_TRUE(c.crash_ends_episode);
   EXPECT_EQ(c.goal_curriculum.epochs, 7);
   EXPECT_DOUBLE_EQ(c.goal_curriculum.start_min, 1.0);
   EXPECT_DOUBLE_EQ(c.goal_curriculum.start_max, 3.0);
@@ -131,6 +133,8 @@ TEST(TrainingConfig, BadValuesNameTheFileAndKey) {
       {"env: {envs: 0}", "env.envs"},
       {"env: {arrival_credit: maybe}", "env.arrival_credit"},
       {"env: {crash_cost: -1}", "env.crash_cost"},
+      {"env: {crash_ends_episode: true}", "env.crash_cost"},
+      {"env: {crash_ends_episode: yes please}", "env.crash_ends_episode"},
       {"env: {goal_curriculum: {epochs: -2}}", "env.goal_curriculum.epochs"},
       {"env: {goal_curriculum: {start: [5, 2]}}", "env.goal_curriculum.start"},
       {"env: {goal_curriculum: {start: [-1, 2]}}", "env.goal_curriculum.start"},

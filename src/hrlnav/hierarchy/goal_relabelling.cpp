@@ -13,21 +13,28 @@ std::pair<torch::Tensor, torch::Tensor> goal_reward(const torch::Tensor& pose, c
   return {reached - 1.0, reached};
 }
 
-std::pair<torch::Tensor, torch::Tensor> relabelled_goal_reward(const learn::RelabelledTransitions& t, double tolerance) {
-  // The stored terminal is the stored arrival, so the stored arrival term is terminal - 1.
-  const torch::Tensor goal_free = t.reward - (t.terminal - 1.0);
+std::pair<torch::Tensor, torch::Tensor> relabelled_goal_reward(const learn::RelabelledTransitions& t, double tolerance,
+                                                              const CrashRule& rule) {
+  const torch::Tensor stored_end = t.terminal > 0.5;
+  torch::Tensor arrived = stored_end;
+  if (rule.ends) arrived = stored_end.logical_and(t.reward > -rule.cost - 0.5);  // not -1 - cost: no crash short of the goal
+  const torch::Tensor goal_free = t.reward - (arrived.to(torch::kFloat) - 1.0);  // -cost where it crashed, else 0
   auto [reward, terminal] = goal_reward(t.next_achieved, t.goal, tolerance);
+  if (rule.ends) terminal = terminal.logical_or(goal_free < -0.5 * rule.cost).to(torch::kFloat);
   return {reward + goal_free, terminal};
 }
 
-learn::GoalRelabelling goal_relabelling(double ratio, const ObservationEncoding& encoding, double tolerance) {
+learn::GoalRelabelling goal_relabelling(double ratio, const ObservationEncoding& encoding, double tolerance,
+                                        const CrashRule& rule) {
   learn::GoalRelabelling her;
   her.ratio = ratio;
   her.goal_dim = 2;
   her.relabel_features = [encoding](const torch::Tensor& f, const torch::Tensor& pose, const torch::Tensor& goal) {
     return relabel_goal_features(f, pose, goal, encoding);
   };
-  her.reward = [tolerance](const learn::RelabelledTransitions& t) { return relabelled_goal_reward(t, tolerance); };
+  her.reward = [tolerance, rule](const learn::RelabelledTransitions& t) {
+    return relabelled_goal_reward(t, tolerance, rule);
+  };
   return her;
 }
 

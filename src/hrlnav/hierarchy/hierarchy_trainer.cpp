@@ -21,9 +21,9 @@ class HighLevelTask : public TrainingTask {
       : low_(std::move(low)),
         low_file_(std::move(low_file)),
         encoding_(skill_encoding_of(*low_, env.lidar.rays)),
-        relabelling_(goal_relabelling(her_ratio_for(config, "high"), encoding_, env.goal_tolerance)),
-        rays_(env.lidar.rays),
-        crash_cost_(config.crash_cost) {}
+        crash_{config.crash_cost, config.crash_ends_episode},
+        relabelling_(goal_relabelling(her_ratio_for(config, "high"), encoding_, env.goal_tolerance, crash_)),
+        rays_(env.lidar.rays) {}
 
   std::string phase() const override { return "high"; }
   const ObservationEncoding& encoding() const override { return encoding_; }
@@ -46,9 +46,11 @@ class HighLevelTask : public TrainingTask {
   }
 
   double reward(int, const StepResult& step) const override {
-    return step_reward(step.info.success, step.info.crash, crash_cost_);
+    return step_reward(step.info.success, step.info.crash, crash_.cost);
   }
-  bool terminal(const StepResult& step) const override { return step.info.success; }
+  bool terminal(const StepResult& step) const override {
+    return step.info.success || (crash_.ends && step.info.crash);
+  }
   const learn::GoalRelabelling* relabelling() const override { return &relabelling_; }
   nlohmann::json policy_info() const override { return high_policy_info(*low_, low_file_, encoding_); }
 
@@ -61,9 +63,9 @@ class HighLevelTask : public TrainingTask {
   std::shared_ptr<const learn::Policy> low_;
   std::string low_file_;
   ObservationEncoding encoding_;
+  CrashRule crash_;
   learn::GoalRelabelling relabelling_;
   int rays_;
-  double crash_cost_;
 };
 
 }  // namespace
@@ -75,8 +77,10 @@ TrainSummary train_hierarchy(const TrainingConfig& config, const Scenario& scena
     (void)load_matching_low_level(learn::Policy::load(options.out / "policy.pt"), low_policy.string());
   }
   Scenario phase2 = scenario;
-  phase2.env.end_on_crash = false;          // only the goal or the time limit ends an episode
-  phase2.env.restore_pose_on_crash = true;  // a crash puts the robot back where it was
+  // The reference: only the goal or the time limit ends an episode, a crash puts the
+  // robot back where it was.
+  phase2.env.end_on_crash = config.crash_ends_episode;
+  phase2.env.restore_pose_on_crash = !config.crash_ends_episode;
   HighLevelTask task(config, phase2.env, std::move(low), std::filesystem::absolute(low_policy).string());
   return run_training(task, config, phase2, options);
 }

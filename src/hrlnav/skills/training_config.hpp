@@ -39,6 +39,10 @@ struct TrainingConfig {
   /// learns that a crash (forgiven in training, a failure in evaluation) is worse
   /// than a slow step. 0 in the reference, which prices a crash only by lost time.
   double crash_cost = 0.0;
+  /// Phase 2: a crash ends the episode, as it does in evaluation, instead of putting
+  /// the robot back (the reference). Needs crash_cost >= 1; with crash_cost =
+  /// gamma / (1 - gamma) a crash is worth exactly what never arriving is.
+  bool crash_ends_episode = false;
   /// Near goals first, widening to the scenario's range (off in the reference).
   GoalCurriculum goal_curriculum;
   int eval_every = 5;           ///< epochs between evaluations (0: never)
