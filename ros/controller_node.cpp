@@ -1,13 +1,12 @@
 // hrlnav_controller: the deployment node. Subscribes scan (sensor_msgs/LaserScan),
 // odom (nav_msgs/Odometry) and move_base_simple/goal (geometry_msgs/PoseStamped,
 // transformed into the odometry frame); publishes cmd_vel (geometry_msgs/Twist) at
-// a fixed rate and the agent's explanation on ~skill. With ~route_guide it also
-// subscribes map (nav_msgs/OccupancyGrid), keeps the goal in the map frame, follows
-// a route planned on the map (map -> odom from tf) and publishes it on ~route
-// (nav_msgs/Path) and its waypoint on ~waypoint (geometry_msgs/PointStamped). With
-// ~shield a safety shield vets every command against the scan before cmd_vel; with
-// ~rotation_shim the robot first turns in place towards a goal far to its side; with
-// ~back_up it backs up a little after standing still for ~back_up_after seconds.
+// a fixed rate and the agent's explanation on ~skill. ~deploy names the deployment
+// profile (none, full or a profile YAML; ~deploy_set: space-separated LAYER.KEY=VALUE
+// changes), as `hrlnav eval --deploy`/`--set`. With a route layer it also subscribes
+// map (nav_msgs/OccupancyGrid), keeps the goal in the map frame, follows a route
+// planned on the map (map -> odom from tf) and publishes it on ~route (nav_msgs/Path)
+// and its waypoint on ~waypoint (geometry_msgs/PointStamped).
 // All decisions live in hrlnav::ros_bridge::ControllerCore; this file converts messages.
 #include <geometry_msgs/PointStamped.h>
 #include <geometry_msgs/PoseStamped.h>
@@ -58,20 +57,12 @@ int main(int argc, char** argv) {
   pnh.param("rate", rate_hz, 5.0);
   pnh.param<std::string>("odom_frame", odom_frame, "odom");
   std::string map_frame = "map";
-  pnh.param("route_guide", settings.route_guide, false);
-  pnh.param("lookahead", settings.lookahead_m, 3.0);
+  pnh.param<std::string>("deploy", settings.deploy, "none");
+  std::string deploy_set;
+  pnh.param<std::string>("deploy_set", deploy_set, "");
+  std::istringstream words(deploy_set);
+  for (std::string w; words >> w;) settings.deploy_settings.push_back(w);
   pnh.param("occupied_threshold", settings.occupied_threshold, 65);
-  pnh.param("shield", settings.shield, false);
-  pnh.param("shield_margin", settings.shield_margin_m, 0.2);
-  pnh.param("shield_horizon", settings.shield_horizon_s, 1.0);
-  pnh.param("shield_noise_factor", settings.shield_noise_factor, 0.0);
-  pnh.param("rotation_shim", settings.rotation_shim, false);
-  pnh.param("shim_angle", settings.shim_angle_rad, 1.0);
-  pnh.param("back_up", settings.back_up, false);
-  pnh.param("back_up_after", settings.back_up_after_s, 2.0);
-  pnh.param("back_up_people_wait", settings.back_up_people_wait_s, 0.0);
-  pnh.param("back_up_distance", settings.back_up_distance_m, 0.5);
-  pnh.param("back_up_speed", settings.back_up_speed, 0.2);
   pnh.param<std::string>("map_frame", map_frame, "map");
   if (!(rate_hz > 0.0)) {
     ROS_FATAL("~rate must be positive, got %f", rate_hz);
@@ -111,7 +102,7 @@ int main(int argc, char** argv) {
   ros::Subscriber goal_sub =
       nh.subscribe<geometry_msgs::PoseStamped>("move_base_simple/goal", 1, [&](const geometry_msgs::PoseStampedConstPtr& m) {
         // With a map the goal stays put on the map; otherwise it is held in odom.
-        const std::string& frame = settings.route_guide ? map_frame : frame_of_odom;
+        const std::string& frame = core->route_guide() ? map_frame : frame_of_odom;
         geometry_msgs::PoseStamped in_frame = *m;
         if (!m->header.frame_id.empty() && m->header.frame_id != frame) {
           try {
@@ -122,7 +113,7 @@ int main(int argc, char** argv) {
             return;
           }
         }
-        if (settings.route_guide) {
+        if (core->route_guide()) {
           core->set_map_goal(in_frame.pose.position.x, in_frame.pose.position.y);
         } else {
           core->set_goal(in_frame.pose.position.x, in_frame.pose.position.y);
@@ -133,7 +124,7 @@ int main(int argc, char** argv) {
   ros::Subscriber map_sub;
   ros::Publisher route_pub;
   ros::Publisher waypoint_pub;
-  if (settings.route_guide) {
+  if (core->route_guide()) {
     route_pub = pnh.advertise<nav_msgs::Path>("route", 1, true);
     waypoint_pub = pnh.advertise<geometry_msgs::PointStamped>("waypoint", 1);
     map_sub = nh.subscribe<nav_msgs::OccupancyGrid>("map", 1, [&](const nav_msgs::OccupancyGridConstPtr& m) {
@@ -166,7 +157,7 @@ int main(int argc, char** argv) {
   const auto publish_zero = [&] { cmd_pub.publish(geometry_msgs::Twist()); };
   std::string last_reason;
   ros::Timer timer = nh.createTimer(ros::Duration(1.0 / rate_hz), [&](const ros::TimerEvent&) {
-    if (settings.route_guide) {
+    if (core->route_guide()) {
       try {
         const auto t = tf_buffer.lookupTransform(map_frame, frame_of_odom, ros::Time(0));
         core->set_map_to_odom(t.transform.translation.x, t.transform.translation.y, tf2::getYaw(t.transform.rotation));

@@ -60,12 +60,19 @@ add_test(NAME cli.sim_record_beyond_the_episodes COMMAND hrlnav sim --scenario m
 set_tests_properties(cli.sim_record_beyond_the_episodes PROPERTIES
   PASS_REGULAR_EXPRESSION "--record: episode 3 is not among the 2 run")
 add_test(NAME cli.sim_shim_angle_below_its_stop_angle COMMAND hrlnav sim --scenario mall --agent straight --episodes 1
-  --rotation-shim --shim-angle 0.1)
+  --set rotation_shim.start_angle_rad=0.1)
 set_tests_properties(cli.sim_shim_angle_below_its_stop_angle PROPERTIES
-  PASS_REGULAR_EXPRESSION "rotation shim: start_angle_rad must be in \\[stop_angle_rad, pi\\]")
+  PASS_REGULAR_EXPRESSION "none with rotation_shim.start_angle_rad=0.1: rotation_shim.start_angle_rad: must be in \\[stop_angle_rad, pi\\]")
 add_test(NAME cli.sim_back_up_speed_zero COMMAND hrlnav sim --scenario mall --agent straight --episodes 1
-  --back-up --back-up-speed 0)
-set_tests_properties(cli.sim_back_up_speed_zero PROPERTIES PASS_REGULAR_EXPRESSION "--back-up-speed: Value 0 not in range")
+  --deploy full --set back_up.speed=0)
+set_tests_properties(cli.sim_back_up_speed_zero PROPERTIES PASS_REGULAR_EXPRESSION "full with back_up.speed=0: back_up.speed: must be")
+add_test(NAME cli.sim_deploy_unknown_key COMMAND hrlnav sim --scenario mall --agent straight --episodes 1
+  --set shield.margin=0.2)
+set_tests_properties(cli.sim_deploy_unknown_key PROPERTIES PASS_REGULAR_EXPRESSION "shield.margin: unknown key")
+add_test(NAME cli.sim_deploy_missing_file COMMAND hrlnav sim --scenario mall --agent straight --episodes 1
+  --deploy /nonexistent/robot.yaml)
+set_tests_properties(cli.sim_deploy_missing_file PROPERTIES PASS_REGULAR_EXPRESSION "/nonexistent/robot.yaml")
+hrlnav_test(deploy SOURCES deploy/deployment_profile_test.cpp DEPS hrlnav::deploy)
 hrlnav_test(ros_bridge SOURCES ros_bridge/controller_core_test.cpp DEPS hrlnav::ros_bridge)
 hrlnav_test(learn SOURCES learn/runtime_test.cpp learn/tanh_gaussian_test.cpp learn/networks_test.cpp learn/replay_buffer_test.cpp
   learn/sac_test.cpp learn/policy_file_test.cpp DEPS hrlnav::learn)
@@ -117,7 +124,7 @@ set_tests_properties(cli.shipped_long_pair_reaches_goals PROPERTIES PASS_REGULAR
 # route (docs/experiments/2026-12-16-route-guide-and-wider-maps.md: 97 % of 100 episodes): at least two of four here (at that
 # rate one or none with ~0.01 % chance).
 add_test(NAME cli.shipped_doors_pair_crosses_building_wide COMMAND hrlnav eval --scenario building-wide --episodes 4
-  --seed 1 --jobs 2 --quiet --route-guide
+  --seed 1 --jobs 2 --quiet --set route=on
   --agent hrl:${PROJECT_SOURCE_DIR}/models/high_doors.pt:${PROJECT_SOURCE_DIR}/models/skills_doors.pt
   --out ${CMAKE_CURRENT_BINARY_DIR}/cli_shipped_doors_pair)
 set_tests_properties(cli.shipped_doors_pair_crosses_building_wide PROPERTIES
@@ -126,7 +133,7 @@ set_tests_properties(cli.shipped_doors_pair_crosses_building_wide PROPERTIES
 # behind the safety shield (docs/experiments/2026-12-17-a-safety-shield.md: 95 % of 100 episodes, no collision): at
 # least two of four here.
 add_test(NAME cli.shipped_far_pair_crosses_corridor COMMAND hrlnav eval --scenario corridor --episodes 4
-  --seed 1 --jobs 2 --quiet --route-guide --shield
+  --seed 1 --jobs 2 --quiet --set route=on --set shield=on
   --agent hrl:${PROJECT_SOURCE_DIR}/models/high_doors_far.pt:${PROJECT_SOURCE_DIR}/models/skills_doors.pt
   --out ${CMAKE_CURRENT_BINARY_DIR}/cli_shipped_far_pair)
 set_tests_properties(cli.shipped_far_pair_crosses_corridor PROPERTIES
@@ -135,7 +142,7 @@ set_tests_properties(cli.shipped_far_pair_crosses_corridor PROPERTIES
 # (docs/experiments/2026-12-18-the-back-up-recovery.md: 94 % of 100 episodes with all four layers); at least 4 of
 # these 6 must arrive (5 here; 4 without the back-up recovery).
 add_test(NAME cli.shipped_doors_pair_crosses_building_behind_the_stack COMMAND hrlnav eval --scenario building
-  --episodes 6 --seed 1 --jobs 2 --quiet --route-guide --rotation-shim --shield --shield-margin 0.1 --back-up
+  --episodes 6 --seed 1 --jobs 2 --quiet --deploy full --set shield.noise_margin_factor=0 --set back_up.people_wait_s=0
   --agent hrl:${PROJECT_SOURCE_DIR}/models/high_doors.pt:${PROJECT_SOURCE_DIR}/models/skills_doors.pt
   --out ${CMAKE_CURRENT_BINARY_DIR}/cli_shipped_doors_pair_stack)
 set_tests_properties(cli.shipped_doors_pair_crosses_building_behind_the_stack PROPERTIES
@@ -156,15 +163,15 @@ add_test(NAME cli.eval_hrl_agent COMMAND hrlnav eval --scenario corridor --episo
   --agent hrl:${CMAKE_CURRENT_BINARY_DIR}/cli_train_high/policy.pt --out ${CMAKE_CURRENT_BINARY_DIR}/cli_eval_hrl)
 set_tests_properties(cli.eval_hrl_agent PROPERTIES FIXTURES_REQUIRED tiny_hierarchy PASS_REGULAR_EXPRESSION "corridor")
 
-add_test(NAME cli.eval_shield COMMAND hrlnav eval --scenario building --agent straight --shield --episodes 2 --jobs 2 --seed 1 --json --quiet)
+add_test(NAME cli.eval_shield COMMAND hrlnav eval --scenario building --agent straight --set shield=on --episodes 2 --jobs 2 --seed 1 --json --quiet)
 # "straight" drives into the first wall; behind the shield it never does.
 set_tests_properties(cli.eval_shield PROPERTIES PASS_REGULAR_EXPRESSION "\"collision_rate\": {[^}]*\"value\": 0.0.*\"safety_shield\": {")
-add_test(NAME cli.eval_shield_bad_margin COMMAND hrlnav eval --scenario building --agent straight --shield --shield-margin -1 --episodes 1)
-set_tests_properties(cli.eval_shield_bad_margin PROPERTIES WILL_FAIL TRUE)
-add_test(NAME cli.eval_back_up_people_wait_too_short COMMAND hrlnav eval --scenario corridor --agent straight --back-up
-  --back-up-people-wait 1 --episodes 1)
+add_test(NAME cli.eval_shield_bad_margin COMMAND hrlnav eval --scenario building --agent straight --set shield.margin_m=-1 --episodes 1)
+set_tests_properties(cli.eval_shield_bad_margin PROPERTIES PASS_REGULAR_EXPRESSION "none with shield.margin_m=-1: shield.margin_m: must be a non-negative")
+add_test(NAME cli.eval_back_up_people_wait_too_short COMMAND hrlnav eval --scenario corridor --agent straight
+  --set back_up.people_wait_s=1 --episodes 1)
 set_tests_properties(cli.eval_back_up_people_wait_too_short PROPERTIES
-  PASS_REGULAR_EXPRESSION "people_wait_s must be at least stuck_time_s")
+  PASS_REGULAR_EXPRESSION "back_up.people_wait_s: must be at least stuck_time_s")
 
 # Hostile inputs at the command line: each is refused at once, naming the option or file
 # (the whole campaign: scripts/hostile_inputs, docs/RELIABILITY.md).

@@ -32,15 +32,16 @@ void add_eval_command(CLI::App& app) {
   cmd->add_flag("--json", args->json, "print the summary as JSON");
   cmd->add_flag("--quiet", args->quiet, "no progress line");
   cmd->callback([args] {
-    const Scenario scenario = args->load_scenario();
-    const std::unique_ptr<Agent> agent = args->make_agent_for(scenario);
+    const DeploymentProfile profile = args->deployment();
+    const Scenario scenario = args->load_scenario(profile);
+    const std::unique_ptr<Agent> agent = args->make_agent_for(scenario, profile);
     EvalOptions options;
     options.episodes = args->episodes;
     options.seed = args->seed;
     options.jobs = std::min(args->episodes,
                             args->jobs > 0 ? args->jobs : static_cast<int>(std::max(1U, std::thread::hardware_concurrency())));
     options.progress = !args->quiet;
-    options.route = args->route_or_none();
+    options.route = profile.route;
     const EvalRun run = evaluate(scenario, *agent, options);
     const EvalSummary s = summarize(run);
     if (!args->out.empty()) write_eval(run, s, args->out);

@@ -46,10 +46,11 @@ void add_sim_command(CLI::App& app) {
       throw CLI::ValidationError("--record", "episode " + std::to_string(args->record) + " is not among the " +
                                                  std::to_string(args->episodes) + " run (--episodes)");
     }
-    Scenario scenario = args->load_scenario();
+    const DeploymentProfile profile = args->deployment();
+    Scenario scenario = args->load_scenario(profile);
     if (args->max_steps > 0) scenario.env.max_steps = args->max_steps;
     NavEnv env = scenario.make_env();
-    const std::unique_ptr<Agent> agent = args->make_agent_for(scenario);
+    const std::unique_ptr<Agent> agent = args->make_agent_for(scenario, profile);
     int counts[3] = {0, 0, 0};
     double time_sum = 0.0;
     double path_sum = 0.0;
@@ -75,7 +76,7 @@ void add_sim_command(CLI::App& app) {
           gif->add_frame(frame);
         };
       }
-      const EpisodeResult r = run_episode(env, *agent, seed, observer, args->route_or_none());
+      const EpisodeResult r = run_episode(env, *agent, seed, observer, profile.route);
       if (gif) {
         gif->finish();
         fmt::print("wrote {} ({} frames)\n", args->gif, gif->frames());

@@ -5,14 +5,15 @@
   <arg name="agent" default="dwa"/>
   <arg name="seed" default="0"/>
   <arg name="rviz" default="true"/>
-  <arg name="route_guide" default="false"/>
+  <!-- deploy: none, full or a deployment profile YAML (docs/DEPLOYMENT.md) -->
+  <arg name="deploy" default="none"/>
   <node pkg="hrlnav" type="hrlnav_sim" name="hrlnav_sim" output="screen" required="true">
     <param name="scenario" value="$(arg scenario)"/>
     <param name="seed" value="$(arg seed)"/>
   </node>
   <include file="$(find hrlnav)/launch/controller.launch">
     <arg name="agent" value="$(arg agent)"/>
-    <arg name="route_guide" value="$(arg route_guide)"/>
+    <arg name="deploy" value="$(arg deploy)"/>
   </include>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find hrlnav)/rviz/hrlnav.rviz"/>
 </launch>

@@ -3,9 +3,9 @@
 # (DWA) on a small scenario. Checks that the robot reaches the goal, that cmd_vel
 # goes to zero within 0.5 s after the scan stops, that odd scans (NaN/inf, another
 # ray count) are handled, that `hrlnav explain` works on a bag recorded here, and
-# that with ~route_guide the controller follows a route planned on the simulator's
+# that with a route layer in ~deploy the controller follows a route planned on the simulator's
 # map: the `straight` agent, which drives into the room's wall bare, gets round it;
-# and that with ~shield the same agent, bare, stops short of the wall instead.
+# and that with a shield layer the same agent, bare, stops short of the wall instead.
 # Usage: integration_test.sh BUILD_DIR SOURCE_DIR. Cleans up every process it starts.
 set -uo pipefail
 build=$(realpath "$1")
@@ -72,7 +72,7 @@ kill -INT "$controller"; wait "$controller" 2>/dev/null
 "$build/ros/hrlnav_sim" _scenario:="$scenario" _seed:=3 _end_on_crash:=true >"$work/sim2.log" 2>&1 &
 sim2=$!
 pids+=($sim2)
-"$build/ros/hrlnav_controller" _agent:=straight _timeout:=0.3 _goal_tolerance:=0.5 _route_guide:=true _lookahead:=2.0 \
+"$build/ros/hrlnav_controller" _agent:=straight _timeout:=0.3 _goal_tolerance:=0.5 _deploy:=none _deploy_set:="route.lookahead_m=2.0" \
   >"$work/controller2.log" 2>&1 &
 controller2=$!
 pids+=($controller2)
@@ -89,8 +89,8 @@ kill -INT "$controller2" "$sim2"; wait "$controller2" "$sim2" 2>/dev/null
 "$build/ros/hrlnav_sim" _scenario:="$scenario" _seed:=3 _end_on_crash:=true >"$work/sim3.log" 2>&1 &
 sim3=$!
 pids+=($sim3)
-# _route_guide:=false: private parameters stay on the server from the node before.
-"$build/ros/hrlnav_controller" _agent:=straight _timeout:=0.3 _goal_tolerance:=0.5 _route_guide:=false _shield:=true \
+# _deploy_set set again: private parameters stay on the server from the node before.
+"$build/ros/hrlnav_controller" _agent:=straight _timeout:=0.3 _goal_tolerance:=0.5 _deploy:=none _deploy_set:="shield=on" \
   >"$work/controller3.log" 2>&1 &
 controller3=$!
 pids+=($controller3)

@@ -7,6 +7,7 @@
 #include <numbers>
 #include <string>
 
+#include "hrlnav/core/error.hpp"
 #include "hrlnav/geometry/pose.hpp"
 #include "hrlnav/map/occupancy_grid.hpp"
 
@@ -127,7 +128,7 @@ TEST(Controller, TheShieldSlowsAStraightAgentBeforeAnObstacleAhead) {
   }
   ControllerSettings settings{"straight", 0.5, 0.5};
   ControllerCore bare(settings);
-  settings.shield = true;
+  settings.deploy_settings = {"shield=on"};
   ControllerCore shielded(settings);
   for (ControllerCore* c : {&bare, &shielded}) {
     c->set_goal(5.0, 0.0);
@@ -141,19 +142,17 @@ TEST(Controller, TheShieldSlowsAStraightAgentBeforeAnObstacleAhead) {
   EXPECT_TRUE(slow.driving);
   EXPECT_TRUE(slow.shield_intervened);
   EXPECT_LT(slow.v, 0.5);
-  settings.shield_margin_m = -0.1;
-  EXPECT_THROW(ControllerCore{settings}, std::invalid_argument);
-  settings.shield_margin_m = 0.1;
-  settings.shield_noise_factor = -1.0;
-  EXPECT_THROW(ControllerCore{settings}, std::invalid_argument);
+  settings.deploy_settings = {"shield.margin_m=-0.1"};
+  EXPECT_THROW(ControllerCore{settings}, InputError);
+  settings.deploy_settings = {"shield.margin_m=0.1", "shield.noise_margin_factor=-1"};
+  EXPECT_THROW(ControllerCore{settings}, InputError);
 }
 
 TEST(Controller, TheRotationShimTurnsInPlaceTowardsAGoalBehind) {
   // Open all round, the goal 5 m behind the robot: "straight" would drive off in an
   // arc; behind the shim the robot turns on the spot first, and says so.
   ControllerSettings settings{"dwa", 0.5, 0.5};
-  settings.rotation_shim = true;
-  settings.shield = true;
+  settings.deploy_settings = {"rotation_shim=on", "shield=on"};
   ControllerCore shimmed(settings);
   shimmed.set_goal(-5.0, 0.0);
   shimmed.on_scan(full_scan(512, 10.0F, 0.0));
@@ -163,8 +162,8 @@ TEST(Controller, TheRotationShimTurnsInPlaceTowardsAGoalBehind) {
   EXPECT_TRUE(c.shim_turning);
   EXPECT_EQ(c.v, 0.0);
   EXPECT_GT(std::abs(c.w), 0.1);
-  settings.shim_angle_rad = -1.0;
-  EXPECT_THROW(ControllerCore{settings}, std::invalid_argument);
+  settings.deploy_settings = {"rotation_shim.start_angle_rad=-1"};
+  EXPECT_THROW(ControllerCore{settings}, InputError);
 }
 
 TEST(Controller, TheBackUpRecoveryBacksUpAfterStandingStill) {
@@ -172,9 +171,8 @@ TEST(Controller, TheBackUpRecoveryBacksUpAfterStandingStill) {
   // policy's 5 Hz the recovery sends a negative speed on cmd_vel, and says so.
   // Nothing moves round it, so waiting for people (4 s) changes nothing.
   ControllerSettings settings{"idle", 0.5, 0.5};
-  settings.back_up = true;
   for (const double people_wait_s : {0.0, 4.0}) {
-    settings.back_up_people_wait_s = people_wait_s;
+    settings.deploy_settings = {"back_up.people_wait_s=" + std::to_string(people_wait_s)};
     ControllerCore core(settings);
     core.set_goal(5.0, 0.0);
     ControlOutput c;
@@ -189,14 +187,13 @@ TEST(Controller, TheBackUpRecoveryBacksUpAfterStandingStill) {
     EXPECT_EQ(first_back, 9) << "the tenth update completes the 2 s window (people wait " << people_wait_s << " s)";
     EXPECT_DOUBLE_EQ(c.v, -0.2);
   }
-  settings.back_up_speed = -0.1;
-  EXPECT_THROW(ControllerCore{settings}, std::invalid_argument);
-  settings.back_up_speed = 0.2;
-  settings.back_up_people_wait_s = 1.0;  // shorter than the 2 s it always waits
+  settings.deploy_settings = {"back_up.speed=-0.1"};
+  EXPECT_THROW(ControllerCore{settings}, InputError);
+  settings.deploy_settings = {"back_up.people_wait_s=1"};  // shorter than the 2 s it always waits
   try {
     ControllerCore core(settings);
     FAIL() << "a people wait shorter than back_up_after was accepted";
-  } catch (const std::invalid_argument& e) {
+  } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("people_wait_s"), std::string::npos) << e.what();
   }
 }
@@ -241,7 +238,7 @@ MapData u_turn_map() {
 
 ControllerSettings guided(const std::string& agent) {
   ControllerSettings s{agent, 0.5, 0.5};
-  s.route_guide = true;
+  s.deploy_settings = {"route=on"};
   return s;
 }
 
@@ -351,8 +348,8 @@ TEST(ControllerRouteGuide, MalformedMapsAreClearErrors) {
   m.width = -1;
   EXPECT_THROW(c.set_map(m), std::invalid_argument);
   ControllerSettings bad = guided("dwa");
-  bad.lookahead_m = 0.0;
-  EXPECT_THROW(ControllerCore{bad}, std::invalid_argument);
+  bad.deploy_settings = {"route.lookahead_m=0"};
+  EXPECT_THROW(ControllerCore{bad}, InputError);
   bad = guided("dwa");
   bad.occupied_threshold = 0;
   EXPECT_THROW(ControllerCore{bad}, std::invalid_argument);

@@ -6,7 +6,7 @@
 #include <optional>
 #include <stdexcept>
 
-#include "hrlnav/agents/deployment_layers.hpp"
+#include "hrlnav/deploy/deployment_profile.hpp"
 #include "hrlnav/hierarchy/hrl_agent.hpp"
 #include "hrlnav/planning/route_guide.hpp"
 
@@ -69,6 +69,7 @@ OccupancyGrid to_grid(const MapData& map, int occupied_threshold) {
 
 struct ControllerCore::Impl {
   ControllerSettings settings;
+  DeploymentProfile profile;
   AgentContext context;
   std::unique_ptr<Agent> agent;
   std::optional<LaserScanData> scan;
@@ -88,30 +89,14 @@ ControllerCore::ControllerCore(const ControllerSettings& settings) : impl_(std::
   if (!(settings.timeout_s > 0.0) || !(settings.goal_tolerance > 0.0)) {
     throw std::invalid_argument("controller: timeout and goal_tolerance must be positive");
   }
-  if (settings.route_guide) {
-    validate(RouteGuideConfig{.lookahead_m = settings.lookahead_m});
-    if (settings.occupied_threshold < 1 || settings.occupied_threshold > 100) {
-      throw std::invalid_argument("controller: occupied_threshold must be in [1, 100]");
-    }
+  impl_->profile = load_deployment_profile(settings.deploy, settings.deploy_settings);
+  if (impl_->profile.route && (settings.occupied_threshold < 1 || settings.occupied_threshold > 100)) {
+    throw std::invalid_argument("controller: occupied_threshold must be in [1, 100]");
   }
   impl_->settings = settings;
-  DeploymentLayers layers;
-  if (settings.rotation_shim) {
-    RotationShimConfig shim{.start_angle_rad = settings.shim_angle_rad};
-    shim.stop_angle_rad = std::min(shim.stop_angle_rad, shim.start_angle_rad);
-    layers.rotation_shim = shim;
-  }
-  if (settings.shield) {
-    layers.shield = SafetyShieldConfig{.horizon_s = settings.shield_horizon_s,
-                                       .margin_m = settings.shield_margin_m,
-                                       .noise_margin_factor = settings.shield_noise_factor};
-  }
-  if (settings.back_up) {
-    layers.back_up = BackUpConfig{.stuck_time_s = settings.back_up_after_s,
-                                  .speed = settings.back_up_speed,
-                                  .distance_m = settings.back_up_distance_m,
-                                  .people_wait_s = settings.back_up_people_wait_s};
-    impl_->context.robot.reverse_max = std::max(impl_->context.robot.reverse_max, settings.back_up_speed);
+  const DeploymentLayers& layers = impl_->profile.layers;
+  if (layers.back_up) {
+    impl_->context.robot.reverse_max = std::max(impl_->context.robot.reverse_max, layers.back_up->speed);
   }
   impl_->agent = with_layers(make_navigation_agent(settings.agent, impl_->context), layers, impl_->context);
   impl_->agent->reset(0);
@@ -120,6 +105,8 @@ ControllerCore::ControllerCore(const ControllerSettings& settings) : impl_(std::
 ControllerCore::~ControllerCore() = default;
 
 const ControllerSettings& ControllerCore::settings() const noexcept { return impl_->settings; }
+
+bool ControllerCore::route_guide() const noexcept { return impl_->profile.route.has_value(); }
 
 void ControllerCore::on_scan(const LaserScanData& scan) { impl_->scan = scan; }
 void ControllerCore::on_odom(const OdomData& odom) { impl_->odom = odom; }
@@ -139,9 +126,9 @@ void ControllerCore::set_map_goal(double x, double y) {
 }
 
 void ControllerCore::set_map(const MapData& map) {
-  if (!impl_->settings.route_guide) return;
+  if (!impl_->profile.route) return;
   const OccupancyGrid grid = to_grid(map, impl_->settings.occupied_threshold);
-  impl_->guide = std::make_unique<RouteGuide>(grid, RouteGuideConfig{.lookahead_m = impl_->settings.lookahead_m});
+  impl_->guide = std::make_unique<RouteGuide>(grid, *impl_->profile.route);
   impl_->route_planned = false;
 }
 
@@ -169,8 +156,8 @@ ControlOutput ControllerCore::update(double now) {
   if (now - s.scan->stamp > s.settings.timeout_s) return stop("stale scan");
   if (now - s.odom->stamp > s.settings.timeout_s) return stop("stale odometry");
   const Pose2 pose{s.odom->x, s.odom->y, s.odom->yaw};
-  const bool need_map_pose = s.settings.route_guide || s.goal_in_map;
-  if (s.settings.route_guide && !s.guide) return stop("no map");
+  const bool need_map_pose = s.profile.route.has_value() || s.goal_in_map;
+  if (s.profile.route.has_value() && !s.guide) return stop("no map");
   if (need_map_pose && !s.map_to_odom) return stop("no map pose");
   // The goal and (with the route guide) the waypoint, in the odometry frame.
   const Vec2 goal = s.goal_in_map ? s.map_to_odom->inverse_transform(*s.goal) : *s.goal;
@@ -179,7 +166,7 @@ ControlOutput ControllerCore::update(double now) {
     return stop("goal reached");
   }
   Vec2 target = goal;
-  if (s.settings.route_guide) {
+  if (s.profile.route) {
     const Vec2 robot_on_map = s.map_to_odom->transform(pose.position());
     if (!s.route_planned) {
       // After a new goal or map; while none exists, again on every update.

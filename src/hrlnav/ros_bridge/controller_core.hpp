@@ -39,38 +39,17 @@ struct ControllerSettings {
   std::string agent = "dwa";
   double timeout_s = 0.5;       ///< scan or odometry older than this: stop
   double goal_tolerance = 0.5;  ///< m: stop when this close to the goal
-  /// Plan a route on the static map (set_map) and give the agent a waypoint
-  /// `lookahead_m` along it instead of the goal (hrlnav::RouteGuide, as in
-  /// `hrlnav eval --route-guide`). Needs the map and the map -> odom transform.
-  bool route_guide = false;
-  double lookahead_m = 3.0;
+  /// The deployment profile, as `hrlnav eval --deploy`/`--set`: "none" (the agent
+  /// alone), "full" or a profile YAML (docs/DEPLOYMENT.md), then LAYER.KEY=VALUE
+  /// changes. With a route layer the controller plans on the static map (set_map)
+  /// and gives the agent a waypoint along the route instead of the goal; that needs
+  /// the map and the map -> odom transform. With a back-up recovery cmd_vel may
+  /// carry negative speeds.
+  std::string deploy = "none";
+  std::vector<std::string> deploy_settings;
   /// Map cells at or above this occupancy (%) are walls for the route, as are
   /// unknown ones (map_server's default occupied_thresh, 0.65).
   int occupied_threshold = 65;
-  /// Put hrlnav::SafetyShield between the agent and cmd_vel: commands whose rollout
-  /// would bring the collision footprint within `shield_margin_m` of a scan point
-  /// are replaced by the nearest safe one (as `hrlnav eval --shield`).
-  bool shield = false;
-  double shield_margin_m = 0.2;
-  double shield_horizon_s = 1.0;
-  /// > 0: the shield's margin grows to this many times the range noise it reads off
-  /// the scans (as `hrlnav eval --shield-noise-factor`).
-  double shield_noise_factor = 0.0;
-  /// Put hrlnav::RotationShimAgent in front of the agent: turn in place towards the
-  /// goal or waypoint while it lies more than `shim_angle_rad` to the side (as
-  /// `hrlnav eval --rotation-shim`; behind the shield its turns keep the shield's margin).
-  bool rotation_shim = false;
-  double shim_angle_rad = 1.0;
-  /// Put hrlnav::BackUpRecoveryAgent round it all: after `back_up_after_s` of standing
-  /// still, back up `back_up_distance_m` at `back_up_speed` m/s where the scan leaves
-  /// room behind (as `hrlnav eval --back-up`; cmd_vel then carries negative speeds).
-  /// With `back_up_people_wait_s` > 0, only after that long in all where something
-  /// moved in front of the robot while it stood (`--back-up-people-wait`).
-  bool back_up = false;
-  double back_up_after_s = 2.0;
-  double back_up_people_wait_s = 0.0;
-  double back_up_distance_m = 0.5;
-  double back_up_speed = 0.2;
 };
 
 struct ControlOutput {
@@ -103,7 +82,8 @@ std::vector<float> resample_scan(const LaserScanData& scan, int rays, double max
 
 class ControllerCore {
  public:
-  /// Throws std::invalid_argument for an unknown agent spec or bad settings.
+  /// Throws std::invalid_argument for an unknown agent spec or bad settings, and
+  /// hrlnav::InputError (a std::runtime_error) naming the field for a bad profile.
   explicit ControllerCore(const ControllerSettings& settings);
   ~ControllerCore();
   ControllerCore(const ControllerCore&) = delete;
@@ -126,6 +106,8 @@ class ControllerCore {
   /// within the robot's limits; zero whenever it is not safe to drive.
   ControlOutput update(double now);
   const ControllerSettings& settings() const noexcept;
+  /// Whether the deployment profile has a route guide (then goals are held in the map frame).
+  bool route_guide() const noexcept;
 
  private:
   struct Impl;

@@ -1,0 +1,3 @@
+# Deployment profiles: which layers (route guide, rotation shim, safety shield,
+# back-up recovery) an agent runs behind, read from one YAML schema for the CLI and ROS.
+hrlnav_library(deploy SOURCES deployment_profile.cpp DEPS hrlnav::agents hrlnav::planning PRIVATE_DEPS hrlnav::scenario)
