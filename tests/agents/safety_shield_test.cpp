@@ -137,15 +137,15 @@ TEST(ShieldedAgent, KeepsAnAgentThatDrivesAtAWallFromHittingIt) {
   const EpisodeResult r = run_episode(env, shielded, 1);
   EXPECT_EQ(r.outcome, Outcome::kTimeout);
   EXPECT_EQ(r.collisions, 0);
-  EXPECT_GT(r.shield_interventions, 0);
-  EXPECT_EQ(r.shield_interventions, shielded.interventions());
+  EXPECT_GT(r.count("shield_interventions"), 0);
+  EXPECT_EQ(r.count("shield_interventions"), shielded.interventions());
   EXPECT_GT(env.pose().x, 8.0) << "it drove up to the wall before stopping";
 
   // A clone starts its own count; reset() clears it.
   const std::unique_ptr<Agent> copy = shielded.clone();
   shielded.reset(2);
   EXPECT_EQ(shielded.interventions(), 0);
-  EXPECT_EQ(dynamic_cast<const ShieldedAgent&>(*copy).interventions(), r.shield_interventions);
+  EXPECT_EQ(dynamic_cast<const ShieldedAgent&>(*copy).interventions(), r.count("shield_interventions"));
 }
 
 }  // namespace

@@ -162,9 +162,9 @@ TEST(Evaluate, ACrashIntoAWallIsNotACollisionWithAPedestrian) {
   fs::remove_all(dir);
   const std::string header = csv.substr(0, csv.find('\n'));
   const std::string row = csv.substr(header.size() + 1);
-  EXPECT_TRUE(header.ends_with(",collision_with_pedestrian,people_waits")) << header;
+  EXPECT_TRUE(header.ends_with(",collision_while_stopped,collision_with_pedestrian")) << header << " (no layer, no counters)";
   EXPECT_TRUE(row.starts_with("0,")) << row;
-  EXPECT_TRUE(row.ends_with(",0,0\n")) << row << " (no crash with a pedestrian, no wait)";
+  EXPECT_TRUE(row.ends_with(",0,0\n")) << row << " (not standing, no crash with a pedestrian)";
 }
 
 TEST(Evaluate, APedestrianWalkingIntoAStandingRobotIsACollisionWhileStopped) {
@@ -207,15 +207,19 @@ TEST(Evaluate, AShieldedAgentStopsShortOfAStandingPedestrianAndItIsRecorded) {
   const EpisodeRecord& e = run.episodes[0];
   EXPECT_EQ(e.result.outcome, Outcome::kTimeout) << "the bare agent crashes here (test above)";
   EXPECT_EQ(e.result.collisions, 0);
-  EXPECT_GT(e.result.shield_interventions, 0);
+  EXPECT_GT(e.result.count("shield_interventions"), 0);
+  EXPECT_EQ(e.result.count("shield_interventions"), e.result.layers.at(0).count("shield_interventions"));
   EXPECT_GT(e.min_pedestrian_distance_m, 0.3) << "outside the collision footprint";
-  ASSERT_TRUE(run.shield.has_value());
+  ASSERT_EQ(run.layers.size(), 1U);
+  EXPECT_EQ(run.layers[0].name, "safety_shield");
   EXPECT_EQ(run.explanation_names.size(), 5U) << "the wrapped agent's explanation comes through";
   const nlohmann::json j = nlohmann::json::parse(summary_json(run, summarize(run)));
   EXPECT_DOUBLE_EQ(j.at("safety_shield").at("margin_m").get<double>(), SafetyShieldConfig{}.margin_m);
   EXPECT_DOUBLE_EQ(j.at("safety_shield").at("noise_margin_factor").get<double>(), 0.0);
   EXPECT_NEAR(j.at("safety_shield").at("intervention_rate").get<double>(),
-              static_cast<double>(e.result.shield_interventions) / e.result.steps, 1e-12);
+              static_cast<double>(e.result.count("shield_interventions")) / e.result.steps, 1e-12);
+  EXPECT_EQ(j.at("layers"), nlohmann::json::array({"safety_shield"}));
+  EXPECT_EQ(j.at("safety_shield").at("label"), "+shield");
   const fs::path dir = fs::temp_directory_path() / "hrlnav_eval_shield";
   fs::remove_all(dir);
   write_eval(run, summarize(run), dir);
@@ -224,7 +228,8 @@ TEST(Evaluate, AShieldedAgentStopsShortOfAStandingPedestrianAndItIsRecorded) {
   fs::remove_all(dir);
 
   const EvalRun bare = one_episode(open, {2, 5, 0}, {18, 5}, {8.0, 5.0});
-  EXPECT_TRUE(nlohmann::json::parse(summary_json(bare, summarize(bare))).at("safety_shield").is_null());
+  EXPECT_FALSE(nlohmann::json::parse(summary_json(bare, summarize(bare))).contains("safety_shield"));
+  EXPECT_TRUE(nlohmann::json::parse(summary_json(bare, summarize(bare))).at("layers").empty());
 }
 
 TEST(Evaluate, ARotationShimTurnsInPlaceFirstAndItIsRecorded) {
@@ -239,13 +244,14 @@ TEST(Evaluate, ARotationShimTurnsInPlaceFirstAndItIsRecorded) {
   const EpisodeRecord& e = run.episodes[0];
   EXPECT_EQ(e.result.outcome, Outcome::kSuccess);
   // Turning pi - 0.3 rad at 0.5 rad/s takes 28 steps of 0.2 s.
-  EXPECT_GE(e.result.shim_turns, 25);
-  EXPECT_LE(e.result.shim_turns, 32);
-  ASSERT_TRUE(run.rotation_shim.has_value());
-  ASSERT_TRUE(run.shield.has_value()) << "both layers are found";
+  EXPECT_GE(e.result.count("shim_turns"), 25);
+  EXPECT_LE(e.result.count("shim_turns"), 32);
+  ASSERT_EQ(run.layers.size(), 2U) << "both layers are found";
+  EXPECT_EQ(run.layers[0].name, "rotation_shim") << "innermost first";
+  EXPECT_EQ(run.layers[1].name, "safety_shield");
   const nlohmann::json j = nlohmann::json::parse(summary_json(run, summarize(run)));
   EXPECT_NEAR(j.at("rotation_shim").at("share_of_steps_turning").get<double>(),
-              static_cast<double>(e.result.shim_turns) / e.result.steps, 1e-12);
+              static_cast<double>(e.result.count("shim_turns")) / e.result.steps, 1e-12);
   EXPECT_DOUBLE_EQ(j.at("rotation_shim").at("start_angle_rad").get<double>(), RotationShimConfig{}.start_angle_rad);
   const fs::path dir = fs::temp_directory_path() / "hrlnav_eval_shim";
   fs::remove_all(dir);
@@ -254,8 +260,8 @@ TEST(Evaluate, ARotationShimTurnsInPlaceFirstAndItIsRecorded) {
   EXPECT_NE(csv.substr(0, csv.find('\n')).find(",shim_turns"), std::string::npos);
   fs::remove_all(dir);
   const EvalRun bare = one_episode(open, {12, 5, 0}, {4, 5}, {18.0, 8.0});
-  EXPECT_TRUE(nlohmann::json::parse(summary_json(bare, summarize(bare))).at("rotation_shim").is_null());
-  EXPECT_EQ(bare.episodes[0].result.shim_turns, 0);
+  EXPECT_FALSE(nlohmann::json::parse(summary_json(bare, summarize(bare))).contains("rotation_shim"));
+  EXPECT_EQ(bare.episodes[0].result.count("shim_turns"), 0);
 }
 
 TEST(Evaluate, ABackUpRecoveryBacksAwayFromAStandingPedestrianAndItIsRecorded) {
@@ -286,21 +292,23 @@ TEST(Evaluate, ABackUpRecoveryBacksAwayFromAStandingPedestrianAndItIsRecorded) {
   const EpisodeRecord& e = run.episodes[0];
   EXPECT_EQ(e.result.outcome, Outcome::kTimeout);
   EXPECT_EQ(e.result.collisions, 0);
-  EXPECT_GE(e.result.back_ups, 3);
-  EXPECT_GE(e.result.back_up_steps, 13 * (e.result.back_ups - 1)) << "0.5 m at 0.2 m/s each, the last cut short";
-  EXPECT_EQ(e.result.people_waits, 0);
+  const int back_ups = e.result.count("back_ups");
+  EXPECT_GE(back_ups, 3);
+  EXPECT_GE(e.result.count("back_up_steps"), 13 * (back_ups - 1)) << "0.5 m at 0.2 m/s each, the last cut short";
+  EXPECT_EQ(e.result.count("people_waits"), 0);
   // The robot did go backwards: some step moved it towards its start.
   bool backed = false;
   for (std::size_t i = 1; i < e.trajectory.size(); ++i) backed = backed || e.trajectory[i].x < e.trajectory[i - 1].x - 0.03;
   EXPECT_TRUE(backed);
-  ASSERT_TRUE(run.back_up.has_value());
-  ASSERT_TRUE(run.shield.has_value());
+  ASSERT_EQ(run.layers.size(), 2U);
+  EXPECT_EQ(run.layers[1].name, "back_up") << "outermost last";
   const nlohmann::json j = nlohmann::json::parse(summary_json(run, summarize(run)));
-  EXPECT_DOUBLE_EQ(j.at("back_up").at("back_ups_per_episode").get<double>(), e.result.back_ups);
+  EXPECT_DOUBLE_EQ(j.at("back_up").at("back_ups_per_episode").get<double>(), back_ups);
+  EXPECT_EQ(j.at("back_up").at("label"), "+backup+wait");
   EXPECT_DOUBLE_EQ(j.at("back_up").at("people_wait_s").get<double>(), 4.0);
   EXPECT_DOUBLE_EQ(j.at("back_up").at("people_waits_per_episode").get<double>(), 0.0);
   EXPECT_NEAR(j.at("back_up").at("share_of_steps_backing").get<double>(),
-              static_cast<double>(e.result.back_up_steps) / e.result.steps, 1e-12);
+              static_cast<double>(e.result.count("back_up_steps")) / e.result.steps, 1e-12);
   const fs::path dir = fs::temp_directory_path() / "hrlnav_eval_back_up";
   fs::remove_all(dir);
   write_eval(run, summarize(run), dir);
@@ -309,7 +317,7 @@ TEST(Evaluate, ABackUpRecoveryBacksAwayFromAStandingPedestrianAndItIsRecorded) {
   EXPECT_NE(csv.substr(0, csv.find('\n')).find(",people_waits"), std::string::npos);
   fs::remove_all(dir);
   const EvalRun bare = one_episode(OccupancyGrid(GridGeometry{400, 200, 0.05, {0, 0}}), {2, 5, 0}, {18, 5}, {8.0, 5.0});
-  EXPECT_TRUE(nlohmann::json::parse(summary_json(bare, summarize(bare))).at("back_up").is_null());
+  EXPECT_FALSE(nlohmann::json::parse(summary_json(bare, summarize(bare))).contains("back_up"));
 }
 
 TEST(Evaluate, EveryPoseRecordsItsSurroundings) {

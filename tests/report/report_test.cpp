@@ -11,6 +11,7 @@
 #include "../eval/explaining_agent.hpp"
 #include "hrlnav/agents/back_up_recovery.hpp"
 #include "hrlnav/agents/rotation_shim.hpp"
+#include "hrlnav/agents/safety_shield.hpp"
 #include "hrlnav/core/atomic_file.hpp"
 #include "hrlnav/core/file_reading.hpp"
 #include "hrlnav/core/error.hpp"
@@ -93,15 +94,23 @@ TEST(Report, ARunBehindARotationShimAndAShieldIsLabelledSo) {
       std::make_unique<RotationShimAgent>(std::make_unique<StraightAgent>(RobotConfig{}), RotationShimConfig{}, context),
       {}, context);
   const std::vector<EvalData> runs = {load_eval_dir(eval_to("mall", agent, "mall_straight_shim_shield"))};
-  EXPECT_EQ(runs[0].agent, "straight+shield+shim");
+  EXPECT_EQ(runs[0].agent, "straight+shim+shield");  // in the order the layers stack
   // With the back-up recovery round it (a base that may back up).
   AgentContext reversing;
   reversing.robot.reverse_max = 0.2;
   const BackUpRecoveryAgent recovering(agent.clone(), BackUpConfig{}, reversing);
-  EXPECT_EQ(load_eval_dir(eval_to("mall", recovering, "mall_straight_all_layers")).agent, "straight+shield+shim+backup");
+  EXPECT_EQ(load_eval_dir(eval_to("mall", recovering, "mall_straight_all_layers")).agent, "straight+shim+shield+backup");
   const BackUpRecoveryAgent patient(agent.clone(), BackUpConfig{.people_wait_s = 4.0}, reversing);
-  EXPECT_EQ(load_eval_dir(eval_to("mall", patient, "mall_straight_all_layers_wait")).agent,
-            "straight+shield+shim+backup+wait");
+  const fs::path dir = eval_to("mall", patient, "mall_straight_all_layers_wait");
+  EXPECT_EQ(load_eval_dir(dir).agent, "straight+shim+shield+backup+wait");
+  // A summary written before the layers described themselves (fixed keys, null when
+  // absent, no labels) is labelled the same.
+  nlohmann::json j = nlohmann::json::parse(read_file(dir / "summary.json"));
+  for (const auto& name : j.at("layers")) j.at(name.get<std::string>()).erase("label");
+  j.erase("layers");
+  j["route_guide"] = nullptr;
+  write_file_atomically(dir / "summary.json", j.dump(2));
+  EXPECT_EQ(load_eval_dir(dir).agent, "straight+shim+shield+backup+wait");
 }
 
 TEST(Report, AgentLabelsKeepTheSpecButShortenFiles) {

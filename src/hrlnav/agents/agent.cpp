@@ -12,6 +12,14 @@ AgentLayer::AgentLayer(std::unique_ptr<Agent> agent, const std::string& layer) :
   if (!inner_) throw std::invalid_argument(layer + ": no agent to wrap");
 }
 
+std::vector<LayerReport> layer_reports(const Agent& agent) {
+  std::vector<LayerReport> reports;
+  for (const Agent* a = &agent; a != nullptr; a = a->wrapped()) {
+    if (const auto* layer = dynamic_cast<const AgentLayer*>(a)) reports.insert(reports.begin(), layer->report());
+  }
+  return reports;
+}
+
 Twist RandomAgent::act(const Observation&) {
   return {rng_.uniform(robot_.v_min, robot_.v_max), rng_.uniform(-robot_.w_max, robot_.w_max)};
 }

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "hrlnav/core/layer_report.hpp"
 #include "hrlnav/sim/nav_env.hpp"
 
 namespace hrlnav {
@@ -41,6 +42,8 @@ class AgentLayer : public Agent {
   std::string spec() const override { return inner_->spec(); }
   std::optional<Explanation> explanation() const override { return inner_->explanation(); }
   const Agent* wrapped() const noexcept override { return inner_.get(); }
+  /// Its name, label, settings and counters since reset(), for results.
+  virtual LayerReport report() const = 0;
 
  protected:
   /// Throws std::invalid_argument naming `layer` if `agent` is null.
@@ -61,6 +64,9 @@ const Layer* find_layer(const Agent& agent) {
   }
   return nullptr;
 }
+
+/// The reports of the layers round `agent`, innermost first (the order they stack in).
+std::vector<LayerReport> layer_reports(const Agent& agent);
 
 /// What an agent may know about the robot it drives: its limits and footprints, and
 /// where its LiDAR's rays point. (Nothing about the world beyond the sensor.)

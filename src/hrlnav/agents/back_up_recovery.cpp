@@ -147,4 +147,18 @@ Twist BackUpRecoveryAgent::act(const Observation& observation) {
   return cmd;
 }
 
+LayerReport BackUpRecoveryAgent::report() const {
+  // One that waits longer for people before backing up is a different recovery: labelled apart.
+  return {"back_up",
+          config_.people_wait_s > 0.0 ? "+backup+wait" : "+backup",
+          {{"stuck_time_s", config_.stuck_time_s},
+           {"distance_m", config_.distance_m},
+           {"speed_m_s", config_.speed},
+           {"margin_m", config_.margin_m},
+           {"people_wait_s", config_.people_wait_s}},
+          {{"back_ups", "back_ups_per_episode", false, recoveries_},
+           {"back_up_steps", "share_of_steps_backing", true, steps_},
+           {"people_waits", "people_waits_per_episode", false, people_waits_}}};
+}
+
 }  // namespace hrlnav

@@ -69,6 +69,7 @@ class BackUpRecoveryAgent : public AgentLayer {
   /// something moved in front of it.
   int people_waits() const noexcept { return people_waits_; }
   const BackUpConfig& config() const noexcept { return config_; }
+  LayerReport report() const override;
 
  private:
   std::size_t window(double seconds) const;  ///< steps in that many seconds

@@ -73,4 +73,15 @@ Twist RotationShimAgent::act(const Observation& observation) {
   return turn;
 }
 
+LayerReport RotationShimAgent::report() const {
+  return {"rotation_shim",
+          "+shim",
+          {{"start_angle_rad", config_.start_angle_rad},
+           {"stop_angle_rad", config_.stop_angle_rad},
+           {"turn_when_blocked", config_.turn_when_blocked ? 1.0 : 0.0},
+           {"margin_m", config_.margin_m},
+           {"turn_rate_rad_s", config_.turn_rate}},
+          {{"shim_turns", "share_of_steps_turning", true, turns_}}};
+}
+
 }  // namespace hrlnav

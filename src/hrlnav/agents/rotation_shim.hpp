@@ -46,6 +46,7 @@ class RotationShimAgent : public AgentLayer {
   int turns() const noexcept { return turns_; }
   bool turning() const noexcept { return turning_; }  ///< whether the last act() turned in place
   const RotationShimConfig& config() const noexcept { return config_; }
+  LayerReport report() const override;
 
  private:
   RotationShimConfig config_;

@@ -99,4 +99,13 @@ Twist ShieldedAgent::act(const Observation& observation) {
   return cmd;
 }
 
+LayerReport ShieldedAgent::report() const {
+  const SafetyShieldConfig& c = config();
+  // A margin that grows with the sensor noise is a different shield: labelled apart.
+  return {"safety_shield",
+          c.noise_margin_factor > 0.0 ? "+shield+noise" : "+shield",
+          {{"horizon_s", c.horizon_s}, {"margin_m", c.margin_m}, {"noise_margin_factor", c.noise_margin_factor}},
+          {{"shield_interventions", "intervention_rate", true, interventions_}}};
+}
+
 }  // namespace hrlnav

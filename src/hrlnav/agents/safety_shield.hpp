@@ -72,6 +72,7 @@ class ShieldedAgent : public AgentLayer {
   int interventions() const noexcept { return interventions_; }
   bool last_intervened() const noexcept { return shield_.intervened(); }  ///< in the last act()
   const SafetyShieldConfig& config() const noexcept { return shield_.config(); }
+  LayerReport report() const override;
 
  private:
   SafetyShield shield_;

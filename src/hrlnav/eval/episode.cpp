@@ -1,8 +1,5 @@
 #include "hrlnav/eval/episode.hpp"
 
-#include "hrlnav/agents/back_up_recovery.hpp"
-#include "hrlnav/agents/rotation_shim.hpp"
-#include "hrlnav/agents/safety_shield.hpp"
 #include "hrlnav/map/grid_planner.hpp"
 
 namespace hrlnav {
@@ -41,14 +38,8 @@ EpisodeResult run_episode(NavEnv& env, Agent& agent, std::uint64_t seed, const S
     }
   }
   result.steps = env.steps();
-  if (guide) result.route_replans = guide->replans();
-  if (const auto* shielded = find_layer<ShieldedAgent>(agent)) result.shield_interventions = shielded->interventions();
-  if (const auto* shim = find_layer<RotationShimAgent>(agent)) result.shim_turns = shim->turns();
-  if (const auto* back_up = find_layer<BackUpRecoveryAgent>(agent)) {
-    result.back_ups = back_up->recoveries();
-    result.back_up_steps = back_up->backing_steps();
-    result.people_waits = back_up->people_waits();
-  }
+  if (guide) result.layers.push_back(guide->report());
+  for (LayerReport& l : layer_reports(agent)) result.layers.push_back(std::move(l));
   result.time_s = env.steps() * env.config().robot.dt;
   result.path_length_m = polyline_length(env.trail());
   return result;

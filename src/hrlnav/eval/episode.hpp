@@ -5,6 +5,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "hrlnav/agents/agent.hpp"
 #include "hrlnav/planning/route_guide.hpp"
@@ -21,12 +22,16 @@ struct EpisodeResult {
   double time_s = 0.0;
   double path_length_m = 0.0;
   int collisions = 0;  ///< crash steps (more than one only when crashes do not end episodes)
-  int route_replans = 0;  ///< with a route guide: times the robot left its route
-  int shield_interventions = 0;  ///< behind a safety shield (ShieldedAgent): commands it changed
-  int shim_turns = 0;  ///< with a rotation shim (RotationShimAgent): steps it turned in place
-  int back_ups = 0;    ///< with a back-up recovery (BackUpRecoveryAgent): times it found the robot stuck
-  int back_up_steps = 0;  ///< and steps spent backing
-  int people_waits = 0;   ///< and times it waited longer for someone moving in front (BackUpConfig::people_wait_s)
+  /// The deployment layers it ran behind (the route guide first, then the agent's
+  /// layers innermost first), with their counters for this episode.
+  std::vector<LayerReport> layers;
+
+  /// A layer counter's value this episode (e.g. "shield_interventions"), 0 without that layer.
+  int count(const std::string& counter) const {
+    int n = 0;
+    for (const LayerReport& l : layers) n += l.count(counter);
+    return n;
+  }
 };
 
 /// Called after reset (step 0) and after every step, e.g. to record frames.

@@ -130,9 +130,8 @@ EvalRun evaluate(const Scenario& scenario, const Agent& agent, const EvalOptions
   probe->reset(0);
   probe->act(env.reset(derive_seed(options.seed, 0, 0)));
   if (auto ex = probe->explanation()) run.explanation_names = ex->names;
-  if (const auto* shielded = find_layer<ShieldedAgent>(agent)) run.shield = shielded->config();
-  if (const auto* shim = find_layer<RotationShimAgent>(agent)) run.rotation_shim = shim->config();
-  if (const auto* back_up = find_layer<BackUpRecoveryAgent>(agent)) run.back_up = back_up->config();
+  if (options.route) run.layers.push_back(route_guide_report(*options.route));
+  for (LayerReport& l : layer_reports(*probe)) run.layers.push_back(std::move(l));
   return run;
 }
 
@@ -220,61 +219,23 @@ std::string summary_json(const EvalRun& run, const EvalSummary& s) {
   j["episodes"] = s.episodes;
   j["seed"] = run.options.seed;
   j["jobs"] = run.options.jobs;
-  if (run.options.route) {
-    j["route_guide"] = {{"lookahead_m", run.options.route->lookahead_m},
-                        {"replan_distance_m", run.options.route->replan_distance_m}};
-  } else {
-    j["route_guide"] = nullptr;
-  }
-  // The share of all steps of the run at which a layer acted (count() per episode).
-  const auto share_of_steps = [&](auto count) {
-    double steps = 0.0, acted = 0.0;
-    for (const EpisodeRecord& e : run.episodes) {
-      steps += e.result.steps;
-      acted += count(e.result);
+  // Each layer under its own name: its settings, and each counter as a share of all
+  // steps or per episode; "layers" lists them in the order they stack.
+  double steps = 0.0;
+  for (const EpisodeRecord& e : run.episodes) steps += e.result.steps;
+  const double episodes = static_cast<double>(run.episodes.size());
+  j["layers"] = nlohmann::json::array();
+  for (const LayerReport& layer : run.layers) {
+    nlohmann::json l = {{"label", layer.label}};
+    for (const auto& [key, value] : layer.settings) l[key] = value;
+    for (const LayerCounter& c : layer.counters) {
+      double total = 0.0;
+      for (const EpisodeRecord& e : run.episodes) total += e.result.count(c.name);
+      const double per = c.counts_steps ? steps : episodes;
+      l[c.summary_key] = per > 0.0 ? total / per : 0.0;
     }
-    return steps > 0.0 ? acted / steps : 0.0;
-  };
-  if (run.shield) {
-    j["safety_shield"] = {
-        {"horizon_s", run.shield->horizon_s},
-        {"margin_m", run.shield->margin_m},
-        {"noise_margin_factor", run.shield->noise_margin_factor},
-        {"intervention_rate", share_of_steps([](const EpisodeResult& r) { return r.shield_interventions; })}};
-  } else {
-    j["safety_shield"] = nullptr;
-  }
-  if (run.rotation_shim) {
-    j["rotation_shim"] = {
-        {"start_angle_rad", run.rotation_shim->start_angle_rad},
-        {"stop_angle_rad", run.rotation_shim->stop_angle_rad},
-        {"turn_when_blocked", run.rotation_shim->turn_when_blocked},
-        {"margin_m", run.rotation_shim->margin_m},
-        {"turn_rate_rad_s", run.rotation_shim->turn_rate},
-        {"share_of_steps_turning", share_of_steps([](const EpisodeResult& r) { return r.shim_turns; })}};
-  } else {
-    j["rotation_shim"] = nullptr;
-  }
-  if (run.back_up) {
-    int back_ups = 0, people_waits = 0;
-    for (const EpisodeRecord& e : run.episodes) {
-      back_ups += e.result.back_ups;
-      people_waits += e.result.people_waits;
-    }
-    const auto per_episode = [&](int n) {
-      return run.episodes.empty() ? 0.0 : static_cast<double>(n) / static_cast<double>(run.episodes.size());
-    };
-    j["back_up"] = {
-        {"stuck_time_s", run.back_up->stuck_time_s},
-        {"distance_m", run.back_up->distance_m},
-        {"speed_m_s", run.back_up->speed},
-        {"margin_m", run.back_up->margin_m},
-        {"people_wait_s", run.back_up->people_wait_s},
-        {"back_ups_per_episode", per_episode(back_ups)},
-        {"people_waits_per_episode", per_episode(people_waits)},
-        {"share_of_steps_backing", share_of_steps([](const EpisodeResult& r) { return r.back_up_steps; })}};
-  } else {
-    j["back_up"] = nullptr;
+    j["layers"].push_back(layer.name);
+    j[layer.name] = l;
   }
   j["wall_time_s"] = run.wall_time_s;
   j["success_rate"] = to_json(s.success);
@@ -305,18 +266,24 @@ void write_eval(const EvalRun& run, const EvalSummary& summary, const std::files
   std::filesystem::create_directories(dir);
   std::ostringstream ep;
   ep.precision(10);
+  // The layers' counters follow the fixed columns, one column each.
+  std::vector<std::string> counters;
+  for (const LayerReport& layer : run.layers) {
+    for (const LayerCounter& c : layer.counters) counters.push_back(c.name);
+  }
   ep << "episode,seed,outcome,steps,time_s,path_length_m,collisions,min_pedestrian_distance_m,"
-        "personal_space_intrusions,discomfort_time_s,min_clearance_m,mean_abs_turn_rad_s,goal_alignment,route_replans,"
-        "shield_interventions,collision_while_stopped,shim_turns,back_ups,back_up_steps,"
-        "collision_with_pedestrian,people_waits\n";
+        "personal_space_intrusions,discomfort_time_s,min_clearance_m,mean_abs_turn_rad_s,goal_alignment,"
+        "collision_while_stopped,collision_with_pedestrian";
+  for (const std::string& c : counters) ep << ',' << c;
+  ep << '\n';
   for (const EpisodeRecord& e : run.episodes) {
     ep << e.episode << ',' << e.result.seed << ',' << to_string(e.result.outcome) << ',' << e.result.steps << ','
        << e.result.time_s << ',' << e.result.path_length_m << ',' << e.result.collisions << ','
        << e.min_pedestrian_distance_m << ',' << e.personal_space_intrusions << ',' << e.discomfort_time_s << ','
        << e.min_clearance_m << ',' << e.mean_abs_turn_rad_s << ',' << e.goal_alignment << ','
-       << e.result.route_replans << ',' << e.result.shield_interventions << ',' << (e.collision_while_stopped ? 1 : 0) << ',' << e.result.shim_turns
-       << ',' << e.result.back_ups << ',' << e.result.back_up_steps << ',' << (e.collision_with_pedestrian ? 1 : 0) << ','
-       << e.result.people_waits << '\n';
+       << (e.collision_while_stopped ? 1 : 0) << ',' << (e.collision_with_pedestrian ? 1 : 0);
+    for (const std::string& c : counters) ep << ',' << e.result.count(c);
+    ep << '\n';
   }
   write_file_atomically(dir / "episodes.csv", ep.str());
 

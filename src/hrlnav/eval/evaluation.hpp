@@ -8,9 +8,6 @@
 #include <string>
 #include <vector>
 
-#include "hrlnav/agents/back_up_recovery.hpp"
-#include "hrlnav/agents/rotation_shim.hpp"
-#include "hrlnav/agents/safety_shield.hpp"
 #include "hrlnav/eval/episode.hpp"
 #include "hrlnav/scenario/scenario.hpp"
 
@@ -62,9 +59,9 @@ struct EvalRun {
   std::string scenario_source;
   EvalOptions options;
   std::vector<std::string> explanation_names;  ///< empty if the agent does not explain
-  std::optional<SafetyShieldConfig> shield;    ///< the agent's safety shield, if it has one
-  std::optional<RotationShimConfig> rotation_shim;  ///< its rotation shim, if it has one
-  std::optional<BackUpConfig> back_up;              ///< its back-up recovery, if it has one
+  /// The deployment layers it ran behind, as EpisodeResult::layers (settings; the
+  /// counters are the episodes').
+  std::vector<LayerReport> layers;
   std::vector<EpisodeRecord> episodes;
   double wall_time_s = 0.0;
 };

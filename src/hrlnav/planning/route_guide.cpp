@@ -8,6 +8,13 @@
 
 namespace hrlnav {
 
+LayerReport route_guide_report(const RouteGuideConfig& config, int replans) {
+  return {"route_guide",
+          "+route",
+          {{"lookahead_m", config.lookahead_m}, {"replan_distance_m", config.replan_distance_m}},
+          {{"route_replans", "replans_per_episode", false, replans}}};
+}
+
 void validate(const RouteGuideConfig& config) {
   const auto positive = [](double v, const char* field) {
     if (!(v > 0.0) || !std::isfinite(v)) {

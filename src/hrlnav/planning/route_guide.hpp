@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "hrlnav/core/layer_report.hpp"
 #include "hrlnav/geometry/pose.hpp"
 #include "hrlnav/map/cost_map.hpp"
 #include "hrlnav/map/grid_planner.hpp"
@@ -34,6 +35,9 @@ struct RouteGuideConfig {
 /// Throws std::invalid_argument naming the field if a value is out of range.
 void validate(const RouteGuideConfig& config);
 
+/// A route guide with `config` as a deployment layer in results, having replanned `replans` times.
+LayerReport route_guide_report(const RouteGuideConfig& config, int replans = 0);
+
 class RouteGuide {
  public:
   /// Plans on `map` (its cost maps are built here, at 0.25 m; no reference to `map` is kept).
@@ -54,6 +58,8 @@ class RouteGuide {
   const std::vector<Vec2>& route() const noexcept { return route_; }
   int replans() const noexcept { return replans_; }  ///< successful replans since reset()
   int failed_replans() const noexcept { return failed_replans_; }
+  /// As a deployment layer in results: its settings and replans since reset().
+  LayerReport report() const { return route_guide_report(config_, replans_); }
 
  private:
   bool plan_from(Vec2 start);

@@ -194,6 +194,26 @@ std::string agent_label(const std::string& spec) {
   }
 }
 
+namespace {
+
+// Summaries list their layers, each with its label; those written before the layers
+// described themselves name four layers in fixed keys (null when absent).
+std::string layer_labels(const nlohmann::json& j) {
+  std::string labels;
+  if (j.contains("layers")) {
+    for (const auto& name : j.at("layers")) labels += j.at(name.get<std::string>()).at("label").get<std::string>();
+    return labels;
+  }
+  const auto has = [&](const char* key) { return j.contains(key) && !j.at(key).is_null(); };
+  if (has("route_guide")) labels += "+route";
+  if (has("rotation_shim")) labels += "+shim";
+  if (has("safety_shield")) labels += j.at("safety_shield").value("noise_margin_factor", 0.0) > 0.0 ? "+shield+noise" : "+shield";
+  if (has("back_up")) labels += j.at("back_up").value("people_wait_s", 0.0) > 0.0 ? "+backup+wait" : "+backup";
+  return labels;
+}
+
+}  // namespace
+
 EvalData load_eval_dir(const std::filesystem::path& dir) {
   EvalData d;
   d.dir = dir;
@@ -207,19 +227,9 @@ EvalData load_eval_dir(const std::filesystem::path& dir) {
   }
   try {
     d.agent = agent_label(j.at("agent").get<std::string>());
-    // Route-guided runs are a different setting from the paper's: label them apart.
-    if (j.contains("route_guide") && !j.at("route_guide").is_null()) d.agent += "+route";
-    if (j.contains("safety_shield") && !j.at("safety_shield").is_null()) {
-      d.agent += "+shield";
-      // A margin that grows with the sensor noise is a different shield: label it apart.
-      if (j.at("safety_shield").value("noise_margin_factor", 0.0) > 0.0) d.agent += "+noise";
-    }
-    if (j.contains("rotation_shim") && !j.at("rotation_shim").is_null()) d.agent += "+shim";
-    if (j.contains("back_up") && !j.at("back_up").is_null()) {
-      d.agent += "+backup";
-      // One that waits longer for people before backing up is a different recovery.
-      if (j.at("back_up").value("people_wait_s", 0.0) > 0.0) d.agent += "+wait";
-    }
+    // Runs behind deployment layers are a different setting from the paper's: each
+    // layer's label goes on the agent's name.
+    d.agent += layer_labels(j);
     d.scenario = j.at("scenario").get<std::string>();
     d.scenario_source = j.value("scenario_source", std::string());
     d.episodes = j.at("episodes").get<int>();
