@@ -104,8 +104,8 @@ Canvas corridor() {
   c.block(22.0, 12.5, 23.0, 13.0);  // a cabinet
   // A pillar in the connection, leaving a 2.3 m passage beside the long wall's end: the
   // collision footprint is 1.2 m wide and the scan noise reaches ~0.15 m (3 sigma), so
-  // in the 1.3-1.4 m gaps either side of it (as it stood until 2026-12-18) a robot
-  // driving dead straight through the middle crashed most of the time.
+  // in 1.3-1.4 m gaps either side of a pillar in the middle a robot driving dead
+  // straight through crashed most of the time.
   c.block(32.5, 6.5, 33.3, 7.3);
   c.border();
   return c;
@@ -135,8 +135,8 @@ Canvas building() {
     c.clear(door, 12.3, door + 1.8, 12.7);  // south rooms
     c.clear(door, 15.3, door + 1.8, 15.7);  // north rooms
     // Furniture: a desk block in each room. The north rooms' desks stand against the
-    // east wall: centred across the room (as until 2026-12-18) the one in the goal's
-    // office left 1.4 m and 1.1 m beside it for the 1.2 m wide collision footprint.
+    // east wall: centred across the room, the one in the goal's office left 1.4 m and
+    // 1.1 m beside it for the 1.2 m wide collision footprint.
     c.block(rooms[i] + 1.2, 4.0, rooms[i] + 2.6, 7.0);
     c.block(ends[i] - 2.5, 21.0, ends[i], 22.2);
   }

@@ -51,8 +51,8 @@ struct PedestrianConfig {
   /// Hard rule on top of the crowd model, as for walls: a person never steps to where
   /// their disc would come within robot_keep_out_margin of this rectangle of the robot
   /// (its collision footprint) and slides along it instead, so a robot that stands
-  /// still is never walked into. Off: the crowd of the results measured before
-  /// 2026-12-17 (scenario `human_keep_out_of_robot`).
+  /// still is never walked into. Off: people walk into a standing robot, as in our
+  /// earliest results (scenario `human_keep_out_of_robot`).
   bool keep_out_of_robot = true;
   Rect robot_keep_out = RobotConfig{}.collision;
   /// m kept between a person's disc and that rectangle: three times the largest scan-noise
