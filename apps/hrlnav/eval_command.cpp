@@ -68,6 +68,11 @@ void add_eval_command(CLI::App& app) {
       fmt::print("  min gap to pedestrians {:.2f} m, personal-space intrusions {:.2f} per episode\n",
                  s.min_pedestrian_distance_m.mean, s.personal_space_intrusions.mean);
     }
+    for (std::size_t i = 0; i < run.explanation_names.size() && i < s.explanation.size(); ++i) {
+      fmt::print("  {:<10} {:.3f} ± {:.3f}", run.explanation_names[i], s.explanation[i].mean, s.explanation[i].std);
+      if (i < s.explanation_at_bound.size()) fmt::print("  (at a bound {:.0f} % of steps)", 100 * s.explanation_at_bound[i]);
+      fmt::print("\n");
+    }
     if (!args->out.empty()) fmt::print("wrote {}/summary.json and episodes.csv\n", args->out);
   });
 }

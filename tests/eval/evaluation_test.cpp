@@ -77,6 +77,24 @@ TEST(Summarize, HandMadeEpisodes) {
   EXPECT_DOUBLE_EQ(s.collision_while_stopped.value, 0.0);
   run.episodes[3].collision_while_stopped = true;
   EXPECT_DOUBLE_EQ(summarize(run).collision_while_stopped.value, 0.25);
+  EXPECT_TRUE(s.explanation_at_bound.empty()) << "no range, no bound";
+}
+
+TEST(Summarize, TheShareOfStepsAnExplanationIsPinnedAtABound) {
+  // Range [0, 0.2]: within 0.002 of either end counts as at the bound.
+  EvalRun run;
+  run.explanation_names = {"a", "b"};
+  run.explanation_range = std::pair{0.0, 0.2};
+  EpisodeRecord r;
+  r.explanations = {{0.2, 0.1}, {0.199, 0.05}, {0.197, 0.0015}, {0.0, 0.003}};
+  run.episodes = {r};
+  const EvalSummary s = summarize(run);
+  ASSERT_EQ(s.explanation_at_bound.size(), 2U);
+  EXPECT_DOUBLE_EQ(s.explanation_at_bound[0], 0.75);  // 0.2, 0.199 and 0.0; not 0.197
+  EXPECT_DOUBLE_EQ(s.explanation_at_bound[1], 0.25);  // 0.0015
+  const nlohmann::json j = nlohmann::json::parse(summary_json(run, s));
+  EXPECT_DOUBLE_EQ(j.at("explanation").at("a").at("at_bound_share").get<double>(), 0.75);
+  EXPECT_EQ(j.at("explanation_range"), nlohmann::json::array({0.0, 0.2}));
 }
 
 std::string slurp(const fs::path& p) { return read_file(p); }

@@ -25,7 +25,7 @@ class ExplainingAgent : public Agent {
     return t;
   }
   std::optional<Explanation> explanation() const override {
-    return Explanation{{"crash", "progress", "forward", "rotation", "discomfort"}, last_};
+    return Explanation{{"crash", "progress", "forward", "rotation", "discomfort"}, last_, std::pair{0.0, 0.2}};
   }
   std::unique_ptr<Agent> clone() const override { return std::make_unique<ExplainingAgent>(*this); }
 

@@ -58,6 +58,16 @@ TEST(Report, FiguresTableOverlaysAndExplanations) {
   EXPECT_NE(md.find("| building | explaining | 3 |"), std::string::npos);
   // Straight drives into things: none of its crashes comes with the robot standing.
   EXPECT_NE(md.find("| mall | straight | 3 | 0 [0, 56] | 100 [44, 100] | 0 |"), std::string::npos) << md;
+  // The explanation table: one row per explaining run, the share at a bound in brackets;
+  // the progress value never changes (0.1) and is never at a bound.
+  EXPECT_NE(md.find("| scenario | agent | crash | progress | forward | rotation | discomfort |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| mall | explaining | 0."), std::string::npos) << md;
+  EXPECT_NE(md.find("| 0.100 ± 0.000 (0 %) |"), std::string::npos) << md;
+  ASSERT_EQ(runs[0].explanation_stats.size(), 5U);
+  for (const auto& stat : runs[0].explanation_stats) {
+    if (stat.name == "progress") EXPECT_DOUBLE_EQ(stat.at_bound_share, 0.0);
+    if (stat.name == "progress") EXPECT_DOUBLE_EQ(stat.mean, 0.1);
+  }
   EXPECT_EQ(files.written.size(), 8U);
 }
 

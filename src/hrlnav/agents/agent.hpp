@@ -17,6 +17,9 @@ namespace hrlnav {
 struct Explanation {
   std::vector<std::string> names;
   std::vector<double> values;
+  /// The range every value lies in, if it has one (the skill vector: [0, 0.2]), so
+  /// that results can tell a value pinned at a bound from one that adapts.
+  std::optional<std::pair<double, double>> range;
 };
 
 class Agent {

@@ -129,7 +129,10 @@ EvalRun evaluate(const Scenario& scenario, const Agent& agent, const EvalOptions
   NavEnv env(prototype);
   probe->reset(0);
   probe->act(env.reset(derive_seed(options.seed, 0, 0)));
-  if (auto ex = probe->explanation()) run.explanation_names = ex->names;
+  if (auto ex = probe->explanation()) {
+    run.explanation_names = ex->names;
+    run.explanation_range = ex->range;
+  }
   if (options.route) run.layers.push_back(route_guide_report(*options.route));
   for (LayerReport& l : layer_reports(*probe)) run.layers.push_back(std::move(l));
   return run;
@@ -208,6 +211,14 @@ EvalSummary summarize(const EvalRun& run) {
   s.mean_abs_turn_rad_s = describe(turning);
   s.goal_alignment = describe(alignment);
   for (const auto& v : expl) s.explanation.push_back(describe(v));
+  if (run.explanation_range) {
+    const auto [low, high] = *run.explanation_range;
+    const double near = 0.01 * (high - low);
+    for (const auto& v : expl) {
+      const auto pinned = std::count_if(v.begin(), v.end(), [&](double x) { return x <= low + near || x >= high - near; });
+      s.explanation_at_bound.push_back(v.empty() ? 0.0 : static_cast<double>(pinned) / static_cast<double>(v.size()));
+    }
+  }
   return s;
 }
 
@@ -256,8 +267,10 @@ std::string summary_json(const EvalRun& run, const EvalSummary& s) {
     nlohmann::json e = nlohmann::json::object();
     for (std::size_t i = 0; i < run.explanation_names.size() && i < s.explanation.size(); ++i) {
       e[run.explanation_names[i]] = to_json(s.explanation[i]);
+      if (i < s.explanation_at_bound.size()) e[run.explanation_names[i]]["at_bound_share"] = s.explanation_at_bound[i];
     }
     j["explanation"] = e;
+    if (run.explanation_range) j["explanation_range"] = {run.explanation_range->first, run.explanation_range->second};
   }
   return j.dump(2) + "\n";
 }

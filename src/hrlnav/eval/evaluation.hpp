@@ -59,6 +59,7 @@ struct EvalRun {
   std::string scenario_source;
   EvalOptions options;
   std::vector<std::string> explanation_names;  ///< empty if the agent does not explain
+  std::optional<std::pair<double, double>> explanation_range;  ///< Explanation::range
   /// The deployment layers it ran behind, as EpisodeResult::layers (settings; the
   /// counters are the episodes').
   std::vector<LayerReport> layers;
@@ -102,6 +103,9 @@ struct EvalSummary {
   Stat mean_abs_turn_rad_s;
   Stat goal_alignment;
   std::vector<Stat> explanation;  ///< per explanation value, over all steps
+  /// With an explanation range: per value, the share of steps within 1 % of the
+  /// range of either bound (a value pinned there does not adapt).
+  std::vector<double> explanation_at_bound;
 };
 EvalSummary summarize(const EvalRun& run);
 

@@ -81,7 +81,9 @@ Twist HrlAgent::act(const Observation& obs) {
 }
 
 std::optional<Explanation> HrlAgent::explanation() const {
-  return Explanation{{kSkillNames.begin(), kSkillNames.end()}, {last_skill_.begin(), last_skill_.end()}};
+  return Explanation{{kSkillNames.begin(), kSkillNames.end()},
+                     {last_skill_.begin(), last_skill_.end()},
+                     std::pair<double, double>{0.0, kSkillWeightMax}};
 }
 
 std::unique_ptr<Agent> make_navigation_agent(const std::string& spec, const AgentContext& context) {

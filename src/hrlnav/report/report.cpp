@@ -212,6 +212,56 @@ std::string layer_labels(const nlohmann::json& j) {
   return labels;
 }
 
+// How each agent's explanation varied: mean ± std per value over all steps, and the
+// share of steps pinned at a bound of its range (a value that never leaves its bound
+// explains nothing).
+std::string explanation_table(const std::vector<EvalData>& runs, const std::vector<std::string>& scenarios,
+                              const std::vector<std::string>& agents) {
+  // Columns in the agent's own order (explanations.csv), else summary.json's.
+  std::vector<std::string> names;
+  for (const EvalData& r : runs) {
+    if (!names.empty() || r.explanation_stats.empty()) continue;
+    names = r.explanation_names;
+    if (names.empty()) {
+      for (const auto& s : r.explanation_stats) names.push_back(s.name);
+    }
+  }
+  if (names.empty()) return "";
+  std::ostringstream md;
+  md << "\n| scenario | agent |";
+  for (const auto& n : names) md << ' ' << n << " |";
+  md << "\n| --- | --- |";
+  for (std::size_t i = 0; i < names.size(); ++i) md << " --- |";
+  md << '\n';
+  for (const std::string& sc : scenarios) {
+    for (const std::string& a : agents) {
+      const EvalData* r = find_run(runs, sc, a);
+      if (r == nullptr || r->explanation_stats.empty()) continue;
+      bool varies = false;
+      for (const auto& s : r->explanation_stats) varies = varies || s.std > 0.0;
+      if (!varies) continue;  // a fixed skill
+      md << "| " << sc << " | " << a << " |";
+      for (const auto& n : names) {
+        const auto it = std::find_if(r->explanation_stats.begin(), r->explanation_stats.end(),
+                                     [&](const auto& s) { return s.name == n; });
+        char b[96] = "–";
+        if (it != r->explanation_stats.end()) {
+          if (it->at_bound_share >= 0.0) {
+            std::snprintf(b, sizeof b, "%.3f ± %.3f (%.0f %%)", it->mean, it->std, 100 * it->at_bound_share);
+          } else {
+            std::snprintf(b, sizeof b, "%.3f ± %.3f", it->mean, it->std);
+          }
+        }
+        md << ' ' << b << " |";
+      }
+      md << '\n';
+    }
+  }
+  md << "\nExplanations: mean ± standard deviation of each value over every step; in brackets the "
+        "share of steps within 1 % of its range from a bound (a value pinned there does not adapt).\n";
+  return md.str();
+}
+
 }  // namespace
 
 EvalData load_eval_dir(const std::filesystem::path& dir) {
@@ -237,6 +287,16 @@ EvalData load_eval_dir(const std::filesystem::path& dir) {
     d.wall_time_s = j.value("wall_time_s", 0.0);
   } catch (const nlohmann::json::exception& e) {
     throw InputError(source, "agent/scenario/episodes", std::string("missing or malformed: ") + e.what());
+  }
+  if (j.contains("explanation") && j.at("explanation").is_object()) {
+    try {
+      for (const auto& [name, stat] : j.at("explanation").items()) {
+        d.explanation_stats.push_back(
+            {name, stat.at("mean").get<double>(), stat.at("std").get<double>(), stat.value("at_bound_share", -1.0)});
+      }
+    } catch (const nlohmann::json::exception& e) {
+      throw InputError(source, "explanation", std::string("malformed: ") + e.what());
+    }
   }
   d.success = rate(j, "success_rate", source);
   d.collision = rate(j, "collision_rate", source);
@@ -384,6 +444,7 @@ ReportFiles make_report(const std::vector<EvalData>& runs, const std::filesystem
           "Standing: episodes that ended in a crash with the robot standing still (something moved into it); "
           "with pedestrians: in a crash with a pedestrian (the rest hit the map); – for evaluations from "
           "before that was recorded.\n";
+    md << explanation_table(runs, scenarios, agents);
     write_file_atomically(out / "results.md", md.str());
     files.written.push_back(out / "results.md");
   }

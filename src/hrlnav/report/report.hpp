@@ -38,6 +38,15 @@ struct EvalData {
   std::vector<std::vector<PoseContext>> contexts;    ///< per episode, per pose (empty in older folders)
   std::vector<std::string> explanation_names;
   std::vector<std::vector<std::vector<double>>> explanations;  ///< per episode, per step
+  /// From summary.json, per explanation value over all steps: mean, std, and the share
+  /// of steps at a bound of its range (negative where the agent gave no range).
+  struct ExplanationStat {
+    std::string name;
+    double mean = 0.0;
+    double std = 0.0;
+    double at_bound_share = -1.0;
+  };
+  std::vector<ExplanationStat> explanation_stats;
 };
 
 /// The agent's name in tables and legends: its spec with every file part reduced
