@@ -279,7 +279,15 @@ TEST(Scenario, ValidationErrorsNameTheKey) {
   expect_error(outdoor("human_turn_back_when_stuck: 3\n"), "human_turn_back_when_stuck");
   expect_error(outdoor("max_steps: 0\n"), "max_steps");
   expect_error(outdoor("end_on_crash: maybe\n"), "end_on_crash");
+  expect_error(outdoor("scan_noise_max: -0.01\n"), "scan_noise_max");
+  expect_error(outdoor("scan_noise_max: loud\n"), "scan_noise_max");
   expect_error("map: {generate: {type: indoor}}\nrobot: [\n", "yaml");
+}
+
+TEST(Scenario, TheScanNoiseCanBeSetOrSwitchedOff) {
+  EXPECT_DOUBLE_EQ(parse_scenario(outdoor(""), "test.yaml", kData).env.noise_std_max, 0.05);  // the paper's
+  EXPECT_DOUBLE_EQ(parse_scenario(outdoor("scan_noise_max: 0\n"), "test.yaml", kData).env.noise_std_max, 0.0);
+  EXPECT_DOUBLE_EQ(parse_scenario(outdoor("scan_noise_max: 0.02\n"), "test.yaml", kData).env.noise_std_max, 0.02);
 }
 
 TEST(Scenario, SizesPastTheirBoundsAreRefusedByName) {

@@ -280,7 +280,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source,
   if (!root.IsMap()) r.fail("", "a scenario must be a mapping of keys to values");
   r.only_keys(root, "", {"name", "map", "robot", "humans", "human_speed", "human_robot_clearance",
                          "human_keep_out_of_robot", "human_turn_back_when_stuck", "max_steps",
-                         "end_on_crash", "planning_inflation"});
+                         "end_on_crash", "planning_inflation", "scan_noise_max"});
   Scenario s;
   s.source = source;
   s.name = root["name"] ? r.text(root["name"], "name") : std::filesystem::path(source).stem().string();
@@ -316,6 +316,10 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source,
     if (s.env.max_steps < 1 || s.env.max_steps > kMaxSteps) r.fail("max_steps", "must be in 1-1000000");
   }
   if (root["end_on_crash"]) s.env.end_on_crash = r.boolean(root["end_on_crash"], "end_on_crash");
+  if (root["scan_noise_max"]) {
+    s.env.noise_std_max = r.number(root["scan_noise_max"], "scan_noise_max");
+    if (s.env.noise_std_max < 0.0 || s.env.noise_std_max > 1.0) r.fail("scan_noise_max", "must lie in [0, 1] m");
+  }
   validate_fixed_world(r, s);
   return s;
 }
