@@ -67,6 +67,8 @@ if(HRLNAV_ROS)
   add_subdirectory(ros)
 endif()
 add_subdirectory(apps/hrlnav)
+# The binary looks for its data in ../share/hrlnav beside it (hrlnav/core/install_paths.hpp).
+install(DIRECTORY configs worlds models DESTINATION share/hrlnav)
 
 if(HRLNAV_BUILD_TESTS)
   enable_testing()

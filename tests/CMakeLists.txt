@@ -37,6 +37,11 @@ hrlnav_test(agents SOURCES agents/agent_test.cpp agents/dwa_test.cpp agents/safe
 hrlnav_test(eval SOURCES eval/episode_test.cpp eval/evaluation_test.cpp DEPS hrlnav::eval hrlnav::crowd nlohmann_json::nlohmann_json)
 hrlnav_test(report SOURCES report/report_test.cpp report/notable_moments_test.cpp DEPS hrlnav::report hrlnav::eval)
 
+# Installed under a prefix, the binary finds its worlds and models there, from any directory.
+add_test(NAME cli.installed_binary_finds_its_data COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR}
+  -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/installed -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)
+set_tests_properties(cli.installed_binary_finds_its_data PROPERTIES TIMEOUT 120
+  PASS_REGULAR_EXPRESSION "mall: 1 episodes of 'hrl:models/high.pt:models/skills.pt'")
 add_test(NAME cli.sim_corridor_random COMMAND hrlnav sim --scenario corridor --agent random --episodes 2 --seed 1
   --gif ${CMAKE_CURRENT_BINARY_DIR}/cli_corridor.gif --png ${CMAKE_CURRENT_BINARY_DIR}/cli_corridor.png)
 set_tests_properties(cli.sim_corridor_random PROPERTIES PASS_REGULAR_EXPRESSION "corridor: 2 episodes of 'random'")

@@ -5,6 +5,7 @@
 #include <torch/torch.h>
 
 #include "hrlnav/core/error.hpp"
+#include "hrlnav/core/install_paths.hpp"
 #include "hrlnav/skills/skill_agent.hpp"
 
 namespace hrlnav {
@@ -48,7 +49,7 @@ std::shared_ptr<const learn::Policy> load_matching_low_level(const learn::Policy
       if (std::filesystem::exists(beside)) file = beside;
     }
   }
-  auto low = std::make_shared<const learn::Policy>(learn::Policy::load(file));
+  auto low = std::make_shared<const learn::Policy>(learn::Policy::load(installed_or_given(file)));
   const std::string expected = info.at("low_fingerprint").get<std::string>();
   if (low->fingerprint() != expected) {
     throw InputError(source, "info.low_fingerprint",
@@ -94,7 +95,7 @@ std::unique_ptr<Agent> make_navigation_agent(const std::string& spec, const Agen
       throw std::invalid_argument("agent '" + spec + "': expected skill:POLICY_FILE:SKILL");
     }
     const SkillVector skill = parse_skill(rest.substr(colon + 1));
-    auto policy = std::make_shared<const learn::Policy>(learn::Policy::load(rest.substr(0, colon)));
+    auto policy = std::make_shared<const learn::Policy>(learn::Policy::load(installed_or_given(rest.substr(0, colon))));
     return std::make_unique<SkillAgent>(std::move(policy), skill, spec, context.lidar.rays);
   }
   if (spec.rfind("hrl:", 0) == 0) {
@@ -103,7 +104,7 @@ std::unique_ptr<Agent> make_navigation_agent(const std::string& spec, const Agen
     const std::size_t colon = rest.find(':');
     const std::string high_file = rest.substr(0, colon);
     const std::string low_file = colon == std::string::npos ? "" : rest.substr(colon + 1);
-    auto high = std::make_shared<const learn::Policy>(learn::Policy::load(high_file));
+    auto high = std::make_shared<const learn::Policy>(learn::Policy::load(installed_or_given(high_file)));
     auto low = load_matching_low_level(*high, low_file);
     return std::make_unique<HrlAgent>(std::move(high), std::move(low), spec, context.lidar.rays);
   }

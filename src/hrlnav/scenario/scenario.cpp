@@ -13,6 +13,7 @@
 
 #include "hrlnav/core/file_reading.hpp"
 #include "hrlnav/core/error.hpp"
+#include "hrlnav/core/install_paths.hpp"
 #include "hrlnav/map/grid_planner.hpp"
 #include "hrlnav/map/ros_map.hpp"
 #include "hrlnav/scenario/yaml_reader.hpp"
@@ -336,10 +337,7 @@ Scenario training_scenario() {
   return s;
 }
 
-std::filesystem::path worlds_dir() {
-  if (const char* env = std::getenv("HRLNAV_WORLDS"); env != nullptr && *env != '\0') return env;
-  return HRLNAV_WORLDS_DIR;
-}
+std::filesystem::path worlds_dir() { return data_dir("HRLNAV_WORLDS", "worlds", HRLNAV_WORLDS_DIR); }
 
 std::vector<std::string> builtin_worlds() {
   std::vector<std::string> names;

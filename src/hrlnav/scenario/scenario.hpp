@@ -45,7 +45,8 @@ Scenario load_scenario(const std::filesystem::path& file, const MapSearchPath& m
 /// goal, 5-15 random pedestrians.
 Scenario training_scenario();
 
-/// Folder holding the built-in worlds: $HRLNAV_WORLDS if set, else the source tree's worlds/.
+/// Folder holding the built-in worlds: $HRLNAV_WORLDS if set, else an installed copy
+/// (PREFIX/share/hrlnav/worlds), else the source tree's worlds/.
 std::filesystem::path worlds_dir();
 
 /// The built-in worlds' names (the folders of worlds_dir() holding a scenario.yaml), sorted.

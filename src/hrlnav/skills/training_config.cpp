@@ -1,8 +1,7 @@
 #include "hrlnav/skills/training_config.hpp"
 
-#include <cstdlib>
-
 #include "hrlnav/core/file_reading.hpp"
+#include "hrlnav/core/install_paths.hpp"
 #include "hrlnav/scenario/yaml_reader.hpp"
 
 #ifndef HRLNAV_CONFIGS_DIR
@@ -11,10 +10,7 @@
 
 namespace hrlnav {
 
-std::filesystem::path configs_dir() {
-  if (const char* env = std::getenv("HRLNAV_CONFIGS"); env && *env) return env;
-  return HRLNAV_CONFIGS_DIR;
-}
+std::filesystem::path configs_dir() { return data_dir("HRLNAV_CONFIGS", "configs", HRLNAV_CONFIGS_DIR); }
 
 double her_ratio_for(const TrainingConfig& config, const std::string& phase) {
   return config.her_ratio.value_or(phase == "high" ? 0.8 : 0.0);

@@ -71,7 +71,8 @@ struct TrainingConfig {
 /// The share of relabelled goals for `phase` ("low" or "high"), defaults applied.
 double her_ratio_for(const TrainingConfig& config, const std::string& phase);
 
-/// The preset directory: $HRLNAV_CONFIGS if set, else the source tree's configs/.
+/// The preset directory: $HRLNAV_CONFIGS if set, else an installed copy
+/// (PREFIX/share/hrlnav/configs), else the source tree's configs/.
 std::filesystem::path configs_dir();
 
 /// `phase` is "low" or "high"; `name` a preset ("paper", "cpu": configs/<phase>_<name>.yaml)
