@@ -15,17 +15,19 @@ void add_map_command(CLI::App& app) {
   struct Args {
     std::string file;
     bool json = false;
-    bool unknown_is_free = false;
+    std::string unknown_as = "occupied";
     double scale = 1.0;
   };
   auto args = std::make_shared<Args>();
   info->add_option("file", args->file, "map YAML file")->required();
   info->add_flag("--json", args->json, "print JSON");
-  info->add_flag("--unknown-is-free", args->unknown_is_free, "keep unknown cells unknown instead of occupied");
+  info->add_option("--unknown-as", args->unknown_as, "read unknown cells as occupied (walls, as the scenarios do) or free")
+      ->check(CLI::IsMember({"occupied", "free"}))
+      ->capture_default_str();
   info->add_option("--resolution-scale", args->scale, "multiply the resolution")->check(CLI::PositiveNumber);
   info->callback([args] {
     MapLoadOptions options;
-    options.unknown_is_occupied = !args->unknown_is_free;
+    options.unknown_is_occupied = args->unknown_as == "occupied";
     options.resolution_scale = args->scale;
     const OccupancyGrid grid = load_ros_map(args->file, options);
     const auto counts = grid.counts();

@@ -160,10 +160,17 @@ TEST(Scenario, GeneratedWorldsTakeSlamLikeClutter) {
 
 TEST(Scenario, MapFileRelativeToTheScenario) {
   const Scenario s = parse_scenario(
-      "map: {file: small_map.yaml, resolution_scale: 2.0, origin: [0, 0], unknown_is_occupied: false}\n", "m.yaml", kData);
+      "map: {file: small_map.yaml, resolution_scale: 2.0, origin: [0, 0], unknown_as: free}\n", "m.yaml", kData);
   ASSERT_TRUE(s.env.fixed_map);
   EXPECT_DOUBLE_EQ(s.env.fixed_map->resolution(), 1.0);
   EXPECT_EQ(s.env.fixed_map->counts().unknown, 1U);
+  const Scenario occupied = parse_scenario("map: {file: small_map.yaml, unknown_as: occupied}\n", "m.yaml", kData);
+  EXPECT_EQ(occupied.env.fixed_map->counts().unknown, 0U);
+}
+
+TEST(Scenario, UnknownCellsAreOccupiedOrFreeAndNothingElse) {
+  expect_error("map: {file: small_map.yaml, unknown_as: lava}\n", "map.unknown_as");
+  expect_error("map: {file: small_map.yaml, unknown_is_occupied: false}\n", "map.unknown_is_occupied");
 }
 
 /// Sets an environment variable for the lifetime of the object.

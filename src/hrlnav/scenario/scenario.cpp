@@ -55,7 +55,8 @@ std::filesystem::path find_map(const std::filesystem::path& name, const YamlRead
 
 void parse_map(const YAML::Node& node, const YamlReader& r, const std::filesystem::path& base_dir,
                const MapSearchPath& map_path, Scenario& s) {
-  r.only_keys(node, "map", {"file", "resolution_scale", "origin", "unknown_is_occupied", "generate"});
+  if (node["unknown_is_occupied"]) r.fail("map.unknown_is_occupied", "renamed: use unknown_as: occupied or free");
+  r.only_keys(node, "map", {"file", "resolution_scale", "origin", "unknown_as", "generate"});
   if (node["generate"]) {
     if (node["file"]) r.fail("map", "give either 'file' or 'generate', not both");
     const YAML::Node gen = node["generate"];
@@ -131,7 +132,11 @@ void parse_map(const YAML::Node& node, const YamlReader& r, const std::filesyste
     }
   }
   if (node["origin"]) options.origin = r.point(node["origin"], "map.origin");
-  if (node["unknown_is_occupied"]) options.unknown_is_occupied = r.boolean(node["unknown_is_occupied"], "map.unknown_is_occupied");
+  if (node["unknown_as"]) {
+    const std::string as = r.text(node["unknown_as"], "map.unknown_as");
+    if (as != "occupied" && as != "free") r.fail("map.unknown_as", "expected occupied or free, got '" + as + "'");
+    options.unknown_is_occupied = as == "occupied";
+  }
   std::filesystem::path file = r.text(node["file"], "map.file");
   if (file.is_relative()) {
     file = find_map(file, r, map_path, base_dir);
