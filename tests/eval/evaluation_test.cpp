@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -41,9 +42,14 @@ TEST(Stats, DescribeMeanStdAndStudentInterval) {
   const Stat s = describe({1, 2, 3, 4});
   EXPECT_DOUBLE_EQ(s.mean, 2.5);
   EXPECT_NEAR(s.std, 1.2909944, 1e-6);
-  EXPECT_NEAR(s.ci95, 3.182 * 1.2909944 / 2.0, 1e-6);
+  EXPECT_NEAR(s.ci95, 3.182446 * 1.2909944 / 2.0, 1e-5);
   EXPECT_EQ(describe({}).n, 0);
   EXPECT_EQ(describe({7}).ci95, 0.0);
+  // 41 samples (40 degrees of freedom): t = 2.0211, where a table that jumps from 30 to 60 says 2.000.
+  std::vector<double> xs;
+  for (int i = 0; i < 41; ++i) xs.push_back(i % 2 == 0 ? 1.0 : -1.0);
+  const Stat many = describe(xs);
+  EXPECT_NEAR(many.ci95 / (many.std / std::sqrt(41.0)), 2.0211, 1e-4);
 }
 
 TEST(Summarize, HandMadeEpisodes) {

@@ -4,6 +4,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <string>
+#include <vector>
 
 #include <torch/torch.h>
 
@@ -54,6 +57,27 @@ std::filesystem::path temp_dir(const std::string& name) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
+}
+
+TEST(Sac, ABadSettingIsRefusedByName) {
+  const std::vector<std::pair<std::function<void(SacConfig&)>, std::string>> cases = {
+      {[](SacConfig& c) { c.batch_size = 0; }, "batch_size"},
+      {[](SacConfig& c) { c.gamma = 1.5; }, "gamma"},
+      {[](SacConfig& c) { c.tau = 0; }, "tau"},
+      {[](SacConfig& c) { c.initial_alpha = -1; }, "initial_alpha"},
+      {[](SacConfig& c) { c.anchor_weight = -1; }, "anchor_weight"},
+      {[](SacConfig& c) { c.anchor_decay_updates = -1; }, "anchor_decay_updates"},
+  };
+  for (const auto& [spoil, field] : cases) {
+    SacConfig c = small_config();
+    spoil(c);
+    try {
+      Sac sac(kObs, 2, c, 1);
+      ADD_FAILURE() << field << " accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("SAC: " + field + " must be"), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(Sac, EntropyTuningMovesAlphaTowardsTheTarget) {

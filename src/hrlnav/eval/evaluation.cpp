@@ -9,6 +9,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include <boost/math/distributions/students_t.hpp>
+
 #include "hrlnav/core/atomic_file.hpp"
 #include "hrlnav/core/progress.hpp"
 #include "hrlnav/core/thread_pool.hpp"
@@ -84,13 +86,11 @@ EpisodeRecord run_recorded(const NavEnv& prototype, const Agent& agent_prototype
   return rec;
 }
 
+/// Two-sided 95 % quantile of Student's t with `dof` degrees of freedom.
 double t95(int dof) {
-  static constexpr double kTable[] = {12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228,
-                                      2.201,  2.179, 2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086,
-                                      2.080,  2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048, 2.045, 2.042};
   if (dof < 1) return 0.0;
-  if (dof <= 30) return kTable[dof - 1];
-  return dof <= 60 ? 2.000 : (dof <= 120 ? 1.980 : 1.960);
+  const boost::math::students_t t(static_cast<double>(dof));
+  return boost::math::quantile(boost::math::complement(t, 0.025));
 }
 
 std::string csv_escape(const std::string& s) {

@@ -56,11 +56,15 @@ Sac::Sac(ObservationShape obs, int action_dim, SacConfig config, std::uint64_t s
       actor_(1, obs, obs.feature_dim, 2 * action_dim, config.network),
       critic_(2, obs, obs.feature_dim + action_dim, 1, config.network),
       target_critic_(2, obs, obs.feature_dim + action_dim, 1, config.network) {
-  if (config.batch_size < 1 || config.gamma < 0 || config.gamma > 1 || config.tau <= 0 || config.tau > 1 ||
-      config.initial_alpha <= 0 || config.anchor_weight < 0 || config.anchor_decay_updates < 0) {
-    throw std::invalid_argument(
-        "SAC: batch_size >= 1, gamma in [0, 1], tau in (0, 1], initial_alpha > 0, anchor_weight >= 0, anchor_decay_updates >= 0 required");
-  }
+  const auto require = [](bool ok, const char* field, const char* rule) {
+    if (!ok) throw std::invalid_argument(std::string("SAC: ") + field + " must be " + rule);
+  };
+  require(config.batch_size >= 1, "batch_size", ">= 1");
+  require(config.gamma >= 0 && config.gamma <= 1, "gamma", "in [0, 1]");
+  require(config.tau > 0 && config.tau <= 1, "tau", "in (0, 1]");
+  require(config.initial_alpha > 0, "initial_alpha", "> 0");
+  require(config.anchor_weight >= 0, "anchor_weight", ">= 0");
+  require(config.anchor_decay_updates >= 0, "anchor_decay_updates", ">= 0");
   Rng rng(seed);
   actor_->initialise(rng);
   critic_->initialise(rng);
