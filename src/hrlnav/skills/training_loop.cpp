@@ -182,320 +182,414 @@ std::vector<Twist> twists_from_actions(const ObservationEncoding& encoding, cons
   return twists;
 }
 
-TrainSummary run_training(TrainingTask& task, const TrainingConfig& config, const Scenario& scenario,
-                          const TrainOptions& options) {
+namespace {
+
+/// The torch runtime set up and the output folder made, before anything else is built.
+torch::Device prepare_runtime(const TrainingConfig& config, const TrainOptions& options) {
   learn::configure_runtime(config.threads);
-  const torch::Device device = learn::parse_device(options.device);
   std::filesystem::create_directories(options.out);
-  RunCheckpoints checkpoints(options.out);
-  checkpoints.clean();  // what a killed run left half-written
-  const std::filesystem::path policy_file = options.out / "policy.pt";
-  const std::filesystem::path best_file = options.out / "policy_best.pt";
+  return learn::parse_device(options.device);
+}
 
-  const NavEnv prototype = scenario.make_env();
-  const int rays = prototype.config().lidar.rays;
-  const int features_n = task.feature_dim();
-  const int achieved_n = task.achieved_dim();
-  const int actions_n = task.action_dim();
-
-  learn::Sac sac({rays, features_n}, actions_n, config.sac, derive_seed(options.seed, 1), device);
-  learn::ReplayBuffer buffer({rays, features_n, actions_n, achieved_n}, config.replay_capacity, config.envs);
-  Rng rng(derive_seed(options.seed, 2));
-  TrainingMetrics metrics(options.out / "metrics.csv");
-  TrainSummary summary;
-  RunPosition position;
-  double wall_before = 0;  // training time of the run before a resume
-  std::string init_policy;  // the policy a fine-tuning run started from (kept across resumes)
-  BestEvaluation best;
-  EpochStats stats;
-  std::optional<nlohmann::json> saved_envs;  // where the environments stood (exact resume)
-  std::string resumed_from;
-  if (options.resume) {
-    const std::optional<RunCheckpoints::Generation> generation = checkpoints.current();
-    if (!generation) throw InputError((options.out / "checkpoint").string(), "file", "nothing to resume from");
-    resumed_from = generation->state.string();
-    const nlohmann::json state = sac.load(generation->state);
-    try {
-      position.epoch = state.at("epochs_done").get<int>();
-      summary.env_steps = state.at("env_steps").get<std::int64_t>();
-      wall_before = state.value("wall_time_s", 0.0);
-    } catch (const nlohmann::json::exception&) {
-      throw InputError(resumed_from, "state", "missing epochs_done or env_steps");
+/// One training run of either phase: its state, restored or new, and the steps of an
+/// epoch (collect, update, evaluate, checkpoint).
+class TrainingRun {
+ public:
+  TrainingRun(TrainingTask& task, const TrainingConfig& config, const Scenario& scenario, const TrainOptions& options)
+      : task_(task),
+        config_(config),
+        scenario_(scenario),
+        options_(options),
+        device_(prepare_runtime(config, options)),
+        checkpoints_(options.out),
+        policy_file_(options.out / "policy.pt"),
+        best_file_(options.out / "policy_best.pt"),
+        prototype_(scenario.make_env()),
+        rays_(prototype_.config().lidar.rays),
+        features_n_(task.feature_dim()),
+        achieved_n_(task.achieved_dim()),
+        actions_n_(task.action_dim()),
+        sac_({rays_, features_n_}, actions_n_, config.sac, derive_seed(options.seed, 1), device_),
+        buffer_({rays_, features_n_, actions_n_, achieved_n_}, config.replay_capacity, config.envs),
+        rng_(derive_seed(options.seed, 2)),
+        metrics_(options.out / "metrics.csv"),
+        threads_(std::max(1, torch::get_num_threads())),
+        envs_(prototype_, config.envs, {threads_, true}),
+        tracks_(static_cast<std::size_t>(config.envs)),
+        signal_(static_cast<std::size_t>(config.envs) * static_cast<std::size_t>(rays_)),
+        features_(static_cast<std::size_t>(config.envs) * static_cast<std::size_t>(features_n_)),
+        achieved_(static_cast<std::size_t>(config.envs) * static_cast<std::size_t>(achieved_n_)),
+        policy_info_(task.policy_info()) {
+    checkpoints_.clean();  // what a killed run left half-written
+    // `threads: 0` (all cores): the updates' thread count follows the machine's load.
+    // So does the actor's while collecting (16 ms a call on 2 threads beside a busy
+    // process, 0.3 ms on 1).
+    if (config.threads == 0 && device_.is_cpu()) {
+      tuner_.emplace(threads_);
+      act_tuner_.emplace(threads_);
     }
-    rng = rng_from_json(state.value("rng", nlohmann::json()), resumed_from);
-    init_policy = state.value("init_policy", "");
+  }
+
+  TrainSummary train() {
+    if (options_.resume) {
+      resume();
+    } else {
+      start_new();
+    }
+    const int first_epoch = position_.epoch;
+    summary_.epochs_done = position_.epoch;
+    summary_.updates = sac_.updates();
+    summary_.replay_transitions = buffer_.transitions();
+    summary_.wall_time_s = wall_before_;
+    ProgressLine progress("train " + task_.phase(), config_.epochs, "epochs", options_.progress ? stderr : nullptr);
+    progress.resume_from(first_epoch);
+    start_ = Clock::now();
+    apply_goal_range(position_.epoch);  // before the first episodes are sampled
+    prepare_environments();
+
+    for (int epoch = position_.epoch; epoch < config_.epochs; ++epoch) {
+      const bool midway = epoch == position_.epoch && (position_.round > 0 || position_.update > 0);
+      if (epoch > first_epoch) apply_goal_range(epoch);
+      if (!midway) stats_ = EpochStats{};
+      check_disk_space();
+      const int rounds = (config_.steps_per_epoch + config_.envs - 1) / config_.envs;
+      const int round = collect(midway ? position_.round : 0, rounds);
+      const int update = round == rounds ? train_critics_and_actor(midway ? position_.update : 0) : 0;
+      summary_.updates = sac_.updates();
+      summary_.replay_transitions = buffer_.transitions();
+      summary_.wall_time_s = wall_before_ + seconds_since(start_);
+      const bool epoch_complete =
+          round == rounds && (update == config_.updates_per_epoch || summary_.env_steps < config_.warmup_steps);
+      if (!epoch_complete) {
+        // Stopped at a step or an update: the checkpoint records where, and a resume
+        // continues from there, as if the run had never stopped.
+        sac_.save_policy(policy_file_, policy_info_);
+        save_all({epoch, round, update}, stats_);
+        summary_.interrupted = true;
+        break;
+      }
+      end_epoch(epoch);
+      progress.advance();
+    }
+    progress.finish();
+    metrics_.plot(options_.out);  // also after a resume with nothing left to do
+    summary_.best_eval_epoch = best_.epoch;
+    summary_.best_eval_success = best_.success;
+    return summary_;
+  }
+
+ private:
+  /// Everything the current checkpoint holds, so that the run goes on as if it had never stopped.
+  void resume() {
+    const std::optional<RunCheckpoints::Generation> generation = checkpoints_.current();
+    if (!generation) throw InputError((options_.out / "checkpoint").string(), "file", "nothing to resume from");
+    resumed_from_ = generation->state.string();
+    const nlohmann::json state = sac_.load(generation->state);
+    try {
+      position_.epoch = state.at("epochs_done").get<int>();
+      summary_.env_steps = state.at("env_steps").get<std::int64_t>();
+      wall_before_ = state.value("wall_time_s", 0.0);
+    } catch (const nlohmann::json::exception&) {
+      throw InputError(resumed_from_, "state", "missing epochs_done or env_steps");
+    }
+    rng_ = rng_from_json(state.value("rng", nlohmann::json()), resumed_from_);
+    init_policy_ = state.value("init_policy", "");
     if (state.value("replay_saved", false)) {
       if (!std::filesystem::exists(generation->replay)) {
         throw InputError(generation->replay.string(), "file",
                          "the checkpoint was saved with its replay buffer, which is missing: resuming without it would "
                          "train on new data only (restore the file, or start a new run)");
       }
-      buffer.load(generation->replay);
+      buffer_.load(generation->replay);
     } else {
-      fmt::print(stderr, "warning: {}: saved without its replay buffer; resuming with an empty one\n", resumed_from);
+      fmt::print(stderr, "warning: {}: saved without its replay buffer; resuming with an empty one\n", resumed_from_);
     }
     if (state.contains("metrics_rows")) {
-      metrics.restore(state.at("metrics_rows").get<std::vector<std::string>>());
+      metrics_.restore(state.at("metrics_rows").get<std::vector<std::string>>());
     } else {
-      metrics.keep_rows_before(position.epoch);
+      metrics_.keep_rows_before(position_.epoch);
     }
     if (state.contains("best")) {
-      best = best_from_json(state.at("best"), resumed_from);
+      best_ = best_from_json(state.at("best"), resumed_from_);
       // The file is an output: damaged or gone, the next evaluation writes it again.
-      if (best.epoch > 0) {
+      if (best_.epoch > 0) {
         try {
-          (void)learn::Policy::load(best_file);
+          (void)learn::Policy::load(best_file_);
         } catch (const InputError& e) {
           fmt::print(stderr, "warning: {}; the next evaluation writes a new best policy\n", e.what());
-          best = BestEvaluation{};
+          best_ = BestEvaluation{};
         }
       }
     } else {
-      best = read_best(best_file);
+      best_ = read_best(best_file_);
     }
     if (state.contains("position") && state.contains("envs")) {
-      position = position_from_json(state.at("position"), resumed_from);
-      stats = EpochStats::from_json(state.at("epoch_stats"), resumed_from);
-      saved_envs = state.at("envs");
+      position_ = position_from_json(state.at("position"), resumed_from_);
+      stats_ = EpochStats::from_json(state.at("epoch_stats"), resumed_from_);
+      saved_envs_ = state.at("envs");
     }
-  } else {
-    if (!options.init_policy.empty()) {
-      nlohmann::json loaded = sac.load_actor(options.init_policy);
+  }
+
+  void start_new() {
+    if (!options_.init_policy.empty()) {
+      nlohmann::json loaded = sac_.load_actor(options_.init_policy);
       loaded.erase("evaluation");  // a best-policy file says how it scored; the task is the same
-      if (loaded != task.policy_info()) {
-        throw InputError(options.init_policy.string(), "info", "the policy was trained for another phase or robot than this run");
+      if (loaded != task_.policy_info()) {
+        throw InputError(options_.init_policy.string(), "info", "the policy was trained for another phase or robot than this run");
       }
-      init_policy = options.init_policy.string();
+      init_policy_ = options_.init_policy.string();
     }
     // A previous run's (after the init above, which may have been read from it): this
     // run has not been evaluated yet.
-    std::filesystem::remove(best_file);
-    metrics.start_new();
+    std::filesystem::remove(best_file_);
+    metrics_.start_new();
   }
-  const int first_epoch = position.epoch;
-  summary.epochs_done = position.epoch;
-  summary.updates = sac.updates();
-  summary.replay_transitions = buffer.transitions();
-  summary.wall_time_s = wall_before;
 
-  ProgressLine progress("train " + task.phase(), config.epochs, "epochs", options.progress ? stderr : nullptr);
-  progress.resume_from(first_epoch);
-  const auto start = Clock::now();
-  double update_seconds = 0, collect_seconds = 0;
-  std::int64_t updates_timed = 0, steps_timed = 0;
-  std::vector<float> signal(static_cast<std::size_t>(config.envs) * static_cast<std::size_t>(rays));
-  std::vector<float> features(static_cast<std::size_t>(config.envs) * static_cast<std::size_t>(features_n));
-  std::vector<float> achieved(static_cast<std::size_t>(config.envs) * static_cast<std::size_t>(achieved_n));
-
-  // Environments run on across epochs, as in the reference.
-  const int threads = std::max(1, torch::get_num_threads());
-  VecEnv envs(prototype, config.envs, {threads, true});
-  // `threads: 0` (all cores): the updates' thread count follows the machine's load.
-  // So does the actor's while collecting (16 ms a call on 2 threads beside a busy
-  // process, 0.3 ms on 1).
-  std::optional<learn::ThreadTuner> tuner, act_tuner;
-  if (config.threads == 0 && device.is_cpu()) {
-    tuner.emplace(threads);
-    act_tuner.emplace(threads);
+  std::pair<double, double> goal_range(int epoch) const {
+    return goal_distance_range(config_.goal_curriculum, prototype_.config().min_goal_distance,
+                               prototype_.config().max_goal_distance, epoch);
   }
-  const auto goal_range = [&](int epoch) {
-    return goal_distance_range(config.goal_curriculum, prototype.config().min_goal_distance,
-                               prototype.config().max_goal_distance, epoch);
-  };
-  // The curriculum's range for an epoch's new episodes (off: the scenario's own).
-  const auto apply_goal_range = [&](int epoch) {
-    if (config.goal_curriculum.epochs == 0) return;
+
+  /// The curriculum's range for an epoch's new episodes (off: the scenario's own).
+  void apply_goal_range(int epoch) {
+    if (config_.goal_curriculum.epochs == 0) return;
     const auto [lo, hi] = goal_range(epoch);
-    envs.set_goal_distance_range(lo, hi);
-  };
-  apply_goal_range(position.epoch);  // before the first episodes are sampled
-  std::vector<EpisodeTrack> tracks(static_cast<std::size_t>(config.envs));
-  const auto fn = static_cast<std::size_t>(features_n), an = static_cast<std::size_t>(achieved_n);
-  const auto view = [&](std::size_t i) {
-    return learn::ObservationView{{signal.data() + i * rays, static_cast<std::size_t>(rays)},
-                                  {features.data() + i * fn, fn}, {achieved.data() + i * an, an}};
-  };
-  const auto encode = [&](std::size_t i, const Observation& o, const Pose2& pose) {
-    task.encoding().encode_scan(o, {signal.data() + i * rays, static_cast<std::size_t>(rays)});
-    task.encode(static_cast<int>(i), o, pose, {features.data() + i * fn, fn}, {achieved.data() + i * an, an});
-  };
-  if (saved_envs) {
-    // The episodes under way when the checkpoint was written, replayed to where they stood.
-    const std::vector<Observation> now = restore_envs(envs, task, tracks, *saved_envs, resumed_from);
-    for (std::size_t i = 0; i < tracks.size(); ++i) encode(i, now[i], envs.env(static_cast<int>(i)).pose());
-  } else {
+    envs_.set_goal_distance_range(lo, hi);
+  }
+
+  /// Environment i's slots in the batch buffers the actor reads.
+  std::span<float> signal_of(std::size_t i) { return {signal_.data() + i * rays_, static_cast<std::size_t>(rays_)}; }
+  std::span<float> features_of(std::size_t i) {
+    return {features_.data() + i * features_n_, static_cast<std::size_t>(features_n_)};
+  }
+  std::span<float> achieved_of(std::size_t i) {
+    return {achieved_.data() + i * achieved_n_, static_cast<std::size_t>(achieved_n_)};
+  }
+  learn::ObservationView view(std::size_t i) { return {signal_of(i), features_of(i), achieved_of(i)}; }
+
+  void encode(std::size_t i, const Observation& o, const Pose2& pose) {
+    task_.encoding().encode_scan(o, signal_of(i));
+    task_.encode(static_cast<int>(i), o, pose, features_of(i), achieved_of(i));
+  }
+
+  /// Environments run on across epochs, as in the reference.
+  void prepare_environments() {
+    if (saved_envs_) {
+      // The episodes under way when the checkpoint was written, replayed to where they stood.
+      const std::vector<Observation> now = restore_envs(envs_, task_, tracks_, *saved_envs_, resumed_from_);
+      for (std::size_t i = 0; i < tracks_.size(); ++i) encode(i, now[i], envs_.env(static_cast<int>(i)).pose());
+      return;
+    }
     // A fresh run, or one resumed from a checkpoint without its environments: new
     // episodes from seeds of the resume point.
-    const std::vector<Observation> first = envs.reset(derive_seed(options.seed, 3, static_cast<std::uint64_t>(position.epoch)));
-    for (std::size_t i = 0; i < tracks.size(); ++i) {
-      task.begin_episode(static_cast<int>(i), rng);
-      tracks[i].commands.clear();
-      encode(i, first[i], envs.env(static_cast<int>(i)).pose());
-      buffer.begin_episode(static_cast<int>(i), view(i));
+    const std::vector<Observation> first =
+        envs_.reset(derive_seed(options_.seed, 3, static_cast<std::uint64_t>(position_.epoch)));
+    for (std::size_t i = 0; i < tracks_.size(); ++i) {
+      task_.begin_episode(static_cast<int>(i), rng_);
+      tracks_[i].commands.clear();
+      encode(i, first[i], envs_.env(static_cast<int>(i)).pose());
+      buffer_.begin_episode(static_cast<int>(i), view(i));
     }
   }
 
-  const nlohmann::json policy_info = task.policy_info();
-  const auto save_all = [&](const RunPosition& at, const EpochStats& stats_at) {
-    nlohmann::json state = {{"phase", task.phase()},
-                            {"epochs_done", summary.epochs_done},
-                            {"env_steps", summary.env_steps},
-                            {"wall_time_s", summary.wall_time_s},
-                            {"seed", options.seed},
-                            {"rng", rng_to_json(rng)},
-                            {"replay_saved", config.save_replay},
-                            {"config", config.source},
-                            {"init_policy", init_policy},
-                            {"policy_info", policy_info},
+  void save_all(const RunPosition& at, const EpochStats& stats_at) {
+    nlohmann::json state = {{"phase", task_.phase()},
+                            {"epochs_done", summary_.epochs_done},
+                            {"env_steps", summary_.env_steps},
+                            {"wall_time_s", summary_.wall_time_s},
+                            {"seed", options_.seed},
+                            {"rng", rng_to_json(rng_)},
+                            {"replay_saved", config_.save_replay},
+                            {"config", config_.source},
+                            {"init_policy", init_policy_},
+                            {"policy_info", policy_info_},
                             {"position", position_to_json(at)},
                             {"epoch_stats", stats_at.to_json()},
-                            {"metrics_rows", metrics.rows()},
-                            {"best", best_to_json(best)},
-                            {"envs", envs_to_json(envs, task, tracks)}};
-    checkpoints.save([&](const RunCheckpoints::Generation& into) {
-      if (config.save_replay) buffer.save(into.replay);
-      sac.save(into.state, state);
+                            {"metrics_rows", metrics_.rows()},
+                            {"best", best_to_json(best_)},
+                            {"envs", envs_to_json(envs_, task_, tracks_)}};
+    checkpoints_.save([&](const RunCheckpoints::Generation& into) {
+      if (config_.save_replay) buffer_.save(into.replay);
+      sac_.save(into.state, state);
     });
-  };
-  // The next checkpoint needs about what the last one took: refuse to start work that
-  // could not be saved.
-  const auto check_disk_space = [&] {
+  }
+
+  /// The next checkpoint needs about what the last one took: refuse to start work that
+  /// could not be saved.
+  void check_disk_space() const {
     std::error_code ec;
-    const std::uintmax_t available = std::filesystem::space(options.out, ec).available;
-    const std::uintmax_t needed = checkpoints.current_bytes() + checkpoints.current_bytes() / 10 + (std::uintmax_t{64} << 20);
+    const std::uintmax_t available = std::filesystem::space(options_.out, ec).available;
+    const std::uintmax_t needed =
+        checkpoints_.current_bytes() + checkpoints_.current_bytes() / 10 + (std::uintmax_t{64} << 20);
     if (!ec && available < needed) {
       throw std::runtime_error(fmt::format(
           "{}: {} MB free on its disk, the next checkpoint needs about {} MB; free some space and run again with "
           "--resume (the last checkpoint is intact)",
-          options.out.string(), available >> 20, needed >> 20));
+          options_.out.string(), available >> 20, needed >> 20));
     }
-  };
-  const auto stop_requested = [&] { return options.stop != nullptr && options.stop->load(); };
+  }
 
-  for (int epoch = position.epoch; epoch < config.epochs; ++epoch) {
-    const bool midway = epoch == position.epoch && (position.round > 0 || position.update > 0);
-    if (epoch > first_epoch) apply_goal_range(epoch);
-    if (!midway) stats = EpochStats{};
-    check_disk_space();
-    if (act_tuner) act_tuner->reprobe();
+  bool stop_requested() const { return options_.stop != nullptr && options_.stop->load(); }
+
+  /// Steps every environment from `round` until `rounds` (or a stop); returns the round reached.
+  int collect(int round, int rounds) {
+    if (act_tuner_) act_tuner_->reprobe();
     const auto collect_start = Clock::now();
-    const int rounds = (config.steps_per_epoch + config.envs - 1) / config.envs;
-    int round = midway ? position.round : 0;
-    for (; round < rounds && !stop_requested(); ++round) {
-      const torch::Tensor s = torch::from_blob(signal.data(), {config.envs, rays}, torch::kFloat);
-      const torch::Tensor f = torch::from_blob(features.data(), {config.envs, features_n}, torch::kFloat);
-      torch::Tensor actions;
-      if (summary.env_steps < config.warmup_steps) {
-        actions = torch::empty({config.envs, actions_n});
-        for (std::int64_t k = 0; k < actions.numel(); ++k) actions.data_ptr<float>()[k] = static_cast<float>(rng.uniform(-1, 1));
-      } else {
-        const auto act = [&] { return sac.act(s, f, false, rng).contiguous(); };
-        actions = act_tuner ? act_tuner->run(act) : act();
-      }
-      const std::vector<Twist> commands = task.commands(actions, s, f);
-      const std::vector<StepResult> results = envs.step(commands);
-      for (std::size_t i = 0; i < results.size(); ++i) {
-        const StepResult& r = results[i];
-        EpisodeTrack& track = tracks[i];
-        const double reward = task.reward(static_cast<int>(i), r);
-        const bool over = r.terminated || r.truncated;
-        if (over) {
-          encode(i, envs.final_observations()[i], envs.final_poses()[i]);
-        } else {
-          encode(i, r.observation, envs.env(static_cast<int>(i)).pose());
-        }
-        const std::span<const float> action(actions.data_ptr<float>() + static_cast<std::int64_t>(i) * actions_n,
-                                            static_cast<std::size_t>(actions_n));
-        buffer.add_step(static_cast<int>(i), action, static_cast<float>(reward), task.terminal(r), view(i), over);
-        track.return_ += reward;
-        ++track.length;
-        track.commands.push_back(commands[i]);
-        if (over) {
-          stats.add_episode(track.return_, track.length, r.info.success, r.info.crash);
-          track = EpisodeTrack{};
-          task.begin_episode(static_cast<int>(i), rng);
-          encode(i, r.observation, envs.env(static_cast<int>(i)).pose());
-          buffer.begin_episode(static_cast<int>(i), view(i));
-        }
-      }
-      summary.env_steps += config.envs;
-    }
-    collect_seconds += seconds_since(collect_start);
-    steps_timed += static_cast<std::int64_t>(round - (midway ? position.round : 0)) * config.envs;
+    const int first_round = round;
+    for (; round < rounds && !stop_requested(); ++round) collect_round();
+    collect_seconds_ += seconds_since(collect_start);
+    steps_timed_ += static_cast<std::int64_t>(round - first_round) * config_.envs;
+    return round;
+  }
 
+  void collect_round() {
+    const torch::Tensor s = torch::from_blob(signal_.data(), {config_.envs, rays_}, torch::kFloat);
+    const torch::Tensor f = torch::from_blob(features_.data(), {config_.envs, features_n_}, torch::kFloat);
+    torch::Tensor actions;
+    if (summary_.env_steps < config_.warmup_steps) {
+      actions = torch::empty({config_.envs, actions_n_});
+      for (std::int64_t k = 0; k < actions.numel(); ++k) actions.data_ptr<float>()[k] = static_cast<float>(rng_.uniform(-1, 1));
+    } else {
+      const auto act = [&] { return sac_.act(s, f, false, rng_).contiguous(); };
+      actions = act_tuner_ ? act_tuner_->run(act) : act();
+    }
+    const std::vector<Twist> commands = task_.commands(actions, s, f);
+    const std::vector<StepResult> results = envs_.step(commands);
+    for (std::size_t i = 0; i < results.size(); ++i) {
+      const StepResult& r = results[i];
+      EpisodeTrack& track = tracks_[i];
+      const double reward = task_.reward(static_cast<int>(i), r);
+      const bool over = r.terminated || r.truncated;
+      if (over) {
+        encode(i, envs_.final_observations()[i], envs_.final_poses()[i]);
+      } else {
+        encode(i, r.observation, envs_.env(static_cast<int>(i)).pose());
+      }
+      const std::span<const float> action(actions.data_ptr<float>() + static_cast<std::int64_t>(i) * actions_n_,
+                                          static_cast<std::size_t>(actions_n_));
+      buffer_.add_step(static_cast<int>(i), action, static_cast<float>(reward), task_.terminal(r), view(i), over);
+      track.return_ += reward;
+      ++track.length;
+      track.commands.push_back(commands[i]);
+      if (over) {
+        stats_.add_episode(track.return_, track.length, r.info.success, r.info.crash);
+        track = EpisodeTrack{};
+        task_.begin_episode(static_cast<int>(i), rng_);
+        encode(i, r.observation, envs_.env(static_cast<int>(i)).pose());
+        buffer_.begin_episode(static_cast<int>(i), view(i));
+      }
+    }
+    summary_.env_steps += config_.envs;
+  }
+
+  /// The epoch's gradient steps from `update` (none during warm-up); returns the update reached.
+  int train_critics_and_actor(int update) {
+    if (summary_.env_steps < config_.warmup_steps) return update;
     const auto update_start = Clock::now();
-    int update = midway ? position.update : 0;
-    if (summary.env_steps >= config.warmup_steps && round == rounds) {
-      if (tuner) tuner->reprobe();  // each epoch: the machine's load may have changed
-      for (; update < config.updates_per_epoch && !stop_requested(); ++update) {
-        const bool train_actor = init_policy.empty() || sac.updates() >= config.critic_warmup_updates;
-        const auto step = [&] {
-          return sac.update(buffer.sample(config.sac.batch_size, rng, task.relabelling()), rng, train_actor);
-        };
-        stats.add_update(tuner ? tuner->run(step) : step());
-        ++updates_timed;
-      }
-      if (tuner) torch::set_num_threads(threads);  // what runs between tuned units (evaluation) keeps all of them
+    if (tuner_) tuner_->reprobe();  // each epoch: the machine's load may have changed
+    for (; update < config_.updates_per_epoch && !stop_requested(); ++update) {
+      const bool train_actor = init_policy_.empty() || sac_.updates() >= config_.critic_warmup_updates;
+      const auto step = [&] {
+        return sac_.update(buffer_.sample(config_.sac.batch_size, rng_, task_.relabelling()), rng_, train_actor);
+      };
+      stats_.add_update(tuner_ ? tuner_->run(step) : step());
+      ++updates_timed_;
     }
-    update_seconds += seconds_since(update_start);
-    summary.updates = sac.updates();
-    summary.replay_transitions = buffer.transitions();
-    summary.wall_time_s = wall_before + seconds_since(start);
-    const bool epoch_complete =
-        round == rounds && (update == config.updates_per_epoch || summary.env_steps < config.warmup_steps);
-    if (!epoch_complete) {
-      // Stopped at a step or an update: the checkpoint records where, and a resume
-      // continues from there, as if the run had never stopped.
-      sac.save_policy(policy_file, policy_info);
-      save_all({epoch, round, update}, stats);
-      summary.interrupted = true;
-      break;
-    }
-    // The epoch's policy, its evaluation and its metrics row first, the checkpoint
-    // last: a run killed in between resumes from the checkpoint before and redoes them.
-    summary.epochs_done = epoch + 1;
-    sac.save_policy(policy_file, policy_info);
+    if (tuner_) torch::set_num_threads(threads_);  // what runs between tuned units (evaluation) keeps all of them
+    update_seconds_ += seconds_since(update_start);
+    return update;
+  }
+
+  /// The epoch's policy, its evaluation and its metrics row first, the checkpoint
+  /// last: a run killed in between resumes from the checkpoint before and redoes them.
+  void end_epoch(int epoch) {
+    summary_.epochs_done = epoch + 1;
+    sac_.save_policy(policy_file_, policy_info_);
     double eval_success = -1, eval_crash = -1;
-    if (config.eval_every > 0 && ((epoch + 1) % config.eval_every == 0 || epoch + 1 == config.epochs)) {
-      const std::unique_ptr<Agent> agent = task.evaluation_agent(policy_file);
-      EvalOptions eo;
-      eo.episodes = config.eval_episodes;
-      eo.seed = derive_seed(options.seed, 4);  // the same episodes every time: comparable points on the curve
-      eo.progress = false;
-      const EvalSummary es = summarize(evaluate(scenario, *agent, eo));
-      eval_success = es.success.value;
-      eval_crash = es.collision.value;
-      summary.last_eval_success = eval_success;
-      if (best.beaten_by(eval_success, eval_crash)) {
-        best = {epoch + 1, eval_success, eval_crash};
-        nlohmann::json info = policy_info;
-        info["evaluation"] = {{"epoch", best.epoch}, {"success", best.success}, {"collision", best.collision},
-                              {"episodes", config.eval_episodes}};
-        sac.save_policy(best_file, info);  // the weights policy.pt got this epoch
-      }
+    if (config_.eval_every > 0 && ((epoch + 1) % config_.eval_every == 0 || epoch + 1 == config_.epochs)) {
+      std::tie(eval_success, eval_crash) = evaluate_epoch(epoch);
     }
-    summary.wall_time_s = wall_before + seconds_since(start);
-    summary.updates_per_s = updates_timed > 0 ? static_cast<double>(updates_timed) / update_seconds : 0;
-    summary.env_steps_per_s = steps_timed > 0 ? static_cast<double>(steps_timed) / collect_seconds : 0;
-    metrics.append(epoch + 1, summary.env_steps, summary.updates, stats, sac.alpha(), summary.updates_per_s,
-                   summary.env_steps_per_s, eval_success, eval_crash, summary.wall_time_s);
-    metrics.plot(options.out);
+    summary_.wall_time_s = wall_before_ + seconds_since(start_);
+    summary_.updates_per_s = updates_timed_ > 0 ? static_cast<double>(updates_timed_) / update_seconds_ : 0;
+    summary_.env_steps_per_s = steps_timed_ > 0 ? static_cast<double>(steps_timed_) / collect_seconds_ : 0;
+    metrics_.append(epoch + 1, summary_.env_steps, summary_.updates, stats_, sac_.alpha(), summary_.updates_per_s,
+                    summary_.env_steps_per_s, eval_success, eval_crash, summary_.wall_time_s);
+    metrics_.plot(options_.out);
     save_all({epoch + 1, 0, 0}, EpochStats{});
-    if (options.progress) {
+    if (options_.progress) {
       const auto [goal_lo, goal_hi] = goal_range(epoch);
       fmt::print(stderr, "\nepoch {}: return {:.2f}, success {:.2f}, crash {:.2f}{}, alpha {:.3f}, {:.1f} updates/s{}\n",
-                 epoch + 1, stats.mean_return(), stats.success_rate(), stats.crash_rate(),
-                 eval_success >= 0 ? fmt::format(", eval success {:.2f}", eval_success) : "", sac.alpha(),
-                 summary.updates_per_s,
-                 config.goal_curriculum.epochs > 0 ? fmt::format(", goals {:.1f}-{:.1f} m", goal_lo, goal_hi) : "");
+                 epoch + 1, stats_.mean_return(), stats_.success_rate(), stats_.crash_rate(),
+                 eval_success >= 0 ? fmt::format(", eval success {:.2f}", eval_success) : "", sac_.alpha(),
+                 summary_.updates_per_s,
+                 config_.goal_curriculum.epochs > 0 ? fmt::format(", goals {:.1f}-{:.1f} m", goal_lo, goal_hi) : "");
     }
-    progress.advance();
   }
-  progress.finish();
-  metrics.plot(options.out);  // also after a resume with nothing left to do
-  summary.best_eval_epoch = best.epoch;
-  summary.best_eval_success = best.success;
-  return summary;
+
+  /// Success and collision rates of this epoch's policy; the best so far is kept beside it.
+  std::pair<double, double> evaluate_epoch(int epoch) {
+    const std::unique_ptr<Agent> agent = task_.evaluation_agent(policy_file_);
+    EvalOptions eo;
+    eo.episodes = config_.eval_episodes;
+    eo.seed = derive_seed(options_.seed, 4);  // the same episodes every time: comparable points on the curve
+    eo.progress = false;
+    const EvalSummary es = summarize(evaluate(scenario_, *agent, eo));
+    summary_.last_eval_success = es.success.value;
+    if (best_.beaten_by(es.success.value, es.collision.value)) {
+      best_ = {epoch + 1, es.success.value, es.collision.value};
+      nlohmann::json info = policy_info_;
+      info["evaluation"] = {{"epoch", best_.epoch}, {"success", best_.success}, {"collision", best_.collision},
+                            {"episodes", config_.eval_episodes}};
+      sac_.save_policy(best_file_, info);  // the weights policy.pt got this epoch
+    }
+    return {es.success.value, es.collision.value};
+  }
+
+  TrainingTask& task_;
+  const TrainingConfig& config_;
+  const Scenario& scenario_;
+  const TrainOptions& options_;
+  torch::Device device_;
+  RunCheckpoints checkpoints_;
+  std::filesystem::path policy_file_;
+  std::filesystem::path best_file_;
+  NavEnv prototype_;
+  int rays_;
+  int features_n_;
+  int achieved_n_;
+  int actions_n_;
+  learn::Sac sac_;
+  learn::ReplayBuffer buffer_;
+  Rng rng_;
+  TrainingMetrics metrics_;
+  int threads_;
+  VecEnv envs_;
+  std::vector<EpisodeTrack> tracks_;
+  std::vector<float> signal_;
+  std::vector<float> features_;
+  std::vector<float> achieved_;
+  nlohmann::json policy_info_;
+  std::optional<learn::ThreadTuner> tuner_, act_tuner_;
+
+  TrainSummary summary_;
+  RunPosition position_;
+  double wall_before_ = 0;   // training time of the run before a resume
+  std::string init_policy_;  // the policy a fine-tuning run started from (kept across resumes)
+  BestEvaluation best_;
+  EpochStats stats_;
+  std::optional<nlohmann::json> saved_envs_;  // where the environments stood (exact resume)
+  std::string resumed_from_;
+  Clock::time_point start_;
+  double update_seconds_ = 0, collect_seconds_ = 0;
+  std::int64_t updates_timed_ = 0, steps_timed_ = 0;
+};
+
+}  // namespace
+
+TrainSummary run_training(TrainingTask& task, const TrainingConfig& config, const Scenario& scenario,
+                          const TrainOptions& options) {
+  TrainingRun run(task, config, scenario, options);
+  return run.train();
 }
 
 }  // namespace hrlnav
