@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "hrlnav/learn/networks.hpp"
 #include "learn_benchmarks.hpp"
 #include "sim_benchmarks.hpp"
 #include "skills_benchmarks.hpp"
@@ -99,7 +100,11 @@ void add_bench_command(CLI::App& app) {
     hrlnav::bench::register_skills_benchmarks();
     const CollectingReporter reporter = run_benchmarks(*min_time, ".*");
     const auto& spi = reporter.seconds_per_iter;
+    const bool bf16_default = learn::native_precision() == learn::Precision::bfloat16;
     print_figures({
+        {"sac_updates_per_s_default",
+         reporter.items_per_s.at(bf16_default ? "learn/sac_update_bf16/real_time" : "learn/sac_update/real_time")},
+        {"default_precision_bfloat16", bf16_default ? 1.0 : 0.0},
         {"sac_updates_per_s", reporter.items_per_s.at("learn/sac_update/real_time")},
         {"sac_updates_per_s_bf16", reporter.items_per_s.at("learn/sac_update_bf16/real_time")},
         {"sac_updates_per_s_busy", reporter.items_per_s.at("learn/sac_update_busy/real_time")},

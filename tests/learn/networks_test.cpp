@@ -4,6 +4,8 @@
 
 #include <torch/torch.h>
 
+#include "hrlnav/learn/sac.hpp"
+
 namespace hrlnav::learn {
 namespace {
 
@@ -73,6 +75,13 @@ TEST(Networks, Bfloat16EncoderFollowsFloat32AndTrainsFloat32Weights) {
   EXPECT_LT(grad_error, 5e-2);
   EXPECT_EQ(parse_precision(to_string(Precision::bfloat16)), Precision::bfloat16);
   EXPECT_THROW(parse_precision("float16"), std::invalid_argument);
+}
+
+TEST(Networks, TheDefaultPrecisionIsBfloat16ExactlyWhereTheCpuHasIt) {
+  const Precision expected = __builtin_cpu_supports("avx512bf16") ? Precision::bfloat16 : Precision::float32;
+  EXPECT_EQ(native_precision(), expected);
+  EXPECT_EQ(parse_precision("auto"), expected);
+  EXPECT_EQ(SacConfig{}.encoder_precision, expected);
 }
 
 TEST(Networks, FrozenHeadPassesGradientsOnlyToItsInput) {

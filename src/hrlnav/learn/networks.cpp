@@ -26,10 +26,16 @@ void fill_uniform(torch::Tensor& t, double bound, Rng& rng) {
 
 std::string to_string(Precision p) { return p == Precision::bfloat16 ? "bfloat16" : "float32"; }
 
+Precision native_precision() {
+  static const Precision native = __builtin_cpu_supports("avx512bf16") ? Precision::bfloat16 : Precision::float32;
+  return native;
+}
+
 Precision parse_precision(const std::string& text) {
   if (text == "float32") return Precision::float32;
   if (text == "bfloat16") return Precision::bfloat16;
-  throw std::invalid_argument("unknown precision '" + text + "' (float32 or bfloat16)");
+  if (text == "auto") return native_precision();
+  throw std::invalid_argument("unknown precision '" + text + "' (float32, bfloat16 or auto)");
 }
 
 int encoder_output_size(int signal_length, int channels) {

@@ -33,7 +33,12 @@ struct NetworkShape {
 /// faster than float32 GEMM. An extension; the paper trains in float32.
 enum class Precision { float32, bfloat16 };
 
-/// "float32" / "bfloat16"; parse_precision throws std::invalid_argument on other text.
+/// bfloat16 where the CPU has AVX512-BF16 (checked at run time), float32 elsewhere:
+/// the default, since learning reaches the same success in both (tests/skills/learning_test).
+Precision native_precision();
+
+/// "float32" / "bfloat16" / "auto" (native_precision()); parse_precision throws
+/// std::invalid_argument on other text.
 std::string to_string(Precision p);
 Precision parse_precision(const std::string& text);
 

@@ -32,7 +32,7 @@ struct SacConfig {
   double log_std_min = -20.0;
   double log_std_max = 2.0;
   NetworkShape network;
-  Precision encoder_precision = Precision::float32;  ///< of all networks in updates and actions
+  Precision encoder_precision = native_precision();  ///< of all networks in updates and actions
   /// Fine-tuning: after load_actor(), the policy loss adds this times mean |Q| times
   /// the squared distance between the actor's mean action and the loaded actor's
   /// (a frozen copy, the anchor), so that fresh critics cannot drag the actor far

@@ -73,7 +73,9 @@ Twist SkillAgent::act(const Observation& obs) {
 }
 
 std::optional<Explanation> SkillAgent::explanation() const {
-  return Explanation{{kSkillNames.begin(), kSkillNames.end()}, {skill_.begin(), skill_.end()}};
+  return Explanation{{kSkillNames.begin(), kSkillNames.end()},
+                     {skill_.begin(), skill_.end()},
+                     std::pair<double, double>{0.0, kSkillWeightMax}};
 }
 
 }  // namespace hrlnav
