@@ -137,8 +137,8 @@ void dense_product(benchmark::State& state, torch::ScalarType type) {
   for (int i = 0; i < 3; ++i) benchmark::DoNotOptimize(torch::addmm(b, x, w.t()));
   for (auto _ : state) benchmark::DoNotOptimize(torch::addmm(b, x, w.t()));
   state.SetItemsProcessed(state.iterations());
-  state.counters["GFLOP/s"] = benchmark::Counter(2.0 * 256 * 4096 * 256 * 1e-9 * static_cast<double>(state.iterations()),
-                                                 benchmark::Counter::kIsRate);
+  state.counters["GFLOP/s"] = benchmark::Counter(
+      2.0 * 256 * 4096 * 256 * 1e-9 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
 }  // namespace
@@ -157,8 +157,12 @@ void register_learn_benchmarks() {
       ->Unit(benchmark::kMillisecond)
       ->UseRealTime();
   benchmark::RegisterBenchmark("learn/sac_update_busy", sac_update_busy)->Unit(benchmark::kMillisecond)->UseRealTime();
-  benchmark::RegisterBenchmark("learn/actor_forward_batch1", actor_forward_batch1)->Unit(benchmark::kMicrosecond)->UseRealTime();
-  benchmark::RegisterBenchmark("learn/replay_sample_batch256", replay_sample_batch256)->Unit(benchmark::kMicrosecond)->UseRealTime();
+  benchmark::RegisterBenchmark("learn/actor_forward_batch1", actor_forward_batch1)
+      ->Unit(benchmark::kMicrosecond)
+      ->UseRealTime();
+  benchmark::RegisterBenchmark("learn/replay_sample_batch256", replay_sample_batch256)
+      ->Unit(benchmark::kMicrosecond)
+      ->UseRealTime();
 }
 
 }  // namespace hrlnav::bench

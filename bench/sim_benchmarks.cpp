@@ -38,7 +38,8 @@ void BM_ScanIndoor(benchmark::State& state) {
   std::vector<Pose2> poses;
   for (int i = 0; i < 256; ++i) {
     const auto& free = cost.free_cells();
-    const Vec2 p = cost.geometry().cell_center(cost.geometry().cell_of(free[static_cast<std::size_t>(rng.uniform_int(0, static_cast<std::int64_t>(free.size()) - 1))]));
+    const Vec2 p = cost.geometry().cell_center(cost.geometry().cell_of(
+        free[static_cast<std::size_t>(rng.uniform_int(0, static_cast<std::int64_t>(free.size()) - 1))]));
     poses.push_back({p.x, p.y, rng.uniform(-3.14, 3.14)});
   }
   const Lidar lidar;
@@ -106,10 +107,24 @@ void register_sim_benchmarks() {
   benchmark::RegisterBenchmark("reset/indoor", BM_Reset, WorldKind::kIndoor)->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("reset/outdoor", BM_Reset, WorldKind::kOutdoor)->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("reset/rooms", BM_Reset, WorldKind::kRooms)->Unit(benchmark::kMillisecond);
-  benchmark::RegisterBenchmark("step", BM_Step, true)->ArgName("humans")->Arg(0)->Arg(5)->Arg(10)->Arg(15)->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("step", BM_Step, true)
+      ->ArgName("humans")
+      ->Arg(0)
+      ->Arg(5)
+      ->Arg(10)
+      ->Arg(15)
+      ->Unit(benchmark::kMicrosecond);
   // The crowd before its keep-out rule, for the rule's cost.
-  benchmark::RegisterBenchmark("step_without_keep_out", BM_Step, false)->ArgName("humans")->Arg(15)->Unit(benchmark::kMicrosecond);
-  benchmark::RegisterBenchmark("vecenv", BM_VecEnv)->ArgName("threads")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("step_without_keep_out", BM_Step, false)
+      ->ArgName("humans")
+      ->Arg(15)
+      ->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("vecenv", BM_VecEnv)
+      ->ArgName("threads")
+      ->Arg(1)
+      ->Arg(2)
+      ->UseRealTime()
+      ->Unit(benchmark::kMicrosecond);
 }
 
 }  // namespace hrlnav::bench

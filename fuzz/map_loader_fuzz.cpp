@@ -30,9 +30,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         (void)hrlnav::occupancy_from_image(img, meta, {}, "fuzz.pgm");
         break;
       }
-      default:
-        (void)hrlnav::decode_png(input, "fuzz.png");
-        break;
+      default: (void)hrlnav::decode_png(input, "fuzz.png"); break;
     }
   } catch (const hrlnav::InputError&) {
     // Expected for malformed input.

@@ -95,7 +95,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const bool inside = px >= 0.0 && py >= 0.0 && px < w && py < h;
     if (inside && n > 0.5) {
       const double expected = hrlnav::testing::textbook_cast(grid, o, d, max_range);
-      if (std::abs(got - expected) > 1e-9) fail("differs from the textbook traversal", got, expected, grid, o, d, max_range);
+      if (std::abs(got - expected) > 1e-9)
+        fail("differs from the textbook traversal", got, expected, grid, o, d, max_range);
     }
   }
   return 0;

@@ -42,11 +42,13 @@ Recording read_bag(const std::string& path, const std::string& scan_topic, const
       } else if (topic == strip_slash(odom_topic)) {
         if (auto o = m.instantiate<nav_msgs::Odometry>()) {
           rec.odometry.push_back({o->header.stamp.isZero() ? m.getTime().toSec() : o->header.stamp.toSec(),
-                                  o->pose.pose.position.x, o->pose.pose.position.y, tf2::getYaw(o->pose.pose.orientation),
-                                  o->twist.twist.linear.x, o->twist.twist.angular.z});
+                                  o->pose.pose.position.x, o->pose.pose.position.y,
+                                  tf2::getYaw(o->pose.pose.orientation), o->twist.twist.linear.x,
+                                  o->twist.twist.angular.z});
         }
       } else if (topic == strip_slash(goal_topic)) {
-        if (auto g = m.instantiate<geometry_msgs::PoseStamped>()) rec.goal = std::make_pair(g->pose.position.x, g->pose.position.y);
+        if (auto g = m.instantiate<geometry_msgs::PoseStamped>())
+          rec.goal = std::make_pair(g->pose.position.x, g->pose.position.y);
       }
     }
   } catch (const rosbag::BagException& e) {

@@ -84,23 +84,24 @@ int main(int argc, char** argv) {
   tf2_ros::TransformListener tf_listener(tf_buffer);
   std::string frame_of_odom = odom_frame;
 
-  ros::Subscriber scan_sub = nh.subscribe<sensor_msgs::LaserScan>("scan", 1, [&](const sensor_msgs::LaserScanConstPtr& m) {
-    hrlnav::ros_bridge::LaserScanData s;
-    s.stamp = stamp_or_now(m->header.stamp);
-    s.angle_min = m->angle_min;
-    s.angle_increment = m->angle_increment;
-    s.range_min = m->range_min;
-    s.range_max = m->range_max;
-    s.ranges = m->ranges;
-    core->on_scan(s);
-  });
+  ros::Subscriber scan_sub =
+      nh.subscribe<sensor_msgs::LaserScan>("scan", 1, [&](const sensor_msgs::LaserScanConstPtr& m) {
+        hrlnav::ros_bridge::LaserScanData s;
+        s.stamp = stamp_or_now(m->header.stamp);
+        s.angle_min = m->angle_min;
+        s.angle_increment = m->angle_increment;
+        s.range_min = m->range_min;
+        s.range_max = m->range_max;
+        s.ranges = m->ranges;
+        core->on_scan(s);
+      });
   ros::Subscriber odom_sub = nh.subscribe<nav_msgs::Odometry>("odom", 1, [&](const nav_msgs::OdometryConstPtr& m) {
     if (!m->header.frame_id.empty()) frame_of_odom = m->header.frame_id;
     core->on_odom({stamp_or_now(m->header.stamp), m->pose.pose.position.x, m->pose.pose.position.y,
                    tf2::getYaw(m->pose.pose.orientation), m->twist.twist.linear.x, m->twist.twist.angular.z});
   });
-  ros::Subscriber goal_sub =
-      nh.subscribe<geometry_msgs::PoseStamped>("move_base_simple/goal", 1, [&](const geometry_msgs::PoseStampedConstPtr& m) {
+  ros::Subscriber goal_sub = nh.subscribe<geometry_msgs::PoseStamped>(
+      "move_base_simple/goal", 1, [&](const geometry_msgs::PoseStampedConstPtr& m) {
         // With a map the goal stays put on the map; otherwise it is held in odom.
         const std::string& frame = core->route_guide() ? map_frame : frame_of_odom;
         geometry_msgs::PoseStamped in_frame = *m;
@@ -108,8 +109,8 @@ int main(int argc, char** argv) {
           try {
             in_frame = tf_buffer.transform(*m, frame, ros::Duration(0.5));
           } catch (const tf2::TransformException& e) {
-            ROS_WARN("hrlnav_controller: goal in frame '%s' cannot be transformed into '%s': %s", m->header.frame_id.c_str(),
-                     frame.c_str(), e.what());
+            ROS_WARN("hrlnav_controller: goal in frame '%s' cannot be transformed into '%s': %s",
+                     m->header.frame_id.c_str(), frame.c_str(), e.what());
             return;
           }
         }
@@ -129,8 +130,9 @@ int main(int argc, char** argv) {
     waypoint_pub = pnh.advertise<geometry_msgs::PointStamped>("waypoint", 1);
     map_sub = nh.subscribe<nav_msgs::OccupancyGrid>("map", 1, [&](const nav_msgs::OccupancyGridConstPtr& m) {
       if (std::abs(tf2::getYaw(m->info.origin.orientation)) > 1e-6) {
-        ROS_ERROR("hrlnav_controller: map ignored: its origin is rotated (yaw %.3f); only axis-aligned maps are supported",
-                  tf2::getYaw(m->info.origin.orientation));
+        ROS_ERROR(
+            "hrlnav_controller: map ignored: its origin is rotated (yaw %.3f); only axis-aligned maps are supported",
+            tf2::getYaw(m->info.origin.orientation));
         return;
       }
       if (!m->header.frame_id.empty() && m->header.frame_id != map_frame) {
@@ -225,7 +227,8 @@ int main(int argc, char** argv) {
     std::ostringstream ss;
     ss.precision(2);
     for (std::size_t i = 0; i < out.explanation.size(); ++i) {
-      ss << (i < out.explanation_names.size() ? out.explanation_names[i] : "?") << " " << std::fixed << out.explanation[i] << "\n";
+      ss << (i < out.explanation_names.size() ? out.explanation_names[i] : "?") << " " << std::fixed
+         << out.explanation[i] << "\n";
     }
     text.text = ss.str();
     marker_pub.publish(text);

@@ -239,12 +239,15 @@ int main(int argc, char** argv) {
 
   geometry_msgs::Twist command;
   ros::WallTime command_time;
-  ros::Subscriber cmd_sub = nh.subscribe<geometry_msgs::Twist>("cmd_vel", 1, [&](const geometry_msgs::TwistConstPtr& c) {
-    command = *c;
-    command_time = ros::WallTime::now();
-    if (lockstep) advance(command.linear.x, command.angular.z);  // one step per command
-  });
-  const auto fresh = [&] { return !command_time.isZero() && (ros::WallTime::now() - command_time).toSec() <= cmd_timeout; };
+  ros::Subscriber cmd_sub =
+      nh.subscribe<geometry_msgs::Twist>("cmd_vel", 1, [&](const geometry_msgs::TwistConstPtr& c) {
+        command = *c;
+        command_time = ros::WallTime::now();
+        if (lockstep) advance(command.linear.x, command.angular.z);  // one step per command
+      });
+  const auto fresh = [&] {
+    return !command_time.isZero() && (ros::WallTime::now() - command_time).toSec() <= cmd_timeout;
+  };
   // Real time (or faster): step on a wall-clock timer with the latest command; a base
   // that hears nothing for cmd_timeout stops, as real robot bases do. In lockstep the
   // timer only keeps the world going (robot standing) while no commands come.

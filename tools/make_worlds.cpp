@@ -25,7 +25,9 @@ class Canvas {
  public:
   Canvas(double width_m, double height_m, double resolution = 0.05)
       : grid_(GridGeometry{static_cast<int>(std::lround(width_m / resolution)),
-                           static_cast<int>(std::lround(height_m / resolution)), resolution, {0, 0}},
+                           static_cast<int>(std::lround(height_m / resolution)),
+                           resolution,
+                           {0, 0}},
               OccupancyGrid::kFree) {}
 
   /// Solid rectangle [x0, x1] x [y0, y1] (metres).
@@ -160,7 +162,7 @@ Canvas mall() {
     c.hwall(x + 6.0, x + 7.5, 6.5);
     c.hwall(x, x + 1.5, 33.5);
     c.hwall(x + 6.0, x + 7.5, 33.5);
-    c.block(x + 2.0, 1.0, x + 5.5, 2.2);    // a counter at the back of each shop
+    c.block(x + 2.0, 1.0, x + 5.5, 2.2);  // a counter at the back of each shop
     c.block(x + 2.0, 37.8, x + 5.5, 39.0);
   }
   // Pillars on a grid in the hall.

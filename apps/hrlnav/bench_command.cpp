@@ -24,7 +24,8 @@ class CollectingReporter : public benchmark::BenchmarkReporter {
   bool ReportContext(const Context&) override { return true; }
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const Run& run : runs) {
-      if (run.error_occurred) throw std::runtime_error("benchmark " + run.benchmark_name() + " failed: " + run.error_message);
+      if (run.error_occurred)
+        throw std::runtime_error("benchmark " + run.benchmark_name() + " failed: " + run.error_message);
       const auto items = run.counters.find("items_per_second");
       if (items != run.counters.end()) items_per_s[run.benchmark_name()] = items->second.value;
       seconds_per_iter[run.benchmark_name()] =
@@ -77,22 +78,26 @@ void add_bench_command(CLI::App& app) {
     const auto& spi = reporter.seconds_per_iter;
     const double vec1 = ips.at("vecenv/threads:1/real_time");
     const double vec2 = ips.at("vecenv/threads:2/real_time");
-    print_figures({
-        {"scan_rays_per_s", ips.at("scan/indoor")},
-        {"reset_ms_indoor", spi.at("reset/indoor") * 1e3},
-        {"reset_ms_outdoor", spi.at("reset/outdoor") * 1e3},
-        {"reset_ms_rooms", spi.at("reset/rooms") * 1e3},
-        {"step_per_s", ips.at("step/humans:0")},
-        {"step_per_s_humans_5", ips.at("step/humans:5")},
-        {"step_per_s_humans_10", ips.at("step/humans:10")},
-        {"step_per_s_humans_15", ips.at("step/humans:15")},
-        {"step_per_s_humans_15_without_keep_out", ips.at("step_without_keep_out/humans:15")},
-        {"vecenv_step_per_s_1thread", vec1},
-        {"vecenv_step_per_s_2threads", vec2},
-        {"vecenv_scaling_2threads", vec2 / vec1},
-    }, *json);
+    print_figures(
+        {
+            {"scan_rays_per_s", ips.at("scan/indoor")},
+            {"reset_ms_indoor", spi.at("reset/indoor") * 1e3},
+            {"reset_ms_outdoor", spi.at("reset/outdoor") * 1e3},
+            {"reset_ms_rooms", spi.at("reset/rooms") * 1e3},
+            {"step_per_s", ips.at("step/humans:0")},
+            {"step_per_s_humans_5", ips.at("step/humans:5")},
+            {"step_per_s_humans_10", ips.at("step/humans:10")},
+            {"step_per_s_humans_15", ips.at("step/humans:15")},
+            {"step_per_s_humans_15_without_keep_out", ips.at("step_without_keep_out/humans:15")},
+            {"vecenv_step_per_s_1thread", vec1},
+            {"vecenv_step_per_s_2threads", vec2},
+            {"vecenv_scaling_2threads", vec2 / vec1},
+        },
+        *json);
   });
-  auto* learn = bench->add_subcommand("learn", "Learning core: SAC updates/s (paper network, batch 256; idle and beside a busy process), actor and replay");
+  auto* learn = bench->add_subcommand(
+      "learn",
+      "Learning core: SAC updates/s (paper network, batch 256; idle and beside a busy process), actor and replay");
   learn->add_flag("--json", *json, "print JSON");
   learn->add_option("--min-time", *min_time, "seconds per benchmark")->capture_default_str();
   learn->callback([json, min_time] {
@@ -101,21 +106,23 @@ void add_bench_command(CLI::App& app) {
     const CollectingReporter reporter = run_benchmarks(*min_time, ".*");
     const auto& spi = reporter.seconds_per_iter;
     const bool bf16_default = learn::native_precision() == learn::Precision::bfloat16;
-    print_figures({
-        {"sac_updates_per_s_default",
-         reporter.items_per_s.at(bf16_default ? "learn/sac_update_bf16/real_time" : "learn/sac_update/real_time")},
-        {"default_precision_bfloat16", bf16_default ? 1.0 : 0.0},
-        {"sac_updates_per_s", reporter.items_per_s.at("learn/sac_update/real_time")},
-        {"sac_updates_per_s_bf16", reporter.items_per_s.at("learn/sac_update_bf16/real_time")},
-        {"sac_updates_per_s_busy", reporter.items_per_s.at("learn/sac_update_busy/real_time")},
-        {"busy_over_idle", reporter.items_per_s.at("learn/sac_update_busy/real_time") /
-                               reporter.items_per_s.at("learn/sac_update/real_time")},
-        {"actor_forward_us_batch1", spi.at("learn/actor_forward_batch1/real_time") * 1e6},
-        {"replay_sample_us_batch256", spi.at("learn/replay_sample_batch256/real_time") * 1e6},
-        {"replay_sample_her_us_batch256", spi.at("skills/replay_sample_her_batch256/real_time") * 1e6},
-        {"torch_threads", reporter.threads.at("learn/sac_update/real_time")},
-        {"busy_threads", reporter.threads.at("learn/sac_update_busy/real_time")},
-    }, *json);
+    print_figures(
+        {
+            {"sac_updates_per_s_default",
+             reporter.items_per_s.at(bf16_default ? "learn/sac_update_bf16/real_time" : "learn/sac_update/real_time")},
+            {"default_precision_bfloat16", bf16_default ? 1.0 : 0.0},
+            {"sac_updates_per_s", reporter.items_per_s.at("learn/sac_update/real_time")},
+            {"sac_updates_per_s_bf16", reporter.items_per_s.at("learn/sac_update_bf16/real_time")},
+            {"sac_updates_per_s_busy", reporter.items_per_s.at("learn/sac_update_busy/real_time")},
+            {"busy_over_idle", reporter.items_per_s.at("learn/sac_update_busy/real_time") /
+                                   reporter.items_per_s.at("learn/sac_update/real_time")},
+            {"actor_forward_us_batch1", spi.at("learn/actor_forward_batch1/real_time") * 1e6},
+            {"replay_sample_us_batch256", spi.at("learn/replay_sample_batch256/real_time") * 1e6},
+            {"replay_sample_her_us_batch256", spi.at("skills/replay_sample_her_batch256/real_time") * 1e6},
+            {"torch_threads", reporter.threads.at("learn/sac_update/real_time")},
+            {"busy_threads", reporter.threads.at("learn/sac_update_busy/real_time")},
+        },
+        *json);
   });
 }
 

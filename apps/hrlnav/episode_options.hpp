@@ -32,7 +32,8 @@ struct EpisodeOptions {
   /// The scenario; with a back-up recovery its robot may drive backwards at the recovery's speed.
   Scenario load_scenario(const DeploymentProfile& profile) const {
     Scenario s = resolve_scenario(scenario, map_path);
-    if (profile.layers.back_up) s.env.robot.reverse_max = std::max(s.env.robot.reverse_max, profile.layers.back_up->speed);
+    if (profile.layers.back_up)
+      s.env.robot.reverse_max = std::max(s.env.robot.reverse_max, profile.layers.back_up->speed);
     return s;
   }
 
@@ -52,9 +53,16 @@ inline void add_episode_options(CLI::App* cmd, EpisodeOptions& o) {
                   "folder where a scenario's map file is looked for, before $HRLNAV_MAP_PATH and the scenario's own "
                   "folder (repeatable; e.g. the paper's maps/)")
       ->check(CLI::ExistingDirectory);
-  cmd->add_option("--agent", o.agent, "agent spec: idle, random, straight, dwa[:key=value,...], skill:POLICY.pt:SKILL, hrl:HIGH.pt[:LOW.pt]")->capture_default_str();
-  cmd->add_option("--episodes", o.episodes, "number of episodes")->check(CLI::Range(1, kMaxEpisodes))->capture_default_str();
-  cmd->add_option("--seed", o.seed, "run seed; episode k uses derive_seed(seed, 0, k)")->check(seed_check())->capture_default_str();
+  cmd->add_option(
+         "--agent", o.agent,
+         "agent spec: idle, random, straight, dwa[:key=value,...], skill:POLICY.pt:SKILL, hrl:HIGH.pt[:LOW.pt]")
+      ->capture_default_str();
+  cmd->add_option("--episodes", o.episodes, "number of episodes")
+      ->check(CLI::Range(1, kMaxEpisodes))
+      ->capture_default_str();
+  cmd->add_option("--seed", o.seed, "run seed; episode k uses derive_seed(seed, 0, k)")
+      ->check(seed_check())
+      ->capture_default_str();
   cmd->add_option("--deploy", o.deploy,
                   "deployment profile: none (the paper's protocol: the agent alone), full (route guide, rotation "
                   "shim, safety shield, back-up recovery; docs/DEPLOYMENT.md) or a profile YAML")

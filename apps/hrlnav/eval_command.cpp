@@ -28,7 +28,8 @@ void add_eval_command(CLI::App& app) {
   add_episode_options(cmd, *args);
   cmd->add_option("--jobs", args->jobs, "parallel episodes (default: all cores; never more than --episodes)")
       ->check(CLI::Range(0, kMaxJobs));
-  cmd->add_option("--out", args->out, "output folder: episodes.csv, trajectories.csv, summary.json")->check(output_folder());
+  cmd->add_option("--out", args->out, "output folder: episodes.csv, trajectories.csv, summary.json")
+      ->check(output_folder());
   cmd->add_flag("--json", args->json, "print the summary as JSON");
   cmd->add_flag("--quiet", args->quiet, "no progress line");
   cmd->callback([args] {
@@ -38,8 +39,9 @@ void add_eval_command(CLI::App& app) {
     EvalOptions options;
     options.episodes = args->episodes;
     options.seed = args->seed;
-    options.jobs = std::min(args->episodes,
-                            args->jobs > 0 ? args->jobs : static_cast<int>(std::max(1U, std::thread::hardware_concurrency())));
+    options.jobs =
+        std::min(args->episodes,
+                 args->jobs > 0 ? args->jobs : static_cast<int>(std::max(1U, std::thread::hardware_concurrency())));
     options.progress = !args->quiet;
     options.route = profile.route;
     const EvalRun run = evaluate(scenario, *agent, options);
@@ -49,16 +51,19 @@ void add_eval_command(CLI::App& app) {
       fmt::print("{}", summary_json(run, s));
       return;
     }
-    fmt::print("{} / {}: {} episodes in {:.1f} s ({} jobs)\n", run.scenario, run.agent, s.episodes,
-               run.wall_time_s, options.jobs);
-    fmt::print("  success    {:5.1f} %  [{:.1f}, {:.1f}]\n", 100 * s.success.value, 100 * s.success.lo, 100 * s.success.hi);
-    fmt::print("  collision  {:5.1f} %  [{:.1f}, {:.1f}]", 100 * s.collision.value, 100 * s.collision.lo, 100 * s.collision.hi);
+    fmt::print("{} / {}: {} episodes in {:.1f} s ({} jobs)\n", run.scenario, run.agent, s.episodes, run.wall_time_s,
+               options.jobs);
+    fmt::print("  success    {:5.1f} %  [{:.1f}, {:.1f}]\n", 100 * s.success.value, 100 * s.success.lo,
+               100 * s.success.hi);
+    fmt::print("  collision  {:5.1f} %  [{:.1f}, {:.1f}]", 100 * s.collision.value, 100 * s.collision.lo,
+               100 * s.collision.hi);
     if (s.collision.value > 0.0) {
       fmt::print("  (with pedestrians {:.1f} %, standing {:.1f} %)", 100 * s.collision_with_pedestrian.value,
                  100 * s.collision_while_stopped.value);
     }
     fmt::print("\n");
-    fmt::print("  timeout    {:5.1f} %  [{:.1f}, {:.1f}]\n", 100 * s.timeout.value, 100 * s.timeout.lo, 100 * s.timeout.hi);
+    fmt::print("  timeout    {:5.1f} %  [{:.1f}, {:.1f}]\n", 100 * s.timeout.value, 100 * s.timeout.lo,
+               100 * s.timeout.hi);
     if (s.time_s.n > 0) {
       fmt::print("  time       {:.1f} ± {:.1f} s (CI ±{:.1f})\n", s.time_s.mean, s.time_s.std, s.time_s.ci95);
       fmt::print("  path       {:.2f} ± {:.2f} m (CI ±{:.2f})\n", s.path_length_m.mean, s.path_length_m.std,
@@ -70,7 +75,8 @@ void add_eval_command(CLI::App& app) {
     }
     for (std::size_t i = 0; i < run.explanation_names.size() && i < s.explanation.size(); ++i) {
       fmt::print("  {:<10} {:.3f} ± {:.3f}", run.explanation_names[i], s.explanation[i].mean, s.explanation[i].std);
-      if (i < s.explanation_at_bound.size()) fmt::print("  (at a bound {:.0f} % of steps)", 100 * s.explanation_at_bound[i]);
+      if (i < s.explanation_at_bound.size())
+        fmt::print("  (at a bound {:.0f} % of steps)", 100 * s.explanation_at_bound[i]);
       fmt::print("\n");
     }
     if (!args->out.empty()) fmt::print("wrote {}/summary.json and episodes.csv\n", args->out);

@@ -7,11 +7,11 @@
 #include <sstream>
 
 #include "commands.hpp"
-#include "option_checks.hpp"
 #include "hrlnav/core/atomic_file.hpp"
 #include "hrlnav/report/charts.hpp"
 #include "hrlnav/report/report.hpp"
 #include "hrlnav/ros_bridge/explain.hpp"
+#include "option_checks.hpp"
 
 #ifdef HRLNAV_HAVE_ROS
 #include "bag_reader.hpp"
@@ -43,10 +43,12 @@ void add_explain_command(CLI::App& app) {
       ->capture_default_str();
   cmd->callback([args] {
 #ifndef HRLNAV_HAVE_ROS
-    throw std::runtime_error("hrlnav was built without ROS 1: `explain` needs the rosbag library (scripts/setup installs it)");
+    throw std::runtime_error(
+        "hrlnav was built without ROS 1: `explain` needs the rosbag library (scripts/setup installs it)");
 #else
-    const ros_bridge::Recording rec = ros_bridge::read_bag(args->bag, args->scan_topic, args->odom_topic, args->goal_topic);
-    std::optional<std::pair<double, double>> goal;
+    const ros_bridge::Recording rec =
+        ros_bridge::read_bag(args->bag, args->scan_topic, args->odom_topic, args->goal_topic);
+    std::optional<std::pair<double, double> > goal;
     if (args->goal.size() == 2) goal = std::make_pair(args->goal[0], args->goal[1]);
     const ros_bridge::ExplanationTrace trace = ros_bridge::explain_recording(rec, args->agent, goal);
     std::ostringstream csv;
@@ -63,7 +65,7 @@ void add_explain_command(CLI::App& app) {
     write_file_atomically(out / "explanation.csv", csv.str());
     // The explanation values if the agent has them, else its commands.
     std::vector<std::string> names = trace.names;
-    std::vector<std::vector<double>> series;
+    std::vector<std::vector<double> > series;
     if (names.empty()) {
       names = {"v (m/s)", "w (rad/s)"};
       series = {trace.v, trace.w};
@@ -73,8 +75,8 @@ void add_explain_command(CLI::App& app) {
         for (std::size_t k = 0; k < names.size(); ++k) series[k].push_back(k < step.size() ? step[k] : 0.0);
       }
     }
-    plot_series(out / "explanation.png", "Explanation along the recording (" + args->agent + ")", "time (s)", trace.time_s,
-                names, series);
+    plot_series(out / "explanation.png", "Explanation along the recording (" + args->agent + ")", "time (s)",
+                trace.time_s, names, series);
     fmt::print("{} scans, {} odometry messages: wrote {}/explanation.csv and explanation.png\n", rec.scans.size(),
                rec.odometry.size(), args->out);
 #endif

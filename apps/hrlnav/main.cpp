@@ -1,6 +1,6 @@
 // hrlnav: hierarchical deep-RL robot navigation (simulator, training, evaluation).
-#include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
+#include <CLI/CLI.hpp>
 
 #include <exception>
 #include <new>

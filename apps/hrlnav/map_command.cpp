@@ -21,7 +21,8 @@ void add_map_command(CLI::App& app) {
   auto args = std::make_shared<Args>();
   info->add_option("file", args->file, "map YAML file")->required();
   info->add_flag("--json", args->json, "print JSON");
-  info->add_option("--unknown-as", args->unknown_as, "read unknown cells as occupied (walls, as the scenarios do) or free")
+  info->add_option("--unknown-as", args->unknown_as,
+                   "read unknown cells as occupied (walls, as the scenarios do) or free")
       ->check(CLI::IsMember({"occupied", "free"}))
       ->capture_default_str();
   info->add_option("--resolution-scale", args->scale, "multiply the resolution")->check(CLI::PositiveNumber);

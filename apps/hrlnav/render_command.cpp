@@ -4,9 +4,9 @@
 #include <algorithm>
 
 #include "commands.hpp"
-#include "option_checks.hpp"
 #include "hrlnav/render/scene_renderer.hpp"
 #include "hrlnav/scenario/scenario.hpp"
+#include "option_checks.hpp"
 #include "world_spec.hpp"
 
 namespace hrlnav::cli {
@@ -34,7 +34,8 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--seed", args->seed, "episode seed")->check(seed_check())->capture_default_str();
   cmd->add_option("--out", args->out, "output PNG")->check(output_file())->capture_default_str();
   cmd->add_option("--scale", args->scale, "pixels per metre (default: fit about 1000 px)")->check(positive_finite());
-  cmd->add_option("--steps", args->steps, "drive this many steps with --cmd before drawing")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--steps", args->steps, "drive this many steps with --cmd before drawing")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--cmd", args->command, "constant command v,w for --steps")->delimiter(',')->expected(2);
   cmd->callback([args] {
     NavEnv env = args->scenario.empty() ? NavEnv(config_for_world(args->world))

@@ -4,8 +4,8 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "option_checks.hpp"
 #include "hrlnav/report/report.hpp"
+#include "option_checks.hpp"
 
 namespace hrlnav::cli {
 

@@ -6,7 +6,6 @@
 #include <optional>
 
 #include "commands.hpp"
-#include "option_checks.hpp"
 #include "episode_options.hpp"
 #include "hrlnav/eval/episode.hpp"
 #include "hrlnav/render/gif_writer.hpp"
@@ -14,6 +13,7 @@
 #include "hrlnav/render/value_panel.hpp"
 #include "hrlnav/scenario/scenario.hpp"
 #include "hrlnav/skills/skill_vector.hpp"
+#include "option_checks.hpp"
 
 namespace hrlnav::cli {
 
@@ -37,8 +37,11 @@ void add_sim_command(CLI::App& app) {
   cmd->add_option("--png", args->png, "final frame of that episode")->check(output_file());
   cmd->add_option("--record", args->record,
                   "which episode the GIF and PNG show (0 = the first; the same seeds as `eval` with the same --seed)")
-      ->check(CLI::NonNegativeNumber)->capture_default_str();
-  cmd->add_option("--gif-every", args->gif_every, "record every K-th step")->check(CLI::PositiveNumber)->capture_default_str();
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_option("--gif-every", args->gif_every, "record every K-th step")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   cmd->add_option("--scale", args->scale, "pixels per metre (default: fit about 800 px)")->check(positive_finite());
   cmd->add_option("--max-steps", args->max_steps, "override the scenario's step limit")->check(CLI::PositiveNumber);
   cmd->callback([args] {
@@ -63,13 +66,17 @@ void add_sim_command(CLI::App& app) {
         observer = [&](const NavEnv& e, const StepResult* last) {
           const bool final_step = last != nullptr && (last->terminated || last->truncated);
           if (e.steps() % args->gif_every != 0 && !final_step) return;
-          if (!gif) options.pixels_per_metre = args->scale > 0.0 ? args->scale : fit_pixels_per_metre(e.world().map->geometry(), 800.0);
+          if (!gif)
+            options.pixels_per_metre =
+                args->scale > 0.0 ? args->scale : fit_pixels_per_metre(e.world().map->geometry(), 800.0);
           Image frame = render_scene(scene_of(e), options);
           // Agents that explain themselves get a live bar chart of the explanation
           // (the hierarchical agent: the skill vector chosen at this step).
           if (const auto ex = agent->explanation(); ex && !ex->values.empty()) {
-            const bool skills = ex->names.size() == kSkillNames.size() && std::equal(ex->names.begin(), ex->names.end(), kSkillNames.begin());
-            const double top = std::max(skills ? kSkillWeightMax : 0.0, *std::max_element(ex->values.begin(), ex->values.end()));
+            const bool skills = ex->names.size() == kSkillNames.size() &&
+                                std::equal(ex->names.begin(), ex->names.end(), kSkillNames.begin());
+            const double top =
+                std::max(skills ? kSkillWeightMax : 0.0, *std::max_element(ex->values.begin(), ex->values.end()));
             frame = with_value_panel(frame, skills ? "skill vector" : "explanation", ex->names, ex->values, top);
           }
           if (!gif) gif = std::make_unique<GifWriter>(args->gif, frame.width, frame.height, 10 * args->gif_every);
@@ -83,7 +90,8 @@ void add_sim_command(CLI::App& app) {
       }
       if (k == args->record && !args->png.empty()) {
         RenderOptions png_options;
-        png_options.pixels_per_metre = args->scale > 0.0 ? args->scale : fit_pixels_per_metre(env.world().map->geometry(), 1000.0);
+        png_options.pixels_per_metre =
+            args->scale > 0.0 ? args->scale : fit_pixels_per_metre(env.world().map->geometry(), 1000.0);
         render_png(scene_of(env), png_options, args->png);
         fmt::print("wrote {}\n", args->png);
       }
@@ -98,7 +106,8 @@ void add_sim_command(CLI::App& app) {
     const double n = args->episodes;
     fmt::print("{}: {} episodes of '{}': success {:.1f} %, collision {:.1f} %, timeout {:.1f} %", scenario.name,
                args->episodes, agent->spec(), 100.0 * counts[0] / n, 100.0 * counts[1] / n, 100.0 * counts[2] / n);
-    if (counts[0] > 0) fmt::print(", mean time {:.1f} s, mean path {:.2f} m (successes)", time_sum / counts[0], path_sum / counts[0]);
+    if (counts[0] > 0)
+      fmt::print(", mean time {:.1f} s, mean path {:.2f} m (successes)", time_sum / counts[0], path_sum / counts[0]);
     fmt::print("\n");
   });
 }

@@ -11,10 +11,10 @@
 #include <string>
 
 #include "commands.hpp"
-#include "option_checks.hpp"
-#include "hrlnav/scenario/scenario.hpp"
 #include "hrlnav/hierarchy/hierarchy_trainer.hpp"
+#include "hrlnav/scenario/scenario.hpp"
 #include "hrlnav/skills/skill_trainer.hpp"
+#include "option_checks.hpp"
 
 namespace hrlnav::cli {
 
@@ -29,16 +29,17 @@ struct TrainArgs {
   bool resume = false;
   std::uint64_t seed = 0;
   std::string device = "cpu";
-  std::string low;  ///< phase 2: the skill family's policy file
-  std::string init;  ///< fine-tuning: the policy the actor starts from
+  std::string low;             ///< phase 2: the skill family's policy file
+  std::string init;            ///< fine-tuning: the policy the actor starts from
   std::optional<int> threads;  ///< replaces the config's `threads`
 };
 
 void report(const TrainSummary& s, const std::string& out) {
-  fmt::print("{} after {} epochs: {} environment steps, {} updates, {:.0f} s ({:.1f} updates/s, {:.0f} env steps/s); "
-             "policy in {}/policy.pt\n",
-             s.interrupted ? "interrupted" : "done", s.epochs_done, s.env_steps, s.updates, s.wall_time_s,
-             s.updates_per_s, s.env_steps_per_s, out);
+  fmt::print(
+      "{} after {} epochs: {} environment steps, {} updates, {:.0f} s ({:.1f} updates/s, {:.0f} env steps/s); "
+      "policy in {}/policy.pt\n",
+      s.interrupted ? "interrupted" : "done", s.epochs_done, s.env_steps, s.updates, s.wall_time_s, s.updates_per_s,
+      s.env_steps_per_s, out);
   if (s.best_eval_epoch > 0) {
     fmt::print("best evaluation: epoch {}, success {:.0f} %; its policy in {}/policy_best.pt\n", s.best_eval_epoch,
                100 * s.best_eval_success, out);
@@ -70,7 +71,8 @@ void run_phase(const std::string& phase, const TrainArgs& a,
   const Scenario scenario = resolve_scenario(config.scenario);
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
-  const TrainSummary summary = train(config, scenario, TrainOptions{a.out, a.resume, a.seed, a.device, true, &g_stop, a.init});
+  const TrainSummary summary =
+      train(config, scenario, TrainOptions{a.out, a.resume, a.seed, a.device, true, &g_stop, a.init});
   report(summary, a.out);
   // 130, as shells report a SIGINT: scripts can tell a stopped run from a finished one.
   if (summary.interrupted) throw CLI::RuntimeError(130);
@@ -89,14 +91,16 @@ void add_train_command(CLI::App& app) {
       return train_skills(config, scenario, options);
     });
   });
-  auto* high = train->add_subcommand("high", "Phase 2: the high-level policy that picks a skill vector every step (SAC + HER)");
+  auto* high =
+      train->add_subcommand("high", "Phase 2: the high-level policy that picks a skill vector every step (SAC + HER)");
   auto high_args = std::make_shared<TrainArgs>();
   add_common(high, *high_args);
   high->add_option("--low", high_args->low, "the skill family's policy file (from train low)")->required();
   high->callback([high_args] {
-    run_phase("high", *high_args, [&](const TrainingConfig& config, const Scenario& scenario, const TrainOptions& options) {
-      return train_hierarchy(config, scenario, high_args->low, options);
-    });
+    run_phase("high", *high_args,
+              [&](const TrainingConfig& config, const Scenario& scenario, const TrainOptions& options) {
+                return train_hierarchy(config, scenario, high_args->low, options);
+              });
   });
 }
 

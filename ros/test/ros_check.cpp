@@ -129,7 +129,8 @@ int robust(double seconds) {
     ros::spinOnce();
     ros::WallDuration(0.005).sleep();
   }
-  std::printf("robust: %d commands, %d moving, %s\n", commands, moving, bad ? "SOME NaN/out of limits" : "all finite and bounded");
+  std::printf("robust: %d commands, %d moving, %s\n", commands, moving,
+              bad ? "SOME NaN/out of limits" : "all finite and bounded");
   return !bad && commands > 5 && moving > 0 ? 0 : 1;
 }
 
@@ -137,10 +138,11 @@ int route(double gx, double gy, double detour, double timeout) {
   ros::NodeHandle nh;
   nav_msgs::Path path;
   bool got = false;
-  ros::Subscriber sub = nh.subscribe<nav_msgs::Path>("hrlnav_controller/route", 1, [&](const nav_msgs::PathConstPtr& p) {
-    path = *p;
-    got = true;
-  });
+  ros::Subscriber sub =
+      nh.subscribe<nav_msgs::Path>("hrlnav_controller/route", 1, [&](const nav_msgs::PathConstPtr& p) {
+        path = *p;
+        got = true;
+      });
   const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(timeout);
   while (ros::ok() && !got && ros::WallTime::now() < end) {
     ros::spinOnce();
@@ -159,8 +161,8 @@ int route(double gx, double gy, double detour, double timeout) {
   const auto& last = path.poses.back().pose.position;
   const double straight = std::hypot(last.x - first.x, last.y - first.y);
   const double miss = std::hypot(last.x - gx, last.y - gy);
-  std::printf("route: %zu poses in '%s', %.1f m long (straight line %.1f m), ends %.2f m from the goal\n", path.poses.size(),
-              path.header.frame_id.c_str(), length, straight, miss);
+  std::printf("route: %zu poses in '%s', %.1f m long (straight line %.1f m), ends %.2f m from the goal\n",
+              path.poses.size(), path.header.frame_id.c_str(), length, straight, miss);
   return path.header.frame_id == "map" && miss < 0.01 && length >= straight + detour ? 0 : 1;
 }
 
@@ -170,11 +172,13 @@ int main(int argc, char** argv) {
   ros::init(argc, argv, "hrlnav_ros_check", ros::init_options::AnonymousName);
   if (argc < 2) return 2;
   const std::string mode = argv[1];
-  if (mode == "reach" && argc == 6) return reach(std::atof(argv[2]), std::atof(argv[3]), std::atof(argv[4]), std::atof(argv[5]));
+  if (mode == "reach" && argc == 6)
+    return reach(std::atof(argv[2]), std::atof(argv[3]), std::atof(argv[4]), std::atof(argv[5]));
   if (mode == "stop" && argc == 4) return stop(std::atof(argv[2]), std::atof(argv[3]));
   if (mode == "goal" && argc == 4) return goal(std::atof(argv[2]), std::atof(argv[3]));
   if (mode == "robust" && argc == 3) return robust(std::atof(argv[2]));
-  if (mode == "route" && argc == 6) return route(std::atof(argv[2]), std::atof(argv[3]), std::atof(argv[4]), std::atof(argv[5]));
+  if (mode == "route" && argc == 6)
+    return route(std::atof(argv[2]), std::atof(argv[3]), std::atof(argv[4]), std::atof(argv[5]));
   std::fprintf(stderr, "usage: see the comment at the top of ros_check.cpp\n");
   return 2;
 }

@@ -179,7 +179,8 @@ TEST(BackUpRecovery, TurnsTheOtherWayWhereTurningTowardsTheGoalOrStraightBackIsB
   const double bearing = std::atan2(post.y, post.x);
   int nearest = 0;
   for (int i = 0; i < lidar.rays(); ++i) {
-    if (std::abs(wrap_angle(lidar.angle(i) - bearing)) < std::abs(wrap_angle(lidar.angle(nearest) - bearing))) nearest = i;
+    if (std::abs(wrap_angle(lidar.angle(i) - bearing)) < std::abs(wrap_angle(lidar.angle(nearest) - bearing)))
+      nearest = i;
   }
   scan[static_cast<std::size_t>(nearest)] = static_cast<float>(std::hypot(post.x, post.y));
   FootprintRollout rollout(kContext.robot, kLidar);

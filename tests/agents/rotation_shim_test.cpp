@@ -2,8 +2,8 @@
 
 #include <gtest/gtest.h>
 
-#include <memory>
 #include <limits>
+#include <memory>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -66,8 +66,8 @@ TEST(RotationShim, LeavesTheGoalNearbyToThePolicy) {
 TEST(RotationShim, DoesNotTurnWhereTheFootprintWouldSwingIntoAWall) {
   // Walls 5 cm beside the collision footprint's sides and behind it: a turn in place
   // swings its corners into them, so the policy's (straight) command goes through.
-  const std::vector<float> scan = scan_inside({kRobot.collision.x_min - 0.05, 10.0, kRobot.collision.y_min - 0.05,
-                                               kRobot.collision.y_max + 0.05});
+  const std::vector<float> scan =
+      scan_inside({kRobot.collision.x_min - 0.05, 10.0, kRobot.collision.y_min - 0.05, kRobot.collision.y_max + 0.05});
   RotationShimAgent agent = shimmed({0.4, 0.0});
   EXPECT_EQ(agent.act(seeing(scan, 5.0, std::numbers::pi - 0.1)), (Twist{0.4, 0.0}));
   EXPECT_FALSE(agent.turning());
@@ -111,20 +111,20 @@ TEST(RotationShim, IsFoundBehindAShieldAndResetsItsCount) {
 TEST(DeploymentLayers, PutTheShimInsideTheShieldWithTheShieldsMargin) {
   const std::unique_ptr<Agent> bare = with_layers(std::make_unique<ConstantAgent>(Twist{0.5, 0.0}), {}, kContext);
   EXPECT_EQ(bare->wrapped(), nullptr) << "no layers: the agent itself";
-  const std::unique_ptr<Agent> both = with_layers(std::make_unique<ConstantAgent>(Twist{0.5, 0.0}),
-                                                  {RotationShimConfig{.margin_m = 0.05}, SafetyShieldConfig{.margin_m = 0.15}},
-                                                  kContext);
+  const std::unique_ptr<Agent> both =
+      with_layers(std::make_unique<ConstantAgent>(Twist{0.5, 0.0}),
+                  {RotationShimConfig{.margin_m = 0.05}, SafetyShieldConfig{.margin_m = 0.15}}, kContext);
   const auto* shield = dynamic_cast<const ShieldedAgent*>(both.get());
   ASSERT_NE(shield, nullptr) << "the shield is outermost: it vets the shim's turns";
   const auto* shim = dynamic_cast<const RotationShimAgent*>(shield->wrapped());
   ASSERT_NE(shim, nullptr);
   EXPECT_DOUBLE_EQ(shim->config().margin_m, 0.15);
   EXPECT_EQ(shim->wrapped()->spec(), "constant");
-  const std::unique_ptr<Agent> shim_only =
-      with_layers(std::make_unique<ConstantAgent>(Twist{}), {RotationShimConfig{.margin_m = 0.05}, std::nullopt}, kContext);
+  const std::unique_ptr<Agent> shim_only = with_layers(std::make_unique<ConstantAgent>(Twist{}),
+                                                       {RotationShimConfig{.margin_m = 0.05}, std::nullopt}, kContext);
   EXPECT_DOUBLE_EQ(find_layer<RotationShimAgent>(*shim_only)->config().margin_m, 0.05);
-  EXPECT_THROW(with_layers(std::make_unique<ConstantAgent>(Twist{}), {std::nullopt, SafetyShieldConfig{.margin_m = -1.0}},
-                           kContext),
+  EXPECT_THROW(with_layers(std::make_unique<ConstantAgent>(Twist{}),
+                           {std::nullopt, SafetyShieldConfig{.margin_m = -1.0}}, kContext),
                std::invalid_argument);
 }
 

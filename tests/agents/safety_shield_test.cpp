@@ -38,7 +38,8 @@ TEST(SafetyShield, SlowsDownBeforeAWallAndKeepsItsMargin) {
   // A wall 1.0 m ahead (0.4 m beyond the collision footprint's front), the others far.
   const std::vector<float> scan = scan_inside({-10.0, 1.0, -10.0, 10.0});
   const SafetyShieldConfig config;
-  ASSERT_LT(rollout_clearance(scan, {0.5, 0.0}, config.horizon_s), config.margin_m) << "full speed would come too close";
+  ASSERT_LT(rollout_clearance(scan, {0.5, 0.0}, config.horizon_s), config.margin_m)
+      << "full speed would come too close";
   SafetyShield shield(config, kRobot, kLidar);
   const Twist out = shield.filter(scan, {0.5, 0.0});
   EXPECT_TRUE(shield.intervened());

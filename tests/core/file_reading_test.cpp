@@ -49,9 +49,7 @@ TEST_F(FileReadingTest, MissingFileIsNamed) {
   EXPECT_NE(read_error(dir_ / "nope.yaml").find("does not exist"), std::string::npos);
 }
 
-TEST_F(FileReadingTest, DirectoryIsRefused) {
-  EXPECT_NE(read_error(dir_).find("is a directory"), std::string::npos);
-}
+TEST_F(FileReadingTest, DirectoryIsRefused) { EXPECT_NE(read_error(dir_).find("is a directory"), std::string::npos); }
 
 TEST_F(FileReadingTest, FifoIsRefusedWithoutBlocking) {
   const fs::path fifo = dir_ / "pipe.yaml";

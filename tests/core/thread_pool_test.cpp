@@ -20,7 +20,11 @@ TEST(ThreadPool, ParallelForRunsEveryIndexOnce) {
 
 TEST(ThreadPool, ParallelForRethrowsAndStaysUsable) {
   ThreadPool pool(2);
-  EXPECT_THROW(pool.parallel_for(10, [](int i) { if (i == 3) throw std::runtime_error("boom"); }), std::runtime_error);
+  EXPECT_THROW(pool.parallel_for(10,
+                                 [](int i) {
+                                   if (i == 3) throw std::runtime_error("boom");
+                                 }),
+               std::runtime_error);
   std::atomic<int> n{0};
   pool.parallel_for(5, [&](int) { ++n; });
   EXPECT_EQ(n.load(), 5);

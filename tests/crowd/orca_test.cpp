@@ -49,7 +49,8 @@ double simulate(std::vector<Vec2> pos, const std::vector<Vec2>& goals, double ra
       pos[i] = pos[i] + vel[i] * dt;
     }
     for (std::size_t i = 0; i < pos.size(); ++i) {
-      for (std::size_t j = i + 1; j < pos.size(); ++j) min_gap = std::min(min_gap, distance(pos[i], pos[j]) - 2 * radius);
+      for (std::size_t j = i + 1; j < pos.size(); ++j)
+        min_gap = std::min(min_gap, distance(pos[i], pos[j]) - 2 * radius);
     }
   }
   if (final_pos != nullptr) *final_pos = pos;

@@ -39,7 +39,8 @@ TEST(Pedestrians, SpawnAwayFromTheRobotAndWalls) {
   PedestrianConfig pc;
   Pedestrians peds(pc);
   Rng rng(2);
-  const Vec2 robot = world->cost_map.geometry().cell_center(world->cost_map.geometry().cell_of(world->cost_map.free_cells()[0]));
+  const Vec2 robot =
+      world->cost_map.geometry().cell_center(world->cost_map.geometry().cell_of(world->cost_map.free_cells()[0]));
   peds.reset(*world, {robot.x, robot.y, 0}, rng);
   ASSERT_GE(peds.people().size(), 5U);
   ASSERT_LE(peds.people().size(), 15U);
@@ -123,7 +124,8 @@ TEST(Pedestrians, GiveWayToTheRobot) {
     robot.x += 0.5 * 0.2;  // the robot drives straight at the pedestrian
     peds.step(*world, robot, 0.2, rng);
     const Circle robot_disc = bounding_circle(OrientedBox{robot, RobotConfig{}.body});
-    min_gap = std::min(min_gap, distance(peds.people()[0].position, robot_disc.center) - robot_disc.radius - peds.radius());
+    min_gap =
+        std::min(min_gap, distance(peds.people()[0].position, robot_disc.center) - robot_disc.radius - peds.radius());
   }
   EXPECT_GT(min_gap, -0.05);
 }

@@ -37,8 +37,8 @@ TEST(DeploymentProfile, FullIsTheStackBehindTheBestDeploymentResults) {
 }
 
 TEST(DeploymentProfile, ItsYamlReadsBackAsTheSameProfile) {
-  DeploymentProfile p = load_deployment_profile("full", {"shield.margin_m=0.123456789", "rotation_shim.turn_when_blocked=false",
-                                                         "shield.w_samples=7"});
+  DeploymentProfile p = load_deployment_profile(
+      "full", {"shield.margin_m=0.123456789", "rotation_shim.turn_when_blocked=false", "shield.w_samples=7"});
   const DeploymentProfile q = parse_deployment_profile(to_yaml(p), "again");
   EXPECT_EQ(to_yaml(q), to_yaml(p));
   EXPECT_DOUBLE_EQ(q.layers.shield->margin_m, 0.123456789);
@@ -57,7 +57,8 @@ TEST(DeploymentProfile, SettingsChangeTurnOnAndTurnOffLayers) {
   EXPECT_FALSE(q.layers.back_up || q.route);
   EXPECT_TRUE(q.layers.shield && q.layers.rotation_shim);
   // Later settings win; "on" keeps a layer's values.
-  const DeploymentProfile r = load_deployment_profile("full", {"shield.margin_m=0.5", "shield=on", "shield.margin_m=0.4"});
+  const DeploymentProfile r =
+      load_deployment_profile("full", {"shield.margin_m=0.5", "shield=on", "shield.margin_m=0.4"});
   EXPECT_DOUBLE_EQ(r.layers.shield->margin_m, 0.4);
   EXPECT_DOUBLE_EQ(r.layers.shield->noise_margin_factor, 3.0);
 }
@@ -73,7 +74,8 @@ TEST(DeploymentProfile, AFileOfOurOwn) {
   std::ofstream(file) << "";
   EXPECT_TRUE(load_deployment_profile(file.string()).empty());
   std::ofstream(file) << "shield: {margin_m: 0.1, margin_m: 0.2}\n";
-  EXPECT_NE(error_of(file.string()).find("shield.margin_m: duplicate key"), std::string::npos) << error_of(file.string());
+  EXPECT_NE(error_of(file.string()).find("shield.margin_m: duplicate key"), std::string::npos)
+      << error_of(file.string());
   std::filesystem::remove(file);
 }
 
@@ -85,7 +87,8 @@ TEST(DeploymentProfile, BadInputIsNamedByFileOrSettingAndField) {
     return error_of(file.string());
   };
   const std::string f = file.string();
-  EXPECT_EQ(with("shield: {margin: 0.1}\n").find(f + ": shield.margin: unknown key"), 0U) << with("shield: {margin: 0.1}\n");
+  EXPECT_EQ(with("shield: {margin: 0.1}\n").find(f + ": shield.margin: unknown key"), 0U)
+      << with("shield: {margin: 0.1}\n");
   EXPECT_EQ(with("planner: {}\n").find(f + ": planner: unknown key"), 0U);
   EXPECT_EQ(with("shield: {margin_m: wide}\n"), f + ": shield.margin_m: cannot read 'wide' as a number");
   EXPECT_EQ(with("shield: {margin_m: -0.1}\n"), f + ": shield.margin_m: must be a non-negative number of metres");

@@ -12,7 +12,9 @@
 namespace hrlnav {
 namespace {
 
-NavEnvConfig open_room(Pose2 start, Vec2 goal) { return testing::fixed_episode(testing::walled_room(400, 400), start, goal); }
+NavEnvConfig open_room(Pose2 start, Vec2 goal) {
+  return testing::fixed_episode(testing::walled_room(400, 400), start, goal);
+}
 
 TEST(RunEpisode, StraightReachesAGoalInAnEmptyRoom) {
   NavEnv env(open_room({3, 3, 0}, {15, 12}));

@@ -186,7 +186,8 @@ TEST(Evaluate, ACrashIntoAWallIsNotACollisionWithAPedestrian) {
   fs::remove_all(dir);
   const std::string header = csv.substr(0, csv.find('\n'));
   const std::string row = csv.substr(header.size() + 1);
-  EXPECT_TRUE(header.ends_with(",collision_while_stopped,collision_with_pedestrian")) << header << " (no layer, no counters)";
+  EXPECT_TRUE(header.ends_with(",collision_while_stopped,collision_with_pedestrian"))
+      << header << " (no layer, no counters)";
   EXPECT_TRUE(row.starts_with("0,")) << row;
   EXPECT_TRUE(row.ends_with(",0,0\n")) << row << " (not standing, no crash with a pedestrian)";
 }
@@ -322,7 +323,8 @@ TEST(Evaluate, ABackUpRecoveryBacksAwayFromAStandingPedestrianAndItIsRecorded) {
   EXPECT_EQ(e.result.count("people_waits"), 0);
   // The robot did go backwards: some step moved it towards its start.
   bool backed = false;
-  for (std::size_t i = 1; i < e.trajectory.size(); ++i) backed = backed || e.trajectory[i].x < e.trajectory[i - 1].x - 0.03;
+  for (std::size_t i = 1; i < e.trajectory.size(); ++i)
+    backed = backed || e.trajectory[i].x < e.trajectory[i - 1].x - 0.03;
   EXPECT_TRUE(backed);
   ASSERT_EQ(run.layers.size(), 2U);
   EXPECT_EQ(run.layers[1].name, "back_up") << "outermost last";
@@ -371,7 +373,8 @@ TEST(Evaluate, EveryPoseRecordsItsSurroundings) {
   fs::remove_all(dir);
   write_eval(run, summarize(run), dir);
   const std::string csv = slurp(dir / "trajectories.csv");
-  EXPECT_EQ(csv.substr(0, csv.find('\n')), "episode,step,x,y,theta,clearance_m,passage_width_m,pedestrian_gap_m,goal_distance_m");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "episode,step,x,y,theta,clearance_m,passage_width_m,pedestrian_gap_m,goal_distance_m");
   fs::remove_all(dir);
 }
 

@@ -92,7 +92,8 @@ TEST(RayExitDistance, RectangleBoundary) {
 TEST(BoundingCircle, ContainsAllCorners) {
   const OrientedBox b{{1, 2, 0.4}, {-0.3, 0.5, -0.1, 0.2}};
   const Circle c = bounding_circle(b);
-  for (const Vec2& corner : b.local.corners()) EXPECT_LE((b.pose.transform(corner) - c.center).norm(), c.radius + 1e-12);
+  for (const Vec2& corner : b.local.corners())
+    EXPECT_LE((b.pose.transform(corner) - c.center).norm(), c.radius + 1e-12);
 }
 
 }  // namespace

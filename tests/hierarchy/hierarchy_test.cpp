@@ -86,8 +86,12 @@ TEST(GoalRelabelling, ACrashThatEndedItsEpisodeStaysTerminalUnderAnyGoal) {
   const CrashRule rule{99.0, true};
   EXPECT_EQ(step_reward(false, true, rule.cost), -100.0);
   learn::RelabelledTransitions t;
-  t.next_achieved = torch::tensor({{0.0F, 0.0F, 0.0F}, {0.0F, 0.0F, 0.0F}, {0.0F, 0.0F, 0.0F},
-                                   {2.0F, 0.0F, 0.0F}, {2.0F, 0.0F, 0.0F}, {2.0F, 0.0F, 0.0F}});
+  t.next_achieved = torch::tensor({{0.0F, 0.0F, 0.0F},
+                                   {0.0F, 0.0F, 0.0F},
+                                   {0.0F, 0.0F, 0.0F},
+                                   {2.0F, 0.0F, 0.0F},
+                                   {2.0F, 0.0F, 0.0F},
+                                   {2.0F, 0.0F, 0.0F}});
   t.reward = torch::tensor({-100.0F, -100.0F, -99.0F, 0.0F, 0.0F, -1.0F});
   t.terminal = torch::tensor({1.0F, 1.0F, 1.0F, 1.0F, 1.0F, 0.0F});
   t.goal = torch::tensor({{5.0F, 0.0F}, {0.1F, 0.0F}, {5.0F, 0.0F}, {9.0F, 9.0F}, {2.0F, 0.1F}, {2.0F, 0.2F}});
@@ -158,8 +162,8 @@ TEST(Hierarchy, AMismatchedLowLevelIsRefused) {
   testing::expect_input_error([&] { (void)train_hierarchy(tiny(2), room(), low_b, o); }, high, "info.low_fingerprint",
                               "resume on other skills");
   // A skill family is not a high-level policy.
-  testing::expect_input_error([&] { (void)make_navigation_agent("hrl:" + low_a.string()); }, low_a.string(), "info.kind",
-                              "low as high");
+  testing::expect_input_error([&] { (void)make_navigation_agent("hrl:" + low_a.string()); }, low_a.string(),
+                              "info.kind", "low as high");
 }
 
 }  // namespace

@@ -103,7 +103,8 @@ TEST_F(PolicyFileTest, CutOrTruncatedRecordsAreRefused) {
   }
   for (const std::size_t keep : {bytes_.size() - 4, bytes_.size() / 2, std::size_t{10}}) {
     const fs::path p = write("short.pt", bytes_.substr(0, keep));
-    testing::expect_input_error([&] { (void)Policy::load(p); }, p.string(), "file", std::to_string(keep) + " bytes kept");
+    testing::expect_input_error([&] { (void)Policy::load(p); }, p.string(), "file",
+                                std::to_string(keep) + " bytes kept");
   }
 }
 

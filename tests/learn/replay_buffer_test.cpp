@@ -34,7 +34,8 @@ void fill(ReplayBuffer& buffer, Recorder& r, int stream, int episodes, int lengt
     for (int t = 0; t < length; ++t) {
       const float action[1] = {next_id - 1};
       const float id = next_id++;
-      buffer.add_step(stream, action, next_id - 2, t == length - 1, r.obs(id, static_cast<float>(e), static_cast<float>(t + 1)), t == length - 1);
+      buffer.add_step(stream, action, next_id - 2, t == length - 1,
+                      r.obs(id, static_cast<float>(e), static_cast<float>(t + 1)), t == length - 1);
     }
   }
 }
@@ -97,9 +98,9 @@ TEST(ReplayBuffer, SamplesStreamsInProportionToTheirData) {
   Recorder r;
   ReplayBuffer buffer(r.layout, 4000, 2);
   float id = 0;
-  fill(buffer, r, 0, 30, 10, id);   // 300 transitions, ids < 330
+  fill(buffer, r, 0, 30, 10, id);  // 300 transitions, ids < 330
   const float split = id;
-  fill(buffer, r, 1, 10, 10, id);   // 100 transitions
+  fill(buffer, r, 1, 10, 10, id);  // 100 transitions
   Rng rng(3);
   const TransitionBatch b = buffer.sample(4000, rng);
   const double from_second = (b.features.select(1, 0) >= split).to(torch::kDouble).mean().item<double>();

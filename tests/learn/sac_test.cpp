@@ -134,7 +134,8 @@ TEST(Sac, LearnsQValuesOfAKnownProblem) {
   Sac sac(kObs, 2, c, 5);
   Rng rng(6);
   for (int i = 0; i < 400; ++i) sac.update(buffer.sample(64, rng), rng);
-  const torch::Tensor action = sac.act(torch::full({1, kObs.signal_length}, 0.1), torch::full({1, kObs.feature_dim}, 0.2), true, rng);
+  const torch::Tensor action =
+      sac.act(torch::full({1, kObs.signal_length}, 0.1), torch::full({1, kObs.feature_dim}, 0.2), true, rng);
   EXPECT_GT(action[0][0].item<float>(), 0.8F);
 }
 
@@ -166,7 +167,8 @@ TEST(Sac, ResumedTrainingContinuesTheSameRun) {
   const ReplayBuffer buffer = random_buffer(4);
   const auto state_of = [](const Rng& rng) {
     const Rng::State s = rng.state();
-    return nlohmann::json{{"w", {s.words[0], s.words[1], s.words[2], s.words[3]}}, {"spare", s.spare}, {"has", s.has_spare}};
+    return nlohmann::json{
+        {"w", {s.words[0], s.words[1], s.words[2], s.words[3]}}, {"spare", s.spare}, {"has", s.has_spare}};
   };
   // Uninterrupted: 10 updates.
   Sac straight(kObs, 2, small_config(), 1);
@@ -238,7 +240,8 @@ TEST(Sac, LoadActorStartsFromAPolicyFilesWeights) {
   Sac other_features({kObs.signal_length, 5}, 2, small_config(), 1);
   const std::string p = (dir / "policy.pt").string();
   testing::expect_input_error([&] { other_features.load_actor(dir / "policy.pt"); }, p, "feature_dim", "5 features");
-  testing::expect_input_error([&] { fresh.load_actor(dir / "none.pt"); }, (dir / "none.pt").string(), "file", "missing");
+  testing::expect_input_error([&] { fresh.load_actor(dir / "none.pt"); }, (dir / "none.pt").string(), "file",
+                              "missing");
   std::filesystem::remove_all(dir);
 }
 

@@ -24,8 +24,7 @@ double direct_log_prob(const std::vector<double>& u, const std::vector<double>& 
 }
 
 TEST(TanhGaussian, LogProbMatchesTheDirectFormula) {
-  const std::vector<std::vector<double>> cases = {
-      {0.3, -1.2}, {0.0, 0.0}, {2.5, -0.7}, {-3.0, 1.9}};
+  const std::vector<std::vector<double>> cases = {{0.3, -1.2}, {0.0, 0.0}, {2.5, -0.7}, {-3.0, 1.9}};
   const std::vector<double> mean = {0.1, -0.5}, log_std = {-0.3, 0.4};
   for (const auto& u : cases) {
     const auto t = [](const std::vector<double>& v) { return torch::tensor(v, torch::kDouble).unsqueeze(0); };
@@ -40,7 +39,8 @@ TEST(TanhGaussian, StaysFiniteWhereTanhSaturates) {
   const torch::Tensor lp = tanh_gaussian_log_prob(u, torch::zeros({1, 2}), torch::zeros({1, 2}));
   EXPECT_TRUE(std::isfinite(lp.item<float>()));
   // Analytically: -(u^2)/2 - log sqrt(2 pi) - log(4) + 2|u| per dim (asymptotically exact).
-  const double expected = (-200.0 - 450.0) - std::log(2 * std::numbers::pi) + 2 * (20.0 + 30.0) - 2 * 2 * std::numbers::ln2;
+  const double expected =
+      (-200.0 - 450.0) - std::log(2 * std::numbers::pi) + 2 * (20.0 + 30.0) - 2 * 2 * std::numbers::ln2;
   EXPECT_NEAR(lp.item<float>(), expected, 1e-2);
 }
 
@@ -64,7 +64,8 @@ TEST(TanhGaussian, IntegratesToOneOverTheSquashedInterval) {
   const int n = 200000;
   const torch::Tensor a = -1.0 + (torch::arange(n, torch::kDouble) + 0.5) * (2.0 / n);
   const torch::Tensor u = torch::atanh(a).unsqueeze(1);
-  const torch::Tensor lp = tanh_gaussian_log_prob(u, torch::full({n, 1}, m, torch::kDouble), torch::full({n, 1}, log_s, torch::kDouble));
+  const torch::Tensor lp =
+      tanh_gaussian_log_prob(u, torch::full({n, 1}, m, torch::kDouble), torch::full({n, 1}, log_s, torch::kDouble));
   const double integral = (torch::exp(lp) * (2.0 / n)).sum().item<double>();
   EXPECT_NEAR(integral, 1.0, 1e-3);
 }

@@ -25,7 +25,7 @@ TEST(GridGeometry, PointsTooFarToIndexOrNaNLieOutsideTheGrid) {
 }
 
 TEST(CostMap, InflatesObstaclesByTheRadius) {
-  OccupancyGrid grid = empty_room(200, 0.05);  // 10 m
+  OccupancyGrid grid = empty_room(200, 0.05);                        // 10 m
   grid.fill_rect({100, 100}, {100, 100}, OccupancyGrid::kOccupied);  // one cell at (5.025, 5.025)
   const CostMap cost(grid, {0.25, 1.0});
   EXPECT_EQ(cost.geometry().width, 40);

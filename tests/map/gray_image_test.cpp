@@ -52,9 +52,9 @@ TEST(DecodePgm, BadInputNamesTheField) {
   expect_error("P5\n4 4\n70000\n", "maxval");
   expect_error("P5\n0 4\n255\n", "width/height");
   expect_error("P5\n100000 100000\n255\n", "width/height");
-  expect_error("P5\n4 4\n255\n\x01\x02", "pixels");          // truncated raster
-  expect_error("P2\n2 1\n10\n3 11\n", "pixels");              // value above maxval
-  expect_error("P2\n2 2\n10\n3 1 2\n", "pixels");             // truncated ASCII
+  expect_error("P5\n4 4\n255\n\x01\x02", "pixels");  // truncated raster
+  expect_error("P2\n2 1\n10\n3 11\n", "pixels");     // value above maxval
+  expect_error("P2\n2 2\n10\n3 1 2\n", "pixels");    // truncated ASCII
   expect_error("P5\n99999999999999999999999 1\n255\n", "width");
 }
 

@@ -59,7 +59,8 @@ TEST(GridPlanner, FourConnectedIsShortestOnRandomMaps) {
       ASSERT_EQ(path->cells.front(), s);
       ASSERT_EQ(path->cells.back(), t);
       for (std::size_t i = 1; i < path->cells.size(); ++i) {
-        const int step = std::abs(path->cells[i].x - path->cells[i - 1].x) + std::abs(path->cells[i].y - path->cells[i - 1].y);
+        const int step =
+            std::abs(path->cells[i].x - path->cells[i - 1].x) + std::abs(path->cells[i].y - path->cells[i - 1].y);
         ASSERT_EQ(step, 1);
         ASSERT_FALSE(cost.is_blocked(path->cells[i]));
       }

@@ -109,7 +109,8 @@ TEST(ParseRosMapYaml, BadInputNamesTheField) {
 class RosMapFiles : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("hrlnav_map_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    dir_ = fs::temp_directory_path() /
+           ("hrlnav_map_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -158,9 +159,9 @@ struct SharedMap {
 TEST(SharedMaps, RealMapsLoadWithTheirSizeAndOrigin) {
   if (!fs::exists(kShared / "maps")) GTEST_SKIP() << "../shared/maps is not present";
   const SharedMap maps[] = {
-      {"keti4floor", 800, 800, 0.05, -20.0, -20.0},        {"asl_office_j", 2736, 1280, 0.02, -32.16, -11.52},
-      {"atc", 2800, 1200, 0.05, 0.0, 0.0},                 {"house", 200, 200, 0.1, -10.0, -10.0},
-      {"indoor", 101, 101, 0.25, -10.0, -10.0},            {"floor_3_0607", 949, 1430, 0.05, -9.55, -69.4},
+      {"keti4floor", 800, 800, 0.05, -20.0, -20.0}, {"asl_office_j", 2736, 1280, 0.02, -32.16, -11.52},
+      {"atc", 2800, 1200, 0.05, 0.0, 0.0},          {"house", 200, 200, 0.1, -10.0, -10.0},
+      {"indoor", 101, 101, 0.25, -10.0, -10.0},     {"floor_3_0607", 949, 1430, 0.05, -9.55, -69.4},
   };
   for (const SharedMap& m : maps) {
     const fs::path yaml = kShared / "maps" / (std::string(m.name) + ".yaml");

@@ -36,7 +36,7 @@ TEST(GifWriter, WritesAnAnimatedGif) {
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   ASSERT_GT(bytes.size(), 20U);
   EXPECT_EQ(bytes.substr(0, 6), "GIF89a");
-  EXPECT_EQ(static_cast<unsigned char>(bytes[6]), 16);  // logical width, little endian
+  EXPECT_EQ(static_cast<unsigned char>(bytes[6]), 16);        // logical width, little endian
   EXPECT_EQ(static_cast<unsigned char>(bytes.back()), 0x3B);  // trailer
   EXPECT_NE(bytes.find("NETSCAPE2.0"), std::string::npos);    // looping animation
   fs::remove(out);

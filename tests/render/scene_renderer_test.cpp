@@ -34,7 +34,7 @@ Rgba read_png(const fs::path& p) {
 }
 
 TEST(RenderPng, DrawsMapRobotAndGoalWhereTheyAre) {
-  OccupancyGrid g(GridGeometry{100, 50, 0.1, {0, 0}});  // 10 m x 5 m
+  OccupancyGrid g(GridGeometry{100, 50, 0.1, {0, 0}});     // 10 m x 5 m
   g.fill_rect({0, 0}, {9, 49}, OccupancyGrid::kOccupied);  // wall: x in [0, 1) m
   Scene s;
   s.map = &g;
@@ -49,7 +49,7 @@ TEST(RenderPng, DrawsMapRobotAndGoalWhereTheyAre) {
   const auto* wall = img.at(5, 25);
   EXPECT_LT(wall[0], 100);  // dark
   const auto* free_px = img.at(30, 10);
-  EXPECT_GT(free_px[0], 240);  // white
+  EXPECT_GT(free_px[0], 240);         // white
   const auto* body = img.at(48, 25);  // robot body around x = 4.8 m
   EXPECT_GT(body[2], body[0] + 60);   // blue
   const auto* goal = img.at(85, 10);  // y = 4 m is 10 px from the top

@@ -5,19 +5,21 @@
 namespace hrlnav {
 namespace {
 
-PoseContext at(double clearance, double width, double pedestrian, double goal) { return {clearance, width, pedestrian, goal}; }
+PoseContext at(double clearance, double width, double pedestrian, double goal) {
+  return {clearance, width, pedestrian, goal};
+}
 
 TEST(NotableMoments, PicksOneOfEachKindInTimeOrder) {
   const std::vector<PoseContext> episode = {
-      at(1.0, 6.0, -1, 20),  // 0
-      at(4.5, 12., 6.0, 18), // 1: the most open, nobody near
-      at(3.0, 9.0, 5.0, 16), // 2
-      at(0.9, 2.0, 4.0, 14), // 3: the narrowest, nobody near
-      at(0.8, 2.4, 0.6, 12), // 4: a pedestrian 0.6 m away (narrow too, but not pedestrian-free)
-      at(1.5, 5.0, 1.2, 10), // 5
-      at(2.0, 7.0, 4.0, 2.5),// 6: first pose near the goal
-      at(2.0, 7.0, 4.0, 1.0),// 7
-      at(2.0, 7.0, 4.0, 0.4),// 8: the last pose has no explanation
+      at(1.0, 6.0, -1, 20),    // 0
+      at(4.5, 12., 6.0, 18),   // 1: the most open, nobody near
+      at(3.0, 9.0, 5.0, 16),   // 2
+      at(0.9, 2.0, 4.0, 14),   // 3: the narrowest, nobody near
+      at(0.8, 2.4, 0.6, 12),   // 4: a pedestrian 0.6 m away (narrow too, but not pedestrian-free)
+      at(1.5, 5.0, 1.2, 10),   // 5
+      at(2.0, 7.0, 4.0, 2.5),  // 6: first pose near the goal
+      at(2.0, 7.0, 4.0, 1.0),  // 7
+      at(2.0, 7.0, 4.0, 0.4),  // 8: the last pose has no explanation
   };
   const auto moments = notable_moments(episode);
   ASSERT_EQ(moments.size(), 4U);

@@ -13,8 +13,8 @@
 #include "hrlnav/agents/rotation_shim.hpp"
 #include "hrlnav/agents/safety_shield.hpp"
 #include "hrlnav/core/atomic_file.hpp"
-#include "hrlnav/core/file_reading.hpp"
 #include "hrlnav/core/error.hpp"
+#include "hrlnav/core/file_reading.hpp"
 #include "hrlnav/eval/evaluation.hpp"
 
 namespace hrlnav {
@@ -46,9 +46,10 @@ TEST(Report, FiguresTableOverlaysAndExplanations) {
   const fs::path out = fs::temp_directory_path() / "hrlnav_report_test" / "report";
   fs::remove_all(out);
   const ReportFiles files = make_report(runs, out);
-  for (const char* f : {"fig7_metrics.png", "results.md", "trajectories_mall_explaining.png",
-                        "trajectories_building_explaining.png", "trajectories_mall_straight.png",
-                        "fig8_explanations_explaining.png", "fig9_mall_explaining.png", "fig9_building_explaining.png"}) {
+  for (const char* f :
+       {"fig7_metrics.png", "results.md", "trajectories_mall_explaining.png", "trajectories_building_explaining.png",
+        "trajectories_mall_straight.png", "fig8_explanations_explaining.png", "fig9_mall_explaining.png",
+        "fig9_building_explaining.png"}) {
     EXPECT_TRUE(fs::exists(out / f)) << f;
     EXPECT_GT(fs::file_size(out / f), 100U) << f;
   }
@@ -60,7 +61,8 @@ TEST(Report, FiguresTableOverlaysAndExplanations) {
   EXPECT_NE(md.find("| mall | straight | 3 | 0 [0, 56] | 100 [44, 100] | 0 |"), std::string::npos) << md;
   // The explanation table: one row per explaining run, the share at a bound in brackets;
   // the progress value never changes (0.1) and is never at a bound.
-  EXPECT_NE(md.find("| scenario | agent | crash | progress | forward | rotation | discomfort |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| scenario | agent | crash | progress | forward | rotation | discomfort |"), std::string::npos)
+      << md;
   EXPECT_NE(md.find("| mall | explaining | 0."), std::string::npos) << md;
   EXPECT_NE(md.find("| 0.100 ± 0.000 (0 %) |"), std::string::npos) << md;
   ASSERT_EQ(runs[0].explanation_stats.size(), 5U);
@@ -100,16 +102,17 @@ TEST(Report, AShieldedRunIsLabelledApart) {
 
 TEST(Report, ARunBehindARotationShimAndAShieldIsLabelledSo) {
   const AgentContext context;
-  const ShieldedAgent agent(
-      std::make_unique<RotationShimAgent>(std::make_unique<StraightAgent>(RobotConfig{}), RotationShimConfig{}, context),
-      {}, context);
+  const ShieldedAgent agent(std::make_unique<RotationShimAgent>(std::make_unique<StraightAgent>(RobotConfig{}),
+                                                                RotationShimConfig{}, context),
+                            {}, context);
   const std::vector<EvalData> runs = {load_eval_dir(eval_to("mall", agent, "mall_straight_shim_shield"))};
   EXPECT_EQ(runs[0].agent, "straight+shim+shield");  // in the order the layers stack
   // With the back-up recovery round it (a base that may back up).
   AgentContext reversing;
   reversing.robot.reverse_max = 0.2;
   const BackUpRecoveryAgent recovering(agent.clone(), BackUpConfig{}, reversing);
-  EXPECT_EQ(load_eval_dir(eval_to("mall", recovering, "mall_straight_all_layers")).agent, "straight+shim+shield+backup");
+  EXPECT_EQ(load_eval_dir(eval_to("mall", recovering, "mall_straight_all_layers")).agent,
+            "straight+shim+shield+backup");
   const BackUpRecoveryAgent patient(agent.clone(), BackUpConfig{.people_wait_s = 4.0}, reversing);
   const fs::path dir = eval_to("mall", patient, "mall_straight_all_layers_wait");
   EXPECT_EQ(load_eval_dir(dir).agent, "straight+shim+shield+backup+wait");
@@ -206,18 +209,23 @@ std::string with_json(const std::string& json, const std::function<void(nlohmann
 
 TEST(Report, ImpossibleValuesAreRefusedWithFileRowAndColumn) {
   // A weight of inf (the axis loop once hung on it), and a table without weights.
-  expect_refused("inf_weight", "explanations.csv", [](const std::string& csv) { return with_field(csv, 2, "inf"); },
-                 "(line 2)");
-  expect_refused("one_column", "explanations.csv", [](const std::string&) { return std::string("episode\n0\n"); },
-                 "header");
-  expect_refused("banana", "episodes.csv", [](const std::string& csv) { return with_field(csv, 2, "banana"); },
-                 "outcome (line 2)");
-  expect_refused("rate_above_one", "summary.json", [](const std::string& json) {
-    return with_json(json, [](nlohmann::json& j) { j["success_rate"]["value"] = 1.5; });
-  }, "success_rate");
-  expect_refused("negative_episodes", "summary.json", [](const std::string& json) {
-    return with_json(json, [](nlohmann::json& j) { j["episodes"] = -3; });
-  }, "episodes");
+  expect_refused(
+      "inf_weight", "explanations.csv", [](const std::string& csv) { return with_field(csv, 2, "inf"); }, "(line 2)");
+  expect_refused(
+      "one_column", "explanations.csv", [](const std::string&) { return std::string("episode\n0\n"); }, "header");
+  expect_refused(
+      "banana", "episodes.csv", [](const std::string& csv) { return with_field(csv, 2, "banana"); },
+      "outcome (line 2)");
+  expect_refused(
+      "rate_above_one", "summary.json",
+      [](const std::string& json) {
+        return with_json(json, [](nlohmann::json& j) { j["success_rate"]["value"] = 1.5; });
+      },
+      "success_rate");
+  expect_refused(
+      "negative_episodes", "summary.json",
+      [](const std::string& json) { return with_json(json, [](nlohmann::json& j) { j["episodes"] = -3; }); },
+      "episodes");
 }
 
 }  // namespace

@@ -55,10 +55,10 @@ TEST(ResampleScan, OtherRayCountsAndPartialFieldsOfView) {
 
 TEST(ResampleScan, InvalidReturnsBecomeNoReturn) {
   LaserScanData s = full_scan(360, 2.0F);
-  s.ranges[180] = std::nanf("");   // front (angle 0)
+  s.ranges[180] = std::nanf("");  // front (angle 0)
   s.ranges[90] = kInf;
-  s.ranges[270] = 0.01F;           // below range_min
-  s.ranges[0] = 35.0F;             // above range_max
+  s.ranges[270] = 0.01F;  // below range_min
+  s.ranges[0] = 35.0F;    // above range_max
   const auto out = resample_scan(s, 512, 25.0);
   EXPECT_FLOAT_EQ(out[256], 25.0F);
   EXPECT_FLOAT_EQ(out[128], 25.0F);
@@ -270,7 +270,8 @@ TEST(ControllerRouteGuide, DrivesRoundTheWallInTheOdometryFrame) {
   const OccupancyGrid walls = [] {
     const MapData m = u_turn_map();
     OccupancyGrid g(GridGeometry{m.width, m.height, m.resolution, {m.origin_x, m.origin_y}});
-    for (std::size_t i = 0; i < m.cells.size(); ++i) g.cells()[i] = m.cells[i] != 0 ? OccupancyGrid::kOccupied : OccupancyGrid::kFree;
+    for (std::size_t i = 0; i < m.cells.size(); ++i)
+      g.cells()[i] = m.cells[i] != 0 ? OccupancyGrid::kOccupied : OccupancyGrid::kFree;
     return g;
   }();
   double t = 0.0;
@@ -378,7 +379,7 @@ TEST(SimCore, DrivesTheScenarioAndExposesWhatARobotPublishes) {
   EXPECT_EQ(v, 0.0);
   EXPECT_EQ(sim.status(), "running");
   EXPECT_EQ(sim.footprint().size(), 4U);
-  EXPECT_DOUBLE_EQ(sim.footprint("collision")[2].first, 0.6);   // front of the collision box
+  EXPECT_DOUBLE_EQ(sim.footprint("collision")[2].first, 0.6);  // front of the collision box
   EXPECT_DOUBLE_EQ(sim.footprint("discomfort")[2].second, 1.1);
   // The paper's base never reverses; one that may (a controller's back-up) does.
   sim.step(-0.2, 0.0);
@@ -417,7 +418,7 @@ TEST(ExplainRecording, ReplaysEveryScanWithTheLatestOdometry) {
 
 TEST(ExplainRecording, MissingPiecesAreClearErrors) {
   Recording rec;
-  EXPECT_THROW(explain_recording(rec, "dwa", std::nullopt), std::invalid_argument);  // no goal
+  EXPECT_THROW(explain_recording(rec, "dwa", std::nullopt), std::invalid_argument);              // no goal
   EXPECT_THROW(explain_recording(rec, "dwa", std::make_pair(1.0, 1.0)), std::invalid_argument);  // no scans
   rec.scans.push_back(full_scan(10, 1.0F));
   EXPECT_THROW(explain_recording(rec, "dwa", std::make_pair(1.0, 1.0)), std::invalid_argument);  // no odometry

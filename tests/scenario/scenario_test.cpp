@@ -116,7 +116,8 @@ TEST(Scenario, OfficeFloorsOfRoomsWithTheirDoorWidths) {
   Rng rng(5);
   EXPECT_EQ(one.env.fixed_map->cells(), generate_rooms_world({}, rng).cells());
   // Every episode in a new world of rooms, from the environment itself.
-  NavEnv env = parse_scenario("map: {generate: {type: rooms}}\nplanning_inflation: 0.5\nhumans: []\n", "r.yaml", kData).make_env();
+  NavEnv env = parse_scenario("map: {generate: {type: rooms}}\nplanning_inflation: 0.5\nhumans: []\n", "r.yaml", kData)
+                   .make_env();
   env.reset(1);
   EXPECT_DOUBLE_EQ(env.world().map->geometry().width_m(), RoomsWorldConfig{}.size);
 }
@@ -133,7 +134,8 @@ TEST(Scenario, GeneratedWorldsTakeTheirCorridorWidthAndIndoorShare) {
   // One fixed world drawn with 1-cell corridors is mostly rock: far less free
   // space than the same seed with the paper's 3-4.
   const auto free_share = [](const std::string& radius) {
-    const Scenario s = parse_scenario("map: {generate: {type: indoor, seed: 3, corridor_radius: " + radius + "}}\n", "w.yaml", kData);
+    const Scenario s =
+        parse_scenario("map: {generate: {type: indoor, seed: 3, corridor_radius: " + radius + "}}\n", "w.yaml", kData);
     const auto counts = s.env.fixed_map->counts();
     return static_cast<double>(counts.free) / static_cast<double>(counts.free + counts.occupied + counts.unknown);
   };
@@ -231,7 +233,8 @@ TEST(Scenario, MissingMapSaysWhereItLookedAndWhereThePapersMapsAre) {
 
 TEST(Scenario, PedestriansKeepTheClearanceFromTheRobotThatTheScenarioAsksFor) {
   const auto clearance = [](const std::string& extra) {
-    return parse_scenario("map: {generate: {type: outdoor, seed: 1}}\n" + extra, "c.yaml", kData).humans.robot_clearance;
+    return parse_scenario("map: {generate: {type: outdoor, seed: 1}}\n" + extra, "c.yaml", kData)
+        .humans.robot_clearance;
   };
   EXPECT_DOUBLE_EQ(clearance(""), PedestrianConfig{}.robot_clearance);
   EXPECT_DOUBLE_EQ(clearance("human_robot_clearance: 0.6\n"), 0.6);
@@ -269,9 +272,9 @@ TEST(Scenario, ValidationErrorsNameTheKey) {
   expect_error("map: {file: small_map.yaml, resolution_scale: -1}\n", "map.resolution_scale");
   expect_error(outdoor("robot: {start: [10, 10, 0]}\n"), "robot.goal");
   expect_error(outdoor("robot: {start: [10, 10], goal: [15, 10], speed: 3}\n"), "robot.speed");
-  expect_error(outdoor("robot: {start: [0.1, 0.1, 0], goal: [15, 10]}\n"), "robot.start");    // in the border wall
-  expect_error(outdoor("robot: {start: [10, 10, 0], goal: [90, 10]}\n"), "robot.goal");       // outside the map
-  expect_error(outdoor("robot: {start: [10, 10, 0], goal: [0.1, 10]}\n"), "robot.goal");      // inside the wall
+  expect_error(outdoor("robot: {start: [0.1, 0.1, 0], goal: [15, 10]}\n"), "robot.start");  // in the border wall
+  expect_error(outdoor("robot: {start: [10, 10, 0], goal: [90, 10]}\n"), "robot.goal");     // outside the map
+  expect_error(outdoor("robot: {start: [10, 10, 0], goal: [0.1, 10]}\n"), "robot.goal");    // inside the wall
   expect_error(outdoor("robot: {start: [a, 10, 0], goal: [15, 10]}\n"), "robot.start");
   expect_error(outdoor("robot: fly\n"), "robot");
   expect_error(outdoor("humans: {count: [9, 3]}\n"), "humans.count");
@@ -404,7 +407,8 @@ TEST(Scenario, SameSeedSameEpisodeOnOneOrTwoThreads) {
 /// in each.
 TEST(Scenario, RealMapWorldsLoadAndRun) {
   if (!fs::exists(kShared / "maps" / "atc.yaml")) GTEST_SKIP() << "../shared/maps is not present";
-  for (const char* world : {"paper-corridor", "paper-building", "paper-mall", "dev-floor3", "dev-house", "dev-indoor"}) {
+  for (const char* world :
+       {"paper-corridor", "paper-building", "paper-mall", "dev-floor3", "dev-house", "dev-indoor"}) {
     const Scenario s = resolve_scenario(world, {kShared / "maps"});
     EXPECT_EQ(s.env.max_steps, 1000) << world;
     EXPECT_DOUBLE_EQ(s.env.goal_tolerance, 1.0) << world;
@@ -418,10 +422,11 @@ TEST(Scenario, RealMapWorldsLoadAndRun) {
 TEST(Scenario, RealMallMapWithScriptedPedestrians) {
   const fs::path atc = kShared / "maps" / "atc.yaml";
   if (!fs::exists(atc)) GTEST_SKIP() << "../shared/maps is not present";
-  const std::string yaml = "name: atc\nmap: {file: " + atc.string() +
-                           ", resolution_scale: 1.2, origin: [0, 0]}\n"
-                           "robot: random\n"
-                           "humans:\n  - {start: [60.0, 30.0], goal: [45.0, 20.0]}\n  - {start: [30.0, 10.0], goal: [70.0, 12.0]}\n";
+  const std::string yaml =
+      "name: atc\nmap: {file: " + atc.string() +
+      ", resolution_scale: 1.2, origin: [0, 0]}\n"
+      "robot: random\n"
+      "humans:\n  - {start: [60.0, 30.0], goal: [45.0, 20.0]}\n  - {start: [30.0, 10.0], goal: [70.0, 12.0]}\n";
   const Scenario s = parse_scenario(yaml, "atc_test.yaml", kData);
   EXPECT_NEAR(s.env.fixed_map->resolution(), 0.06, 1e-12);
   NavEnv env = s.make_env();

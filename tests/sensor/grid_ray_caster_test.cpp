@@ -43,7 +43,8 @@ TEST(GridRayCaster, ExactToTheCellBoundaryOnRandomMapsAndPoses) {
     const GridGeometry& g = grid->geometry();
     for (int q = 0; q < 40; ++q) {
       // Origins mostly inside, sometimes outside the grid.
-      const Vec2 o{g.origin.x + rng.uniform(-0.2, 1.2) * g.width_m(), g.origin.y + rng.uniform(-0.2, 1.2) * g.height_m()};
+      const Vec2 o{g.origin.x + rng.uniform(-0.2, 1.2) * g.width_m(),
+                   g.origin.y + rng.uniform(-0.2, 1.2) * g.height_m()};
       double a = rng.uniform(-std::numbers::pi, std::numbers::pi);
       if (q % 10 == 0) a = (q / 10) * std::numbers::pi / 2;  // axis-aligned rays too
       const Vec2 d{std::cos(a), std::sin(a)};

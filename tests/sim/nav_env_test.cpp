@@ -203,7 +203,8 @@ TEST(NavEnv, AnEpisodeDependsOnItsSeedAloneNotOnTheEpisodesBefore) {
   NavEnv reused{NavEnvConfig{}};
   for (const std::uint64_t before : {1, 2, 3}) {
     episode_hash(reused, before, 37);
-    EXPECT_EQ(episode_hash(reused, 7, 300), episode_hash(NavEnvConfig{}, 7, 300)) << "after an episode of seed " << before;
+    EXPECT_EQ(episode_hash(reused, 7, 300), episode_hash(NavEnvConfig{}, 7, 300))
+        << "after an episode of seed " << before;
   }
 }
 

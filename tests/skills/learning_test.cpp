@@ -70,7 +70,8 @@ void expect_learning_to_reach_a_near_goal(learn::Precision precision) {
   eo.progress = false;
   eo.jobs = 2;
   const EvalSummary result = summarize(evaluate(room, agent, eo));
-  EXPECT_GE(result.success.value, 0.9) << "collisions " << result.collision.value << ", timeouts " << result.timeout.value;
+  EXPECT_GE(result.success.value, 0.9) << "collisions " << result.collision.value << ", timeouts "
+                                       << result.timeout.value;
   std::printf("evaluation: success %.2f, collisions %.2f\n", result.success.value, result.collision.value);
   std::filesystem::remove_all(out);
 }

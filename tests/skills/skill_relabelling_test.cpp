@@ -24,13 +24,16 @@ struct Recorded {
   std::vector<RewardTerms> terms;
   int n = 0;
 
-  torch::Tensor t(const std::vector<float>& v, int cols) const {
-    return torch::tensor(v).reshape({n, cols});
-  }
+  torch::Tensor t(const std::vector<float>& v, int cols) const { return torch::tensor(v).reshape({n, cols}); }
   learn::RelabelledTransitions with_goal(const torch::Tensor& goal) const {
     const int d = ObservationEncoding::kBaseFeatures + 5;
-    return {t(features, d), t(next_features, d), t(achieved, kSkillAchievedDim), t(next_achieved, kSkillAchievedDim),
-            torch::tensor(reward), torch::tensor(terminal), goal};
+    return {t(features, d),
+            t(next_features, d),
+            t(achieved, kSkillAchievedDim),
+            t(next_achieved, kSkillAchievedDim),
+            torch::tensor(reward),
+            torch::tensor(terminal),
+            goal};
   }
 };
 
@@ -52,10 +55,11 @@ Recorded record(bool far = false) {
     out.insert(out.end(), a.begin(), a.end());
   };
   for (int mode = far ? 3 : 0; mode < (far ? 4 : 3); ++mode) {
-    NavEnv env = mode == 3 ? NavEnv(testing::fixed_episode(testing::walled_room(600, 80), {2.0, 2.0, 0.0}, {28.0, 2.0}, 60))
-                           : NavEnv(testing::fixed_episode(testing::walled_room(160, 160),
-                                                           {2.0, 2.0, mode == 1 ? std::numbers::pi : 0.3},
-                                                           {kGoal[0], kGoal[1]}, 80));
+    NavEnv env =
+        mode == 3
+            ? NavEnv(testing::fixed_episode(testing::walled_room(600, 80), {2.0, 2.0, 0.0}, {28.0, 2.0}, 60))
+            : NavEnv(testing::fixed_episode(testing::walled_room(160, 160),
+                                            {2.0, 2.0, mode == 1 ? std::numbers::pi : 0.3}, {kGoal[0], kGoal[1]}, 80));
     Observation obs = env.reset(static_cast<std::uint64_t>(mode + 1));
     for (int k = 0;; ++k) {
       const Twist cmd = mode == 0   ? Twist{0.5, std::clamp(2.0 * obs.goal_angle, -0.64, 0.64)}
@@ -110,7 +114,8 @@ TEST(SkillRelabelling, NewGoalsGetTheRewardTheEnvironmentWouldGive) {
   const ObservationEncoding enc;
   for (const bool arrive : {true, false}) {
     const torch::Tensor next = torch::tensor(rec.next_achieved).reshape({rec.n, kSkillAchievedDim});
-    const torch::Tensor goal = arrive ? next.slice(1, 0, 2).clone() : next[rec.n - 20].slice(0, 0, 2).repeat({rec.n, 1});
+    const torch::Tensor goal =
+        arrive ? next.slice(1, 0, 2).clone() : next[rec.n - 20].slice(0, 0, 2).repeat({rec.n, 1});
     const auto [reward, terminal] = relabelled_skill_reward(rec.with_goal(goal), {kScale, kCredit, 0.5});
     int arrivals = 0;
     for (int i = 0; i < rec.n; ++i) {
@@ -125,8 +130,10 @@ TEST(SkillRelabelling, NewGoalsGetTheRewardTheEnvironmentWouldGive) {
       EXPECT_NEAR(reward[i].item<double>(), skill_reward(terms, kSkill, kScale, kCredit), 2e-3) << "step " << i;
       EXPECT_EQ(terminal[i].item<float>(), terms.success > 0 || terms.crash > 0 ? 1.0F : 0.0F) << "step " << i;
     }
-    if (arrive) EXPECT_EQ(arrivals, rec.n);
-    else EXPECT_GT(arrivals, 0);
+    if (arrive)
+      EXPECT_EQ(arrivals, rec.n);
+    else
+      EXPECT_GT(arrivals, 0);
   }
 }
 
@@ -135,8 +142,9 @@ TEST(SkillRelabelling, FeaturesMatchWhatTheEnvironmentReports) {
   const int d = ObservationEncoding::kBaseFeatures + 5;
   const torch::Tensor f = rec.t(rec.features, d);
   const torch::Tensor wiped = f.clone().index_fill_(1, torch::tensor({0, 1}), 7.0F);
-  const torch::Tensor out = relabel_goal_features(wiped, rec.t(rec.achieved, kSkillAchievedDim), torch::tensor({kGoal[0], kGoal[1]}).repeat({rec.n, 1}),
-                                                  ObservationEncoding{});
+  const torch::Tensor out =
+      relabel_goal_features(wiped, rec.t(rec.achieved, kSkillAchievedDim),
+                            torch::tensor({kGoal[0], kGoal[1]}).repeat({rec.n, 1}), ObservationEncoding{});
   EXPECT_TRUE(torch::allclose(out, f, 1e-5, 1e-5)) << "goal features recomputed, the rest untouched";
 }
 

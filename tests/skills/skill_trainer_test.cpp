@@ -61,11 +61,13 @@ TEST(SkillTrainer, WritesCheckpointPolicyMetricsAndCurves) {
                         "metrics.csv", "learning_curve.png", "learning_returns.png"}) {
     EXPECT_TRUE(std::filesystem::exists(o.out / f)) << f;
   }
-  EXPECT_FALSE(std::filesystem::exists(generation(o.out, 1))) << "the previous generation goes once the new one is complete";
+  EXPECT_FALSE(std::filesystem::exists(generation(o.out, 1)))
+      << "the previous generation goes once the new one is complete";
   EXPECT_EQ(csv_rows(o.out / "metrics.csv"), 2);
   const learn::Policy policy = learn::Policy::load(o.out / "policy.pt");
   EXPECT_EQ(policy.info().at("kind"), "skill-family");
-  EXPECT_LT(std::filesystem::file_size(o.out / "policy.pt"), std::filesystem::file_size(generation(o.out, 2) / "state.pt"));
+  EXPECT_LT(std::filesystem::file_size(o.out / "policy.pt"),
+            std::filesystem::file_size(generation(o.out, 2) / "state.pt"));
   std::filesystem::remove_all(o.out);
 }
 
@@ -194,7 +196,8 @@ std::vector<std::string> learning_columns(const std::filesystem::path& csv) {
     for (std::string f; std::getline(ss, f, ',');) fields.push_back(f);
     // epoch ... alpha (0-11), eval_success and eval_crash (14, 15): not the rates (12, 13) nor wall_s (16).
     std::string kept;
-    for (const std::size_t c : {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 14, 15}) kept += (c < fields.size() ? fields[c] : "") + ",";
+    for (const std::size_t c : {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 14, 15})
+      kept += (c < fields.size() ? fields[c] : "") + ",";
     rows.push_back(kept);
   }
   return rows;
@@ -340,7 +343,8 @@ std::vector<std::array<double, 3>> evaluations(const std::filesystem::path& metr
     for (std::stringstream row(line); std::getline(row, line, ',');) cells.push_back(line);
     cells.resize(names.size());
     if (cells[column("eval_success")].empty()) continue;
-    rows.push_back({std::stod(cells[0]), std::stod(cells[column("eval_success")]), std::stod(cells[column("eval_crash")])});
+    rows.push_back(
+        {std::stod(cells[0]), std::stod(cells[column("eval_success")]), std::stod(cells[column("eval_crash")])});
   }
   return rows;
 }

@@ -94,10 +94,10 @@ TEST(ObservationEncoding, NormalisesAsTheReference) {
   e.encode_scan(o, scan);
   EXPECT_EQ(scan, (std::vector<float>{-0.5F, 0.0F, 0.5F, 0.5F}));  // clipped at 6 m
   e.encode_features(o, SkillVector{0, 0.1, 0.2, 0.05, 0.2}, f);
-  EXPECT_FLOAT_EQ(f[0], 0.0F);     // 10/20 - 0.5
-  EXPECT_FLOAT_EQ(f[1], -1.25F);   // heading as is
-  EXPECT_FLOAT_EQ(f[2], 0.5F);     // v = v_max
-  EXPECT_FLOAT_EQ(f[3], -0.5F);    // w = -w_max
+  EXPECT_FLOAT_EQ(f[0], 0.0F);    // 10/20 - 0.5
+  EXPECT_FLOAT_EQ(f[1], -1.25F);  // heading as is
+  EXPECT_FLOAT_EQ(f[2], 0.5F);    // v = v_max
+  EXPECT_FLOAT_EQ(f[3], -0.5F);   // w = -w_max
   EXPECT_FLOAT_EQ(f[4], -0.5F);
   EXPECT_FLOAT_EQ(f[5], 0.0F);
   EXPECT_FLOAT_EQ(f[6], 0.5F);

@@ -30,8 +30,8 @@ TEST(TrainingConfig, PresetsLoadAndThePaperPresetIsTheReference) {
   EXPECT_FALSE(paper.arrival_credit);  // the reference reward, unchanged
   EXPECT_FALSE(paper.crash_debit);
   EXPECT_EQ(load_training_config("high", "paper").crash_cost, 0.0);  // phase 2: the paper's reward
-  EXPECT_EQ(paper.goal_curriculum.epochs, 0);  // and its goal distances from the start
-  EXPECT_EQ(her_ratio_for(paper, "low"), 0.0);  // no low-level relabelling
+  EXPECT_EQ(paper.goal_curriculum.epochs, 0);                        // and its goal distances from the start
+  EXPECT_EQ(her_ratio_for(paper, "low"), 0.0);                       // no low-level relabelling
   EXPECT_EQ(her_ratio_for(load_training_config("high", "paper"), "high"), 0.8);
   EXPECT_EQ(paper.replay_capacity, defaults.replay_capacity);
   EXPECT_DOUBLE_EQ(paper.sac.critic_lr, defaults.sac.critic_lr);
@@ -85,7 +85,8 @@ env: {envs: 2, scenario: mall, reward_scale: 10, arrival_credit: true, crash_deb
 skills: {low: [0.1, 0.2, 0, 0, 0], high: [0.1, 0.2, 0, 0, 0.2]}
 eval: {every: 0, episodes: 3, skill: safe}
 threads: 1
-)", "c.yaml");
+)",
+                                                 "c.yaml");
   EXPECT_DOUBLE_EQ(c.sac.actor_lr, 0.001);
   EXPECT_EQ(c.sac.batch_size, 64);
   EXPECT_EQ(c.sac.network.hidden, 32);

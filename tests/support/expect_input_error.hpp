@@ -12,7 +12,8 @@ namespace hrlnav::testing {
 /// Runs `parse` and expects an InputError for `source` and `field`; `input` is
 /// shown when the input was wrongly accepted.
 template <typename Parse>
-void expect_input_error(const Parse& parse, const std::string& source, const std::string& field, const std::string& input) {
+void expect_input_error(const Parse& parse, const std::string& source, const std::string& field,
+                        const std::string& input) {
   try {
     parse();
     ADD_FAILURE() << "accepted (expected an error in '" << field << "'):\n" << input;

@@ -63,8 +63,8 @@ class BackUpRecoveryAgent : public AgentLayer {
   /// Times since reset() it found the robot stuck and began a back-up (also where no
   /// step could be backed: no room behind either).
   int recoveries() const noexcept { return recoveries_; }
-  int backing_steps() const noexcept { return steps_; }      ///< steps spent backing since reset()
-  bool backing() const noexcept { return backing_; }          ///< whether the last act() backed up
+  int backing_steps() const noexcept { return steps_; }  ///< steps spent backing since reset()
+  bool backing() const noexcept { return backing_; }     ///< whether the last act() backed up
   /// Times since reset() it stood longer than stuck_time_s before backing up, because
   /// something moved in front of it.
   int people_waits() const noexcept { return people_waits_; }
@@ -83,12 +83,12 @@ class BackUpRecoveryAgent : public AgentLayer {
   RobotConfig robot_;
   FootprintRollout rollout_;
   ScanChangeDetector people_;
-  double rest_moved_m_ = 0.0;  ///< distance driven since the reference scan
-  Pose2 rest_pose_;            ///< where the robot is now in the frame of that scan
-  bool someone_moved_ = false;    ///< something moved in front since then
-  bool waiting_ = false;          ///< stuck for stuck_time_s, waiting for them
-  std::deque<Twist> applied_;  ///< the last commands applied, newest last
-  double left_m_ = 0.0;        ///< distance still to back up in this recovery
+  double rest_moved_m_ = 0.0;   ///< distance driven since the reference scan
+  Pose2 rest_pose_;             ///< where the robot is now in the frame of that scan
+  bool someone_moved_ = false;  ///< something moved in front since then
+  bool waiting_ = false;        ///< stuck for stuck_time_s, waiting for them
+  std::deque<Twist> applied_;   ///< the last commands applied, newest last
+  double left_m_ = 0.0;         ///< distance still to back up in this recovery
   bool backing_ = false;
   int recoveries_ = 0;
   int steps_ = 0;

@@ -27,32 +27,51 @@ DwaConfig parse_dwa_config(const std::string& overrides) {
     } catch (const std::exception&) {
       throw std::invalid_argument("dwa: '" + key + "' needs a finite number, got '" + item.substr(eq + 1) + "'");
     }
-    if (key == "sim_time") c.sim_time = value;
-    else if (key == "sim_step") c.sim_step = value;
-    else if (key == "v_samples") c.v_samples = static_cast<int>(value);
-    else if (key == "w_samples") c.w_samples = static_cast<int>(value);
-    else if (key == "acc_v") c.acc_v = value;
-    else if (key == "acc_w") c.acc_w = value;
-    else if (key == "goal_bias") c.goal_bias = value;
-    else if (key == "heading_bias") c.heading_bias = value;
-    else if (key == "obstacle_bias") c.obstacle_bias = value;
-    else if (key == "speed_bias") c.speed_bias = value;
-    else if (key == "safety_margin") c.safety_margin = value;
-    else if (key == "scan_range") c.scan_range = value;
-    else if (key == "turn_room_bias") c.turn_room_bias = value;
-    else if (key == "stuck_time") c.stuck_time = value;
-    else if (key == "stuck_progress") c.stuck_progress = value;
-    else if (key == "escape_distance") c.escape_distance = value;
-    else if (key == "escape_time") c.escape_time = value;
-    else throw std::invalid_argument("dwa: unknown parameter '" + key + "'");
+    if (key == "sim_time")
+      c.sim_time = value;
+    else if (key == "sim_step")
+      c.sim_step = value;
+    else if (key == "v_samples")
+      c.v_samples = static_cast<int>(value);
+    else if (key == "w_samples")
+      c.w_samples = static_cast<int>(value);
+    else if (key == "acc_v")
+      c.acc_v = value;
+    else if (key == "acc_w")
+      c.acc_w = value;
+    else if (key == "goal_bias")
+      c.goal_bias = value;
+    else if (key == "heading_bias")
+      c.heading_bias = value;
+    else if (key == "obstacle_bias")
+      c.obstacle_bias = value;
+    else if (key == "speed_bias")
+      c.speed_bias = value;
+    else if (key == "safety_margin")
+      c.safety_margin = value;
+    else if (key == "scan_range")
+      c.scan_range = value;
+    else if (key == "turn_room_bias")
+      c.turn_room_bias = value;
+    else if (key == "stuck_time")
+      c.stuck_time = value;
+    else if (key == "stuck_progress")
+      c.stuck_progress = value;
+    else if (key == "escape_distance")
+      c.escape_distance = value;
+    else if (key == "escape_time")
+      c.escape_time = value;
+    else
+      throw std::invalid_argument("dwa: unknown parameter '" + key + "'");
   }
   if (c.sim_time <= 0 || c.sim_step <= 0 || c.v_samples < 1 || c.w_samples < 1 || c.acc_v <= 0 || c.acc_w <= 0) {
     throw std::invalid_argument("dwa: sim_time, sim_step, samples and accelerations must be positive");
   }
   // Bounds on the work per step: sim_time / sim_step rollout steps for each sample.
   if (c.sim_time > 30 || c.sim_time / c.sim_step > 1000 || c.v_samples > 200 || c.w_samples > 200) {
-    throw std::invalid_argument("dwa: at most sim_time 30 s, 1000 rollout steps (sim_time / sim_step) and 200 samples "
-                                "per axis");
+    throw std::invalid_argument(
+        "dwa: at most sim_time 30 s, 1000 rollout steps (sim_time / sim_step) and 200 samples "
+        "per axis");
   }
   return c;
 }
@@ -75,7 +94,8 @@ void DwaAgent::update_recovery(const Observation& obs) {
   if (recent_goal_distance_.size() > window) recent_goal_distance_.erase(recent_goal_distance_.begin());
   if (escaping_) {
     ++escape_steps_;
-    if (distance(odom_.position(), escape_start_) >= config_.escape_distance || escape_steps_ * rc.dt >= config_.escape_time) {
+    if (distance(odom_.position(), escape_start_) >= config_.escape_distance ||
+        escape_steps_ * rc.dt >= config_.escape_time) {
       escaping_ = false;
       recent_goal_distance_.clear();
     }
@@ -109,7 +129,8 @@ double DwaAgent::turn_room_deficit(const Pose2& pose) const {
   const Rect& c = context_.robot.collision;
   const double d = context_.robot.rotation_center_offset;
   const double radius = std::hypot(std::max(std::abs(c.x_min - d), std::abs(c.x_max - d)),
-                                   std::max(std::abs(c.y_min), std::abs(c.y_max))) + config_.safety_margin;
+                                   std::max(std::abs(c.y_min), std::abs(c.y_max))) +
+                        config_.safety_margin;
   const Vec2 centre = pose.transform({d, 0.0});
   double deficit = 0.0;
   for (const Vec2& p : rollout_.points()) deficit = std::max(deficit, radius - distance(p, centre));
@@ -133,11 +154,13 @@ Twist DwaAgent::act(const Observation& obs) {
   Twist best{0.0, 0.0};
   bool found = false;
   for (int iv = 0; iv < config_.v_samples; ++iv) {
-    const double v = config_.v_samples == 1 ? window_.v_hi
-                                            : window_.v_lo + (window_.v_hi - window_.v_lo) * iv / (config_.v_samples - 1);
+    const double v = config_.v_samples == 1
+                         ? window_.v_hi
+                         : window_.v_lo + (window_.v_hi - window_.v_lo) * iv / (config_.v_samples - 1);
     for (int iw = 0; iw < config_.w_samples; ++iw) {
-      const double w = config_.w_samples == 1 ? 0.5 * (window_.w_lo + window_.w_hi)
-                                              : window_.w_lo + (window_.w_hi - window_.w_lo) * iw / (config_.w_samples - 1);
+      const double w = config_.w_samples == 1
+                           ? 0.5 * (window_.w_lo + window_.w_hi)
+                           : window_.w_lo + (window_.w_hi - window_.w_lo) * iw / (config_.w_samples - 1);
       Pose2 end;
       const double clearance = rollout_clearance(v, w, end);
       if (clearance < 0.0) continue;  // would collide

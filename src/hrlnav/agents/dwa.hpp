@@ -15,8 +15,8 @@ namespace hrlnav {
 struct DwaConfig {
   // Defaults tuned on the built-in worlds (docs/experiments/2026-12-12-dwas-parameters.md); the ROS
   // dwa_local_planner's were the starting point (sim time 1.7 s, 20 angular samples).
-  double sim_time = 2.5;       ///< s of look-ahead per trajectory
-  double sim_step = 0.2;       ///< s between checked poses
+  double sim_time = 2.5;  ///< s of look-ahead per trajectory
+  double sim_step = 0.2;  ///< s between checked poses
   int v_samples = 6;
   int w_samples = 21;          ///< odd, so that w = 0 is sampled
   double acc_v = 1.0;          ///< m/s^2: the window is v ± acc_v * dt
@@ -30,15 +30,15 @@ struct DwaConfig {
   /// collision footprint sweeps when turning in place: ending where the robot can no
   /// longer turn is how DWA traps itself (it cannot reverse).
   double turn_room_bias = 20.0;
-  double scan_range = 4.0;     ///< m: scan points farther than this are ignored
+  double scan_range = 4.0;  ///< m: scan points farther than this are ignored
   /// Recovery (ROS pairs its local planner with recovery behaviours; with no global
   /// planner DWA needs one to leave local minima in front of obstacles): if the goal
   /// distance improved by less than stuck_progress over stuck_time, drive sideways
   /// to the freer side, keeping that direction, for escape_distance.
-  double stuck_time = 4.0;        ///< s
-  double stuck_progress = 0.25;   ///< m
-  double escape_distance = 3.0;   ///< m
-  double escape_time = 12.0;      ///< s, at most
+  double stuck_time = 4.0;       ///< s
+  double stuck_progress = 0.25;  ///< m
+  double escape_distance = 3.0;  ///< m
+  double escape_time = 12.0;     ///< s, at most
 };
 
 /// Parses "key=value,key=value" overrides of DwaConfig; throws std::invalid_argument.

@@ -21,8 +21,10 @@ void validate(const RotationShimConfig& c) {
   if (!(c.turn_rate > 0.0) || !std::isfinite(c.turn_rate)) fail("turn_rate", "must be a positive number of rad/s");
   if (!finite_at_least(c.margin_m, 0.0)) fail("margin_m", "must be a non-negative number of metres");
   if (!(c.horizon_s > 0.0) || !std::isfinite(c.horizon_s)) fail("horizon_s", "must be a positive number of seconds");
-  if (!finite_at_least(c.min_goal_distance_m, 0.0)) fail("min_goal_distance_m", "must be a non-negative number of metres");
-  if (!(c.scan_range_m > 0.0) || !std::isfinite(c.scan_range_m)) fail("scan_range_m", "must be a positive number of metres");
+  if (!finite_at_least(c.min_goal_distance_m, 0.0))
+    fail("min_goal_distance_m", "must be a non-negative number of metres");
+  if (!(c.scan_range_m > 0.0) || !std::isfinite(c.scan_range_m))
+    fail("scan_range_m", "must be a positive number of metres");
 }
 
 namespace {

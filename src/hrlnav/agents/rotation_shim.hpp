@@ -20,13 +20,13 @@ struct RotationShimConfig {
   /// Also turn (beyond stop_angle_rad) while the policy's own command would come
   /// within the margin: a robot stopped at a door jamb faces the door again.
   bool turn_when_blocked = true;
-  double turn_rate = 0.5;        ///< rad/s of the turn (clipped to the robot's limit)
+  double turn_rate = 0.5;  ///< rad/s of the turn (clipped to the robot's limit)
   /// The turn is made only while its rollout keeps the collision footprint this far
   /// from every scan point (or, already closer, gets no closer).
   double margin_m = 0.1;
-  double horizon_s = 1.0;          ///< how long the turn is rolled out
+  double horizon_s = 1.0;            ///< how long the turn is rolled out
   double min_goal_distance_m = 0.5;  ///< nearer than this the bearing is left to the policy
-  double scan_range_m = 3.0;       ///< scan points farther than this are ignored
+  double scan_range_m = 3.0;         ///< scan points farther than this are ignored
 };
 
 /// Throws std::invalid_argument naming the field if a value is out of range.

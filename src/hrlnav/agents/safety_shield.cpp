@@ -84,7 +84,8 @@ Twist SafetyShield::filter(const std::vector<float>& scan, const Twist& proposal
   return best;
 }
 
-ShieldedAgent::ShieldedAgent(std::unique_ptr<Agent> agent, const SafetyShieldConfig& config, const AgentContext& context)
+ShieldedAgent::ShieldedAgent(std::unique_ptr<Agent> agent, const SafetyShieldConfig& config,
+                             const AgentContext& context)
     : AgentLayer(std::move(agent), "ShieldedAgent"), shield_(config, context.robot, context.lidar) {}
 
 void ShieldedAgent::reset(std::uint64_t seed) {

@@ -20,8 +20,8 @@ struct SafetyShieldConfig {
   /// noise (std 0.05 m), or a robot waiting beside a wall "crashes" on a noisy ray.
   double margin_m = 0.2;
   double scan_range_m = 3.0;  ///< scan points farther than this are ignored
-  int v_samples = 5;       ///< alternatives: speeds 0 .. the proposed one
-  int w_samples = 13;      ///< and turn rates over [-w_max, w_max] (odd: 0 included)
+  int v_samples = 5;          ///< alternatives: speeds 0 .. the proposed one
+  int w_samples = 13;         ///< and turn rates over [-w_max, w_max] (odd: 0 included)
   /// > 0: the margin grows to this many times the range noise read off the scans
   /// (estimate_range_noise, averaged over the episode) where that is more than
   /// margin_m: a noisy sensor's rays reach into the footprint sooner. 0: margin_m alone.

@@ -53,7 +53,8 @@ std::string kind_problem(mode_t mode) {
 Descriptor open_regular(const std::filesystem::path& path, std::size_t max_bytes, struct stat& st) {
   Descriptor fd(::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC));
   if (fd.get() < 0) throw InputError(path.string(), "file", open_problem(errno));
-  if (::fstat(fd.get(), &st) != 0) throw InputError(path.string(), "file", std::string("cannot stat: ") + std::strerror(errno));
+  if (::fstat(fd.get(), &st) != 0)
+    throw InputError(path.string(), "file", std::string("cannot stat: ") + std::strerror(errno));
   if (!S_ISREG(st.st_mode)) throw InputError(path.string(), "file", kind_problem(st.st_mode));
   if (static_cast<std::uintmax_t>(st.st_size) > max_bytes) {
     throw InputError(path.string(), "file",

@@ -25,7 +25,8 @@ const std::filesystem::path& installed_data_dir() {
 std::filesystem::path data_dir(const char* env_var, const std::string& name, const std::filesystem::path& source_dir) {
   if (const char* env = std::getenv(env_var); env != nullptr && *env != '\0') return env;
   std::error_code ec;
-  if (const auto& installed = installed_data_dir(); !installed.empty() && std::filesystem::is_directory(installed / name, ec)) {
+  if (const auto& installed = installed_data_dir();
+      !installed.empty() && std::filesystem::is_directory(installed / name, ec)) {
     return installed / name;
   }
   return source_dir;

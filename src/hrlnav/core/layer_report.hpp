@@ -15,12 +15,12 @@ struct LayerCounter {
   /// true: it counts steps, summarised as a share of all steps; false: events,
   /// summarised per episode.
   bool counts_steps = false;
-  int value = 0;            ///< since the episode began
+  int value = 0;  ///< since the episode began
 };
 
 struct LayerReport {
-  std::string name;   ///< its summary.json key, e.g. "safety_shield"
-  std::string label;  ///< appended to the agent's name in reports, e.g. "+shield"
+  std::string name;                                      ///< its summary.json key, e.g. "safety_shield"
+  std::string label;                                     ///< appended to the agent's name in reports, e.g. "+shield"
   std::vector<std::pair<std::string, double>> settings;  ///< recorded with the run (booleans as 0/1)
   std::vector<LayerCounter> counters;
 

@@ -35,7 +35,7 @@ class ProgressLine {
   double interval_s_;
   long done_ = 0;
   long done_before_ = 0;  ///< from resume_from()
-  long printed_ = -1;  ///< done_ at the last print
+  long printed_ = -1;     ///< done_ at the last print
   bool finished_ = false;
   std::chrono::steady_clock::time_point start_;
   std::chrono::steady_clock::time_point last_print_;

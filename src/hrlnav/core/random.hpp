@@ -79,9 +79,7 @@ class Rng {
   void set_state(const State& s) noexcept;
 
  private:
-  static constexpr std::uint64_t rotl(std::uint64_t x, int k) noexcept {
-    return (x << k) | (x >> (64 - k));
-  }
+  static constexpr std::uint64_t rotl(std::uint64_t x, int k) noexcept { return (x << k) | (x >> (64 - k)); }
   std::uint64_t state_[4]{};
   bool has_spare_ = false;
   double spare_ = 0.0;

@@ -77,9 +77,8 @@ void ThreadPool::submit_background(std::shared_ptr<DeferredJob> job) {
 void ThreadPool::worker_main() {
   std::unique_lock lock(mutex_);
   for (;;) {
-    work_cv_.wait(lock, [&] {
-      return stopping_ || (loop_ != nullptr && loop_->next < loop_->n) || !background_.empty();
-    });
+    work_cv_.wait(lock,
+                  [&] { return stopping_ || (loop_ != nullptr && loop_->next < loop_->n) || !background_.empty(); });
     if (loop_ != nullptr && loop_->next < loop_->n) {  // urgent work first
       Loop* loop = loop_;
       const int i = loop->next++;

@@ -55,8 +55,8 @@ class ThreadPool {
   struct Loop {
     const std::function<void(int)>* body = nullptr;
     int n = 0;
-    int next = 0;       // guarded by mutex_
-    int finished = 0;   // guarded by mutex_
+    int next = 0;      // guarded by mutex_
+    int finished = 0;  // guarded by mutex_
     std::exception_ptr error;
   };
   void worker_main();

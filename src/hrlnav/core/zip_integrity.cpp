@@ -36,12 +36,14 @@ void check_zip_archive(const std::filesystem::path& path, const ZipLimits& limit
   int code = 0;
   // ZIP_CHECKCONS: the central directory must agree with the local headers and the file's end.
   std::unique_ptr<zip_t, ArchiveCloser> archive(zip_open(path.c_str(), ZIP_RDONLY | ZIP_CHECKCONS, &code));
-  if (!archive) throw InputError(source, "file", "not a readable archive (" + zip_problem(code) + "; corrupt or truncated?)");
+  if (!archive)
+    throw InputError(source, "file", "not a readable archive (" + zip_problem(code) + "; corrupt or truncated?)");
   const zip_int64_t entries = zip_get_num_entries(archive.get(), 0);
   if (entries < 1) throw InputError(source, "file", "archive holds no entries");
   if (entries > limits.max_entries) {
-    throw InputError(source, "file", "archive holds " + std::to_string(entries) + " entries, over the limit of " +
-                                         std::to_string(limits.max_entries));
+    throw InputError(source, "file",
+                     "archive holds " + std::to_string(entries) + " entries, over the limit of " +
+                         std::to_string(limits.max_entries));
   }
   std::uint64_t total = 0;
   for (zip_int64_t i = 0; i < entries; ++i) {
@@ -53,7 +55,8 @@ void check_zip_archive(const std::filesystem::path& path, const ZipLimits& limit
     const std::string entry = (st.valid & ZIP_STAT_NAME) && st.name ? st.name : "entry " + std::to_string(i);
     total += st.size;
     if (total > limits.max_total_bytes) {
-      throw InputError(source, entry, "entries add up to more than " + std::to_string(limits.max_total_bytes) + " bytes");
+      throw InputError(source, entry,
+                       "entries add up to more than " + std::to_string(limits.max_total_bytes) + " bytes");
     }
     std::unique_ptr<zip_file_t, EntryCloser> file(zip_fopen_index(archive.get(), static_cast<zip_uint64_t>(i), 0));
     if (!file) throw InputError(source, entry, std::string("cannot open: ") + zip_strerror(archive.get()));
@@ -69,7 +72,8 @@ void check_zip_archive(const std::filesystem::path& path, const ZipLimits& limit
       read += static_cast<std::uint64_t>(n);
     }
     if (read != st.size) {
-      throw InputError(source, entry, "holds " + std::to_string(read) + " bytes, its record says " + std::to_string(st.size));
+      throw InputError(source, entry,
+                       "holds " + std::to_string(read) + " bytes, its record says " + std::to_string(st.size));
     }
   }
 }

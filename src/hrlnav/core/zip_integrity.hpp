@@ -9,8 +9,8 @@ namespace hrlnav {
 
 /// Limits on what check_zip_archive accepts.
 struct ZipLimits {
-  std::uint64_t max_file_bytes = std::uint64_t{4} << 30;    ///< the archive itself
-  std::uint64_t max_total_bytes = std::uint64_t{8} << 30;   ///< its entries, uncompressed
+  std::uint64_t max_file_bytes = std::uint64_t{4} << 30;   ///< the archive itself
+  std::uint64_t max_total_bytes = std::uint64_t{8} << 30;  ///< its entries, uncompressed
   std::int64_t max_entries = 100000;
 };
 

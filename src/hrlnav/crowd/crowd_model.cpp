@@ -39,8 +39,8 @@ std::vector<Vec2> OrcaCrowd::velocities(const std::vector<CrowdAgent>& agents, c
         }
       }
     }
-    out[i] = orca_velocity(a.position, a.velocity, a.radius, a.preferred_velocity, a.max_speed, neighbours_, walls_,
-                           params);
+    out[i] =
+        orca_velocity(a.position, a.velocity, a.radius, a.preferred_velocity, a.max_speed, neighbours_, walls_, params);
   }
   return out;
 }

@@ -34,8 +34,10 @@ bool linear_program_1(std::span<const OrcaLine> lines, std::size_t k, double rad
       continue;
     }
     const double t = numerator / denominator;
-    if (denominator >= 0.0) t_right = std::min(t_right, t);
-    else t_left = std::max(t_left, t);
+    if (denominator >= 0.0)
+      t_right = std::min(t_right, t);
+    else
+      t_left = std::max(t_left, t);
     if (t_left > t_right) return false;
   }
   if (direction_opt) {
@@ -50,9 +52,12 @@ bool linear_program_1(std::span<const OrcaLine> lines, std::size_t k, double rad
 /// Returns the number of lines satisfied before failing (lines.size() on success).
 std::size_t linear_program_2(std::span<const OrcaLine> lines, double radius, Vec2 opt, bool direction_opt,
                              Vec2& result) {
-  if (direction_opt) result = opt * radius;
-  else if (abs_sq(opt) > radius * radius) result = normalized(opt) * radius;
-  else result = opt;
+  if (direction_opt)
+    result = opt * radius;
+  else if (abs_sq(opt) > radius * radius)
+    result = normalized(opt) * radius;
+  else
+    result = opt;
   for (std::size_t i = 0; i < lines.size(); ++i) {
     if (det(lines[i].direction, lines[i].point - result) > 0.0) {
       const Vec2 previous = result;

@@ -210,7 +210,8 @@ void Pedestrians::step(const World& world, const Pose2& robot, double dt, Rng& r
       p.velocity = vel;
       const double speed = vel.norm();
       if (speed > 0.05) p.heading = std::atan2(vel.y, vel.x);
-      p.gait_phase = std::fmod(p.gait_phase + 2.0 * std::numbers::pi * speed * dt / config_.stride, 2.0 * std::numbers::pi);
+      p.gait_phase =
+          std::fmod(p.gait_phase + 2.0 * std::numbers::pi * speed * dt / config_.stride, 2.0 * std::numbers::pi);
     } else {
       p.velocity = {};
     }

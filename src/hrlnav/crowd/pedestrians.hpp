@@ -25,9 +25,9 @@ struct PedestrianConfig {
   int min_count = 5;  ///< random pedestrians per episode, drawn in [min, max]
   int max_count = 15;
   std::vector<ScriptedPedestrian> scripted;  ///< if not empty: exactly these, no random ones
-  double min_speed = 0.0;  ///< preferred speed ~ U[min, max] (m/s)
+  double min_speed = 0.0;                    ///< preferred speed ~ U[min, max] (m/s)
   double max_speed = 0.6;
-  double legs_fraction = 0.5;  ///< share seen by the LiDAR as two legs instead of a box
+  double legs_fraction = 0.5;                ///< share seen by the LiDAR as two legs instead of a box
   Rect footprint{-0.19, 0.19, -0.22, 0.22};  ///< 0.38 m deep x 0.44 m wide, in the walking frame
   double leg_radius = 0.07;
   double leg_separation = 0.2;  ///< m between the legs' centres, sideways
@@ -47,7 +47,7 @@ struct PedestrianConfig {
   double preferred_jitter = 0.05;
   int max_spawn_attempts = 200;
   Rect robot_body = RobotConfig{}.body;  ///< pedestrians keep clear of a disc around it
-  double robot_clearance = 0.2;           ///< m people keep from that disc (ORCA alone grazes it)
+  double robot_clearance = 0.2;          ///< m people keep from that disc (ORCA alone grazes it)
   /// Hard rule on top of the crowd model, as for walls: a person never steps to where
   /// their disc would come within robot_keep_out_margin of this rectangle of the robot
   /// (its collision footprint) and slides along it instead, so a robot that stands

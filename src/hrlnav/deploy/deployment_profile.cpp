@@ -23,27 +23,35 @@ struct Field {
 };
 
 std::vector<Field> fields_of(RouteGuideConfig& c) {
-  return {{"inflation_m", &c.inflation_m},         {"near_wall_weight", &c.near_wall_weight},
-          {"lookahead_m", &c.lookahead_m},         {"replan_distance_m", &c.replan_distance_m},
-          {"snap_radius_m", &c.snap_radius_m},     {"clearance_m", &c.clearance_m}};
+  return {{"inflation_m", &c.inflation_m},     {"near_wall_weight", &c.near_wall_weight},
+          {"lookahead_m", &c.lookahead_m},     {"replan_distance_m", &c.replan_distance_m},
+          {"snap_radius_m", &c.snap_radius_m}, {"clearance_m", &c.clearance_m}};
 }
 std::vector<Field> fields_of(RotationShimConfig& c) {
-  return {{"start_angle_rad", &c.start_angle_rad}, {"stop_angle_rad", &c.stop_angle_rad},
-          {"turn_when_blocked", &c.turn_when_blocked}, {"turn_rate", &c.turn_rate},
-          {"margin_m", &c.margin_m},               {"horizon_s", &c.horizon_s},
-          {"min_goal_distance_m", &c.min_goal_distance_m}, {"scan_range_m", &c.scan_range_m}};
+  return {{"start_angle_rad", &c.start_angle_rad},
+          {"stop_angle_rad", &c.stop_angle_rad},
+          {"turn_when_blocked", &c.turn_when_blocked},
+          {"turn_rate", &c.turn_rate},
+          {"margin_m", &c.margin_m},
+          {"horizon_s", &c.horizon_s},
+          {"min_goal_distance_m", &c.min_goal_distance_m},
+          {"scan_range_m", &c.scan_range_m}};
 }
 std::vector<Field> fields_of(SafetyShieldConfig& c) {
-  return {{"horizon_s", &c.horizon_s},   {"margin_m", &c.margin_m}, {"scan_range_m", &c.scan_range_m},
-          {"v_samples", &c.v_samples},   {"w_samples", &c.w_samples},
-          {"noise_margin_factor", &c.noise_margin_factor}};
+  return {{"horizon_s", &c.horizon_s}, {"margin_m", &c.margin_m},   {"scan_range_m", &c.scan_range_m},
+          {"v_samples", &c.v_samples}, {"w_samples", &c.w_samples}, {"noise_margin_factor", &c.noise_margin_factor}};
 }
 std::vector<Field> fields_of(BackUpConfig& c) {
-  return {{"stuck_time_s", &c.stuck_time_s}, {"stuck_distance_m", &c.stuck_distance_m},
-          {"stuck_turn_rad", &c.stuck_turn_rad}, {"speed", &c.speed},
-          {"distance_m", &c.distance_m},     {"turn_rate", &c.turn_rate},
-          {"margin_m", &c.margin_m},         {"horizon_s", &c.horizon_s},
-          {"scan_range_m", &c.scan_range_m}, {"people_wait_s", &c.people_wait_s}};
+  return {{"stuck_time_s", &c.stuck_time_s},
+          {"stuck_distance_m", &c.stuck_distance_m},
+          {"stuck_turn_rad", &c.stuck_turn_rad},
+          {"speed", &c.speed},
+          {"distance_m", &c.distance_m},
+          {"turn_rate", &c.turn_rate},
+          {"margin_m", &c.margin_m},
+          {"horizon_s", &c.horizon_s},
+          {"scan_range_m", &c.scan_range_m},
+          {"people_wait_s", &c.people_wait_s}};
 }
 
 const std::set<std::string> kLayers = {"route", "rotation_shim", "shield", "back_up"};
@@ -73,12 +81,17 @@ std::optional<Config> read_layer(const YamlReader& r, const YAML::Node& node, co
     const YAML::Node v = node[f.key];
     if (!v) continue;
     const std::string name = key + "." + f.key;
-    std::visit([&](auto* target) {
-      using T = std::remove_pointer_t<decltype(target)>;
-      if constexpr (std::is_same_v<T, double>) *target = r.number(v, name);
-      else if constexpr (std::is_same_v<T, int>) *target = r.integer(v, name);
-      else *target = r.boolean(v, name);
-    }, f.target);
+    std::visit(
+        [&](auto* target) {
+          using T = std::remove_pointer_t<decltype(target)>;
+          if constexpr (std::is_same_v<T, double>)
+            *target = r.number(v, name);
+          else if constexpr (std::is_same_v<T, int>)
+            *target = r.integer(v, name);
+          else
+            *target = r.boolean(v, name);
+        },
+        f.target);
   }
   try {
     validate(config);

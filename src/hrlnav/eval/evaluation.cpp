@@ -5,8 +5,8 @@
 #include <cmath>
 #include <limits>
 #include <memory>
-#include <numbers>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <sstream>
 
 #include <boost/math/distributions/students_t.hpp>
@@ -78,7 +78,8 @@ EpisodeRecord run_recorded(const NavEnv& prototype, const Agent& agent_prototype
     }
     rec.context.push_back(ctx);
   };
-  rec.result = run_episode(env, *agent, derive_seed(options.seed, 0, static_cast<std::uint64_t>(k)), observer, options.route);
+  rec.result =
+      run_episode(env, *agent, derive_seed(options.seed, 0, static_cast<std::uint64_t>(k)), observer, options.route);
   rec.min_pedestrian_distance_m = std::isfinite(min_gap) ? min_gap : -1.0;
   rec.min_clearance_m = std::isfinite(min_range) ? min_range : -1.0;
   rec.mean_abs_turn_rad_s = rec.result.steps > 0 ? turn_sum / rec.result.steps : 0.0;
@@ -215,7 +216,8 @@ EvalSummary summarize(const EvalRun& run) {
     const auto [low, high] = *run.explanation_range;
     const double near = 0.01 * (high - low);
     for (const auto& v : expl) {
-      const auto pinned = std::count_if(v.begin(), v.end(), [&](double x) { return x <= low + near || x >= high - near; });
+      const auto pinned =
+          std::count_if(v.begin(), v.end(), [&](double x) { return x <= low + near || x >= high - near; });
       s.explanation_at_bound.push_back(v.empty() ? 0.0 : static_cast<double>(pinned) / static_cast<double>(v.size()));
     }
   }
@@ -306,8 +308,9 @@ void write_eval(const EvalRun& run, const EvalSummary& summary, const std::files
   for (const EpisodeRecord& e : run.episodes) {
     for (std::size_t i = 0; i < e.trajectory.size(); ++i) {
       const PoseContext c = i < e.context.size() ? e.context[i] : PoseContext{};
-      tr << e.episode << ',' << i << ',' << e.trajectory[i].x << ',' << e.trajectory[i].y << ',' << e.trajectory[i].theta
-         << ',' << c.clearance_m << ',' << c.passage_width_m << ',' << c.pedestrian_gap_m << ',' << c.goal_distance_m << '\n';
+      tr << e.episode << ',' << i << ',' << e.trajectory[i].x << ',' << e.trajectory[i].y << ','
+         << e.trajectory[i].theta << ',' << c.clearance_m << ',' << c.passage_width_m << ',' << c.pedestrian_gap_m
+         << ',' << c.goal_distance_m << '\n';
     }
   }
   write_file_atomically(dir / "trajectories.csv", tr.str());

@@ -16,9 +16,9 @@ namespace hrlnav {
 /// What surrounded the robot at one pose: the context in which an agent's
 /// explanation is read (open space, narrow passage, crowd, near the goal).
 struct PoseContext {
-  double clearance_m = 0.0;       ///< shortest LiDAR range (to anything)
-  double passage_width_m = 0.0;   ///< shortest range to the left + to the right (45-135 deg sectors)
-  double pedestrian_gap_m = -1.0; ///< robot body to the nearest pedestrian's; -1 without pedestrians
+  double clearance_m = 0.0;        ///< shortest LiDAR range (to anything)
+  double passage_width_m = 0.0;    ///< shortest range to the left + to the right (45-135 deg sectors)
+  double pedestrian_gap_m = -1.0;  ///< robot body to the nearest pedestrian's; -1 without pedestrians
   double goal_distance_m = 0.0;
 };
 
@@ -32,13 +32,13 @@ struct EpisodeRecord {
   /// A crash with the robot standing still (|v| < 0.01 m/s, |w| < 0.01 rad/s on that
   /// step): something, a pedestrian, moved into its collision footprint.
   bool collision_while_stopped = false;
-  bool collision_with_pedestrian = false;   ///< the crash was with a pedestrian (else with the map)
-  double mean_abs_turn_rad_s = 0.0;         ///< mean |w| commanded: how much the agent turns
+  bool collision_with_pedestrian = false;  ///< the crash was with a pedestrian (else with the map)
+  double mean_abs_turn_rad_s = 0.0;        ///< mean |w| commanded: how much the agent turns
   /// Mean cosine of the goal's bearing over the steps: 1 when always facing the
   /// goal, about 0 for an agent that ignores it, -1 driving away.
   double goal_alignment = 0.0;
-  std::vector<Pose2> trajectory;            ///< pose after reset and after every step
-  std::vector<PoseContext> context;         ///< per trajectory pose
+  std::vector<Pose2> trajectory;                  ///< pose after reset and after every step
+  std::vector<PoseContext> context;               ///< per trajectory pose
   std::vector<std::vector<double>> explanations;  ///< per step, if the agent explains
 };
 
@@ -58,7 +58,7 @@ struct EvalRun {
   std::string scenario;
   std::string scenario_source;
   EvalOptions options;
-  std::vector<std::string> explanation_names;  ///< empty if the agent does not explain
+  std::vector<std::string> explanation_names;                  ///< empty if the agent does not explain
   std::optional<std::pair<double, double>> explanation_range;  ///< Explanation::range
   /// The deployment layers it ran behind, as EpisodeResult::layers (settings; the
   /// counters are the episodes').
@@ -92,10 +92,10 @@ struct EvalSummary {
   Rate success;
   Rate collision;
   Rate timeout;
-  Rate collision_while_stopped;  ///< episodes ending in a crash with the robot standing still
+  Rate collision_while_stopped;    ///< episodes ending in a crash with the robot standing still
   Rate collision_with_pedestrian;  ///< episodes ending in a crash with a pedestrian (the rest: with the map)
-  Stat time_s;         ///< over successes
-  Stat path_length_m;  ///< over successes
+  Stat time_s;                     ///< over successes
+  Stat path_length_m;              ///< over successes
   Stat min_pedestrian_distance_m;  ///< over episodes with pedestrians
   Stat personal_space_intrusions;
   Stat discomfort_time_s;

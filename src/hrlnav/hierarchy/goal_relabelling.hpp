@@ -15,15 +15,16 @@ namespace hrlnav {
 
 /// How phase 2 prices a crash.
 struct CrashRule {
-  double cost = 0.0;   ///< paid on top of the step's -1
-  bool ends = false;   ///< the crash ends the episode (then cost >= 1, see relabelled_goal_reward)
+  double cost = 0.0;  ///< paid on top of the step's -1
+  bool ends = false;  ///< the crash ends the episode (then cost >= 1, see relabelled_goal_reward)
 };
 
 /// The reward of one high-level step.
 double step_reward(bool arrived, bool crashed, double crash_cost);
 
 /// (reward, terminal) [n] for robots at `pose` [n, 3] and goals [n, 2], crash cost aside.
-std::pair<torch::Tensor, torch::Tensor> goal_reward(const torch::Tensor& pose, const torch::Tensor& goal, double tolerance);
+std::pair<torch::Tensor, torch::Tensor> goal_reward(const torch::Tensor& pose, const torch::Tensor& goal,
+                                                    double tolerance);
 
 /// (reward, terminal) [n] of stored transitions under their new goals: goal_reward()
 /// plus the part of the stored reward that does not depend on the goal (the crash
@@ -32,7 +33,7 @@ std::pair<torch::Tensor, torch::Tensor> goal_reward(const torch::Tensor& pose, c
 /// paying -1 - cost crashed short of its goal, one paying -cost crashed on arrival;
 /// the two differ from an arrival (0) only while the cost is at least 1.
 std::pair<torch::Tensor, torch::Tensor> relabelled_goal_reward(const learn::RelabelledTransitions& t, double tolerance,
-                                                              const CrashRule& rule = {});
+                                                               const CrashRule& rule = {});
 
 /// The relabelling setup for the learning core's replay buffer.
 learn::GoalRelabelling goal_relabelling(double ratio, const ObservationEncoding& encoding, double tolerance,

@@ -48,9 +48,7 @@ class HighLevelTask : public TrainingTask {
   double reward(int, const StepResult& step) const override {
     return step_reward(step.info.success, step.info.crash, crash_.cost);
   }
-  bool terminal(const StepResult& step) const override {
-    return step.info.success || (crash_.ends && step.info.crash);
-  }
+  bool terminal(const StepResult& step) const override { return step.info.success || (crash_.ends && step.info.crash); }
   const learn::GoalRelabelling* relabelling() const override { return &relabelling_; }
   nlohmann::json policy_info() const override { return high_policy_info(*low_, low_file_, encoding_); }
 

@@ -59,8 +59,8 @@ std::shared_ptr<const learn::Policy> load_matching_low_level(const learn::Policy
   return low;
 }
 
-HrlAgent::HrlAgent(std::shared_ptr<const learn::Policy> high, std::shared_ptr<const learn::Policy> low, std::string spec,
-                   int rays)
+HrlAgent::HrlAgent(std::shared_ptr<const learn::Policy> high, std::shared_ptr<const learn::Policy> low,
+                   std::string spec, int rays)
     : high_(std::move(high)), low_(std::move(low)), encoding_(skill_encoding_of(*low_, rays)), spec_(std::move(spec)) {
   if (high_->observation().feature_dim != kHighFeatures || high_->action_dim() != 5 ||
       high_->observation().signal_length != rays) {
@@ -100,7 +100,8 @@ std::unique_ptr<Agent> make_navigation_agent(const std::string& spec, const Agen
   }
   if (spec.rfind("hrl:", 0) == 0) {
     const std::string rest = spec.substr(4);
-    if (rest.empty()) throw std::invalid_argument("agent '" + spec + "': expected hrl:HIGH_POLICY_FILE[:LOW_POLICY_FILE]");
+    if (rest.empty())
+      throw std::invalid_argument("agent '" + spec + "': expected hrl:HIGH_POLICY_FILE[:LOW_POLICY_FILE]");
     const std::size_t colon = rest.find(':');
     const std::string high_file = rest.substr(0, colon);
     const std::string low_file = colon == std::string::npos ? "" : rest.substr(colon + 1);

@@ -20,16 +20,19 @@ namespace hrlnav {
 SkillVector skill_from_action(const float* action);
 
 /// What a high-level policy file carries: which low level (file and fingerprint).
-nlohmann::json high_policy_info(const learn::Policy& low, const std::string& low_file, const ObservationEncoding& encoding);
+nlohmann::json high_policy_info(const learn::Policy& low, const std::string& low_file,
+                                const ObservationEncoding& encoding);
 
 /// Loads the low level recorded in `high` (or `low_file` if given), resolving a
 /// relative path against the high-level file's folder, and refuses weights whose
 /// fingerprint differs from the recorded one (InputError naming the high file).
-std::shared_ptr<const learn::Policy> load_matching_low_level(const learn::Policy& high, const std::string& low_file = "");
+std::shared_ptr<const learn::Policy> load_matching_low_level(const learn::Policy& high,
+                                                             const std::string& low_file = "");
 
 class HrlAgent : public Agent {
  public:
-  HrlAgent(std::shared_ptr<const learn::Policy> high, std::shared_ptr<const learn::Policy> low, std::string spec, int rays);
+  HrlAgent(std::shared_ptr<const learn::Policy> high, std::shared_ptr<const learn::Policy> low, std::string spec,
+           int rays);
 
   std::string spec() const override { return spec_; }
   Twist act(const Observation& observation) override;

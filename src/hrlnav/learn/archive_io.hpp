@@ -5,9 +5,9 @@
 #include <filesystem>
 #include <string>
 
-#include <nlohmann/json.hpp>
 #include <torch/nn/module.h>
 #include <torch/serialize/archive.h>
+#include <nlohmann/json.hpp>
 
 namespace hrlnav::learn {
 

@@ -58,7 +58,8 @@ std::int64_t parameter_count(int members, ObservationShape obs, int extra_dim, i
 
 EnsembleNetImpl::EnsembleNetImpl(int members, ObservationShape obs, int extra_dim, int out_dim, NetworkShape shape)
     : members_(members), obs_(obs), shape_(shape) {
-  if (members < 1 || extra_dim < 0 || out_dim < 1 || shape.channels < 1 || shape.encoder_hidden < 1 || shape.hidden < 1) {
+  if (members < 1 || extra_dim < 0 || out_dim < 1 || shape.channels < 1 || shape.encoder_hidden < 1 ||
+      shape.hidden < 1) {
     throw std::invalid_argument("invalid network dimensions");
   }
   const int c = shape.channels, h = shape.encoder_hidden;
@@ -105,9 +106,7 @@ torch::Tensor EnsembleNetImpl::encode(const torch::Tensor& signal) const {
   // memory-bound on a CPU.
   namespace F = torch::nn::functional;
   const std::int64_t batch = signal.size(0);
-  const auto options = [](const torch::Tensor& bias) {
-    return F::Conv1dFuncOptions().bias(bias).stride(2).padding(1);
-  };
+  const auto options = [](const torch::Tensor& bias) { return F::Conv1dFuncOptions().bias(bias).stride(2).padding(1); };
   const bool bf16 = precision_ == Precision::bfloat16;
   // Casts are differentiable: the float32 weights get their gradients through them.
   const auto in = [bf16](const torch::Tensor& t) { return bf16 ? t.to(torch::kBFloat16) : t; };

@@ -52,7 +52,8 @@ Policy Policy::load(const std::filesystem::path& path, torch::Device device) {
   const ObservationShape obs{bounded_int(head, "signal_length", 1 << 16, source),
                              bounded_int(head, "feature_dim", 1 << 12, source)};
   const NetworkShape shape{bounded_int(head, "channels", 1 << 10, source),
-                           bounded_int(head, "encoder_hidden", 1 << 16, source), bounded_int(head, "hidden", 1 << 16, source)};
+                           bounded_int(head, "encoder_hidden", 1 << 16, source),
+                           bounded_int(head, "hidden", 1 << 16, source)};
   const int action_dim = bounded_int(head, "action_dim", 1 << 8, source);
   const std::int64_t parameters = parameter_count(1, obs, obs.feature_dim, 2 * action_dim, shape);
   const auto file_bytes = static_cast<std::int64_t>(std::filesystem::file_size(path));

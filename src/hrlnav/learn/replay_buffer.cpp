@@ -38,8 +38,8 @@ void check_width(std::size_t got, int want, const char* what) {
 
 TransitionBatch TransitionBatch::to(torch::Device device) const {
   if (device == torch::kCPU) return *this;
-  return {signal.to(device),      features.to(device),      action.to(device), reward.to(device),
-          terminal.to(device),    next_signal.to(device),   next_features.to(device), relabelled.to(device)};
+  return {signal.to(device),   features.to(device),    action.to(device),        reward.to(device),
+          terminal.to(device), next_signal.to(device), next_features.to(device), relabelled.to(device)};
 }
 
 ReplayBuffer::ReplayBuffer(ReplayLayout layout, std::int64_t capacity, int streams) : layout_(layout) {
@@ -139,22 +139,28 @@ TransitionBatch ReplayBuffer::sample(int batch_size, Rng& rng, const GoalRelabel
   const std::int64_t total = transitions();
   if (total == 0) throw std::logic_error("replay buffer: sample from an empty buffer");
   if (her && (her->goal_dim < 1 || her->goal_dim > layout_.achieved_dim || !her->reward || !her->relabel_features)) {
-    throw std::invalid_argument("replay buffer: goal relabelling needs achieved_dim >= goal_dim >= 1 and both callbacks");
+    throw std::invalid_argument(
+        "replay buffer: goal relabelling needs achieved_dim >= goal_dim >= 1 and both callbacks");
   }
   const int l = layout_.signal_length, d = layout_.feature_dim;
   const auto f32 = torch::TensorOptions().dtype(torch::kFloat);
   const auto f16 = torch::TensorOptions().dtype(torch::kHalf);
-  TransitionBatch out{torch::empty({batch_size, l}, f16),  torch::empty({batch_size, d}, f32),
-                      torch::empty({batch_size, layout_.action_dim}, f32), torch::empty({batch_size}, f32),
-                      torch::empty({batch_size}, f32),     torch::empty({batch_size, l}, f16),
-                      torch::empty({batch_size, d}, f32),  torch::zeros({batch_size}, torch::kBool)};
+  TransitionBatch out{torch::empty({batch_size, l}, f16),
+                      torch::empty({batch_size, d}, f32),
+                      torch::empty({batch_size, layout_.action_dim}, f32),
+                      torch::empty({batch_size}, f32),
+                      torch::empty({batch_size}, f32),
+                      torch::empty({batch_size, l}, f16),
+                      torch::empty({batch_size, d}, f32),
+                      torch::zeros({batch_size}, torch::kBool)};
   std::vector<std::int64_t> relabel_rows, relabel_next, relabel_goal_rows, relabel_slots;
   for (std::int64_t b = 0; b < batch_size; ++b) {
     // A stream in proportion to its transitions, then a uniform row of it
     // (rejecting the rows that end an episode: ~1 in an episode length).
     std::int64_t pick = rng.uniform_int(0, total - 1);
     int stream = 0;
-    while (pick >= streams_[static_cast<std::size_t>(stream)].transitions) pick -= streams_[static_cast<std::size_t>(stream++)].transitions;
+    while (pick >= streams_[static_cast<std::size_t>(stream)].transitions)
+      pick -= streams_[static_cast<std::size_t>(stream++)].transitions;
     const Stream& s = streams_[static_cast<std::size_t>(stream)];
     const std::int64_t oldest = std::max<std::int64_t>(0, s.written - rows_per_stream_);
     std::int64_t absolute = 0;
@@ -184,14 +190,15 @@ TransitionBatch ReplayBuffer::sample(int batch_size, Rng& rng, const GoalRelabel
     for (std::int64_t i = 0; i < n; ++i) {
       const auto u = static_cast<std::size_t>(i);
       std::memcpy(achieved.data_ptr<float>() + i * ad, row_ptr(achieved_, relabel_rows[u], ad), sizeof(float) * ad);
-      std::memcpy(next_achieved.data_ptr<float>() + i * ad, row_ptr(achieved_, relabel_next[u], ad), sizeof(float) * ad);
+      std::memcpy(next_achieved.data_ptr<float>() + i * ad, row_ptr(achieved_, relabel_next[u], ad),
+                  sizeof(float) * ad);
       std::memcpy(goal.data_ptr<float>() + i * her->goal_dim, row_ptr(achieved_, relabel_goal_rows[u], ad),
                   sizeof(float) * static_cast<std::size_t>(her->goal_dim));
     }
     const torch::Tensor slots = torch::from_blob(relabel_slots.data(), {n}, torch::kLong).clone();
-    const RelabelledTransitions stored{out.features.index_select(0, slots), out.next_features.index_select(0, slots),
-                                       achieved, next_achieved, out.reward.index_select(0, slots),
-                                       out.terminal.index_select(0, slots), goal};
+    const RelabelledTransitions stored{
+        out.features.index_select(0, slots), out.next_features.index_select(0, slots), achieved, next_achieved,
+        out.reward.index_select(0, slots),   out.terminal.index_select(0, slots),      goal};
     auto [reward, terminal] = her->reward(stored);
     out.features.index_copy_(0, slots, her->relabel_features(stored.features, achieved, goal));
     out.next_features.index_copy_(0, slots, her->relabel_features(stored.next_features, next_achieved, goal));
@@ -226,8 +233,9 @@ void ReplayBuffer::save(const std::filesystem::path& path) const {
   write_atomically(path, [&](const std::filesystem::path& tmp) {
     std::ofstream out(tmp, std::ios::binary);
     out.write(kMagic, sizeof kMagic);
-    const std::int64_t header[] = {kVersion, layout_.signal_length, layout_.feature_dim, layout_.action_dim,
-                                   layout_.achieved_dim, rows_per_stream_, streams()};
+    const std::int64_t header[] = {kVersion,           layout_.signal_length, layout_.feature_dim,
+                                   layout_.action_dim, layout_.achieved_dim,  rows_per_stream_,
+                                   streams()};
     out.write(reinterpret_cast<const char*>(header), sizeof header);
     for (const Stream& s : streams_) {
       const std::int64_t state[] = {s.head, s.written, s.episode_start, s.transitions};
@@ -251,17 +259,19 @@ void ReplayBuffer::load(const std::filesystem::path& path) {
   if (!in) throw InputError(source, "file", "cannot be opened");
   char magic[sizeof kMagic];
   in.read(magic, sizeof magic);
-  if (!in || std::memcmp(magic, kMagic, sizeof kMagic) != 0) throw InputError(source, "magic", "not an hrlnav replay buffer");
+  if (!in || std::memcmp(magic, kMagic, sizeof kMagic) != 0)
+    throw InputError(source, "magic", "not an hrlnav replay buffer");
   std::int64_t header[7];
   in.read(reinterpret_cast<char*>(header), sizeof header);
   if (!in) throw InputError(source, "header", "file is truncated");
   if (header[0] != kVersion) throw InputError(source, "version", "unsupported version " + std::to_string(header[0]));
-  const std::int64_t want[] = {layout_.signal_length, layout_.feature_dim, layout_.action_dim, layout_.achieved_dim,
-                               rows_per_stream_, streams()};
+  const std::int64_t want[] = {layout_.signal_length, layout_.feature_dim, layout_.action_dim,
+                               layout_.achieved_dim,  rows_per_stream_,    streams()};
   const char* names[] = {"signal_length", "feature_dim", "action_dim", "achieved_dim", "rows_per_stream", "streams"};
   for (int i = 0; i < 6; ++i) {
     if (header[i + 1] != want[i]) {
-      throw InputError(source, names[i], "is " + std::to_string(header[i + 1]) + ", this buffer has " + std::to_string(want[i]));
+      throw InputError(source, names[i],
+                       "is " + std::to_string(header[i + 1]) + ", this buffer has " + std::to_string(want[i]));
     }
   }
   std::vector<Stream> streams(streams_.size());
@@ -276,12 +286,13 @@ void ReplayBuffer::load(const std::filesystem::path& path) {
     }
   }
   // Check the size before touching the arrays, so a bad file leaves the buffer as it was.
-  const auto expected = static_cast<std::uintmax_t>(in.tellg()) +
-                        static_cast<std::uintmax_t>(capacity()) * (bytes_per_row());
+  const auto expected =
+      static_cast<std::uintmax_t>(in.tellg()) + static_cast<std::uintmax_t>(capacity()) * (bytes_per_row());
   std::error_code ec;
   const std::uintmax_t size = std::filesystem::file_size(path, ec);
   if (ec || size != expected) {
-    throw InputError(source, "data", "file has " + std::to_string(size) + " bytes, expected " + std::to_string(expected));
+    throw InputError(source, "data",
+                     "file has " + std::to_string(size) + " bytes, expected " + std::to_string(expected));
   }
   read_vector(in, signal_, source, "signal");
   read_vector(in, features_, source, "features");

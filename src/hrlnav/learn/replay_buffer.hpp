@@ -74,8 +74,8 @@ class ReplayBuffer {
   /// Records the step from the stream's latest observation: the action taken, the
   /// reward, whether the next state is terminal, and the next observation.
   /// `episode_over` closes the episode (terminal or truncated).
-  void add_step(int stream, std::span<const float> action, float reward, bool terminal,
-                const ObservationView& next, bool episode_over);
+  void add_step(int stream, std::span<const float> action, float reward, bool terminal, const ObservationView& next,
+                bool episode_over);
 
   /// Uniform over stored transitions; with `her`, ratio of them get a goal
   /// achieved later in the same episode ("future" strategy), with features,
@@ -96,8 +96,8 @@ class ReplayBuffer {
 
  private:
   struct Stream {
-    std::int64_t head = 0;      ///< next row to write (ring index = head % rows)
-    std::int64_t written = 0;   ///< rows written in all
+    std::int64_t head = 0;            ///< next row to write (ring index = head % rows)
+    std::int64_t written = 0;         ///< rows written in all
     std::int64_t episode_start = -1;  ///< absolute row of the open episode's first obs, -1 if none
     std::int64_t transitions = 0;     ///< rows with a transition currently in the ring
   };
@@ -110,7 +110,7 @@ class ReplayBuffer {
   std::int64_t rows_per_stream_;
   std::vector<Stream> streams_;
   // Row-major arrays, capacity rows each.
-  std::vector<std::uint16_t> signal_;   // float16 bits
+  std::vector<std::uint16_t> signal_;  // float16 bits
   std::vector<float> features_, achieved_, action_, reward_;
   std::vector<std::uint8_t> terminal_, has_transition_;
   std::vector<std::int64_t> episode_last_;  // absolute row of the episode's last obs; -1 while open

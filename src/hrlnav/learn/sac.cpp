@@ -42,8 +42,8 @@ void check_adam_state(torch::optim::Adam& optim, const std::string& source, cons
 
 }  // namespace
 
-std::pair<torch::Tensor, torch::Tensor> split_actor_output(const torch::Tensor& out, int action_dim,
-                                                           double log_std_min, double log_std_max) {
+std::pair<torch::Tensor, torch::Tensor> split_actor_output(const torch::Tensor& out, int action_dim, double log_std_min,
+                                                           double log_std_max) {
   return {out.narrow(-1, 0, action_dim), out.narrow(-1, action_dim, action_dim).clamp(log_std_min, log_std_max)};
 }
 
@@ -74,7 +74,8 @@ Sac::Sac(ObservationShape obs, int action_dim, SacConfig config, std::uint64_t s
   }
   copy_parameters(*target_critic_, *critic_);
   for (auto& p : target_critic_->parameters()) p.set_requires_grad(false);
-  log_alpha_ = torch::full({1}, std::log(config.initial_alpha), torch::TensorOptions().device(device)).set_requires_grad(true);
+  log_alpha_ =
+      torch::full({1}, std::log(config.initial_alpha), torch::TensorOptions().device(device)).set_requires_grad(true);
   actor_optim_ = std::make_unique<torch::optim::Adam>(make_adam(actor_->parameters(), config.actor_lr));
   critic_optim_ = std::make_unique<torch::optim::Adam>(make_adam(critic_->parameters(), config.critic_lr));
   alpha_optim_ = std::make_unique<torch::optim::Adam>(make_adam({log_alpha_}, config.alpha_lr));
@@ -108,8 +109,8 @@ UpdateMetrics Sac::update(const TransitionBatch& host_batch, Rng& rng, bool trai
     const torch::Tensor out = actor_->forward(b.next_signal, b.next_features).squeeze(0);
     auto [mean, log_std] = split_actor_output(out, action_dim_, config_.log_std_min, config_.log_std_max);
     const SquashedSample next = sample_tanh_gaussian(mean, log_std, noise(n, rng));
-    const torch::Tensor q_next =
-        std::get<0>(target_critic_->forward(b.next_signal, torch::cat({b.next_features, next.action}, 1)).squeeze(2).min(0));
+    const torch::Tensor q_next = std::get<0>(
+        target_critic_->forward(b.next_signal, torch::cat({b.next_features, next.action}, 1)).squeeze(2).min(0));
     target = b.reward + config_.gamma * (1.0 - b.terminal) * (q_next - alpha * next.log_prob);
   }
 
@@ -142,12 +143,11 @@ UpdateMetrics Sac::update(const TransitionBatch& host_batch, Rng& rng, bool trai
     torch::Tensor anchor_action;
     {
       torch::NoGradGuard no_grad;
-      anchor_action = torch::tanh(
-          split_actor_output(anchor_->forward(b.signal, b.features).squeeze(0), action_dim_, config_.log_std_min,
-                             config_.log_std_max).first);
+      anchor_action = torch::tanh(split_actor_output(anchor_->forward(b.signal, b.features).squeeze(0), action_dim_,
+                                                     config_.log_std_min, config_.log_std_max)
+                                      .first);
     }
-    anchor_loss = anchor_weight * q_pi.abs().mean().detach() *
-                  (torch::tanh(mean) - anchor_action).pow(2).sum(1).mean();
+    anchor_loss = anchor_weight * q_pi.abs().mean().detach() * (torch::tanh(mean) - anchor_action).pow(2).sum(1).mean();
   }
   const torch::Tensor actor_loss = (alpha * pi.log_prob - q_pi).mean() + anchor_loss;
   const torch::Tensor alpha_loss = config_.auto_entropy
@@ -214,7 +214,8 @@ void Sac::save(const std::filesystem::path& path, const nlohmann::json& state) c
   save_archive_atomically(archive, path);
 }
 
-nlohmann::json Sac::open_same_architecture(torch::serialize::InputArchive& archive, const std::filesystem::path& path) const {
+nlohmann::json Sac::open_same_architecture(torch::serialize::InputArchive& archive,
+                                           const std::filesystem::path& path) const {
   const std::string source = path.string();
   open_archive(archive, path, device_);
   nlohmann::json head = read_json(archive, "header", source);
@@ -256,7 +257,8 @@ nlohmann::json Sac::load(const std::filesystem::path& path) {
   c10::IValue updates, actor_updates;
   bool has_actor_updates = false;
   try {
-    if (!archive.try_read("log_alpha", log_alpha) || log_alpha.numel() != 1) throw InputError(source, "log_alpha", "missing");
+    if (!archive.try_read("log_alpha", log_alpha) || log_alpha.numel() != 1)
+      throw InputError(source, "log_alpha", "missing");
     if (!archive.try_read("updates", updates) || !updates.isInt()) throw InputError(source, "updates", "missing");
     has_actor_updates = archive.try_read("actor_updates", actor_updates) && actor_updates.isInt();
   } catch (const c10::Error&) {

@@ -7,10 +7,10 @@
 #include <memory>
 #include <optional>
 
-#include <nlohmann/json.hpp>
 #include <torch/optim/adam.h>
 #include <torch/serialize/archive.h>
 #include <torch/types.h>
+#include <nlohmann/json.hpp>
 
 #include "hrlnav/core/random.hpp"
 #include "hrlnav/learn/networks.hpp"
@@ -107,7 +107,8 @@ class Sac {
   /// A fresh, frozen network of the actor's shape for anchor_.
   void make_anchor();
   /// Opens `path` and checks that its header describes this architecture; returns the header.
-  nlohmann::json open_same_architecture(torch::serialize::InputArchive& archive, const std::filesystem::path& path) const;
+  nlohmann::json open_same_architecture(torch::serialize::InputArchive& archive,
+                                        const std::filesystem::path& path) const;
 
   ObservationShape obs_;
   int action_dim_;
@@ -125,7 +126,7 @@ class Sac {
 };
 
 /// Splits actor output [B, 2A] into mean and clamped log-std.
-std::pair<torch::Tensor, torch::Tensor> split_actor_output(const torch::Tensor& out, int action_dim,
-                                                           double log_std_min, double log_std_max);
+std::pair<torch::Tensor, torch::Tensor> split_actor_output(const torch::Tensor& out, int action_dim, double log_std_min,
+                                                           double log_std_max);
 
 }  // namespace hrlnav::learn

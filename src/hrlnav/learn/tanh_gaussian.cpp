@@ -15,7 +15,8 @@ torch::Tensor tanh_gaussian_log_prob(const torch::Tensor& u, const torch::Tensor
   return (gaussian - log_det).sum(-1);
 }
 
-SquashedSample sample_tanh_gaussian(const torch::Tensor& mean, const torch::Tensor& log_std, const torch::Tensor& noise) {
+SquashedSample sample_tanh_gaussian(const torch::Tensor& mean, const torch::Tensor& log_std,
+                                    const torch::Tensor& noise) {
   const torch::Tensor u = mean + torch::exp(log_std) * noise;
   return {torch::tanh(u), tanh_gaussian_log_prob(u, mean, log_std)};
 }

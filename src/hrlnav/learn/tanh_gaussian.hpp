@@ -17,6 +17,7 @@ torch::Tensor tanh_gaussian_log_prob(const torch::Tensor& u, const torch::Tensor
 
 /// Reparameterised sample from given standard-normal noise [B, A] (so the caller's
 /// generator decides every draw), differentiable in mean and log_std.
-SquashedSample sample_tanh_gaussian(const torch::Tensor& mean, const torch::Tensor& log_std, const torch::Tensor& noise);
+SquashedSample sample_tanh_gaussian(const torch::Tensor& mean, const torch::Tensor& log_std,
+                                    const torch::Tensor& noise);
 
 }  // namespace hrlnav::learn

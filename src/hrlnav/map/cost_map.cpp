@@ -44,8 +44,8 @@ CostMap::CostMap(const OccupancyGrid& grid, const CostMapConfig& config) {
 
 Vec2 CostMap::random_free_point(Rng& rng) const {
   if (free_cells_.empty()) throw std::logic_error("CostMap::random_free_point: no free cell");
-  const CellIndex c =
-      geometry_.cell_of(free_cells_[static_cast<std::size_t>(rng.uniform_int(0, static_cast<std::int64_t>(free_cells_.size()) - 1))]);
+  const CellIndex c = geometry_.cell_of(
+      free_cells_[static_cast<std::size_t>(rng.uniform_int(0, static_cast<std::int64_t>(free_cells_.size()) - 1))]);
   // Braced initialisation: the two draws happen in this order on every compiler.
   return Vec2{geometry_.origin.x + (c.x + rng.uniform()) * geometry_.resolution,
               geometry_.origin.y + (c.y + rng.uniform()) * geometry_.resolution};

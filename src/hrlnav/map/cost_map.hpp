@@ -24,7 +24,9 @@ class CostMap {
   bool is_blocked(CellIndex c) const noexcept { return !geometry_.contains(c) || blocked_[geometry_.index(c)] != 0; }
   bool is_free(Vec2 p) const noexcept { return !is_blocked(geometry_.world_to_cell(p)); }
   /// True for cells holding an obstacle (before inflation).
-  bool is_obstacle(CellIndex c) const noexcept { return geometry_.contains(c) && clearance_[geometry_.index(c)] == 0.0F; }
+  bool is_obstacle(CellIndex c) const noexcept {
+    return geometry_.contains(c) && clearance_[geometry_.index(c)] == 0.0F;
+  }
   /// Distance (m) from a cell's centre to the centre of the nearest obstacle cell.
   float clearance(CellIndex c) const noexcept { return clearance_[geometry_.index(c)]; }
   const std::vector<std::uint8_t>& blocked() const noexcept { return blocked_; }

@@ -6,8 +6,8 @@
 #include <charconv>
 #include <cstring>
 
-#include "hrlnav/core/file_reading.hpp"
 #include "hrlnav/core/error.hpp"
+#include "hrlnav/core/file_reading.hpp"
 
 namespace hrlnav {
 
@@ -79,14 +79,16 @@ GrayImage decode_pgm(std::string_view bytes, const std::string& source) {
   const std::uint64_t h = header.number("height");
   check_dimensions(w, h, source);
   const std::uint64_t maxval = header.number("maxval");
-  if (maxval == 0 || maxval > 65535) throw InputError(source, "maxval", "must be in 1..65535, got " + std::to_string(maxval));
+  if (maxval == 0 || maxval > 65535)
+    throw InputError(source, "maxval", "must be in 1..65535, got " + std::to_string(maxval));
 
   const std::size_t n = static_cast<std::size_t>(w * h);
   // Check the data can be there before allocating for it (a header may lie).
   const std::size_t min_bytes = ascii ? 2 * n - 1 : n * (maxval > 255 ? 2 : 1);
   if (bytes.size() < header.position() + min_bytes) {
-    throw InputError(source, "pixels", "file is truncated: the header promises " + std::to_string(w) + "x" +
-                                           std::to_string(h) + " pixels");
+    throw InputError(
+        source, "pixels",
+        "file is truncated: the header promises " + std::to_string(w) + "x" + std::to_string(h) + " pixels");
   }
   GrayImage img;
   img.width = static_cast<int>(w);
@@ -109,8 +111,9 @@ GrayImage decode_pgm(std::string_view bytes, const std::string& source) {
   const std::size_t start = header.position();
   const std::size_t need = n * bytes_per_pixel;
   if (bytes.size() - start < need) {
-    throw InputError(source, "pixels", "file is truncated: " + std::to_string(bytes.size() - start) +
-                                           " raster bytes, expected " + std::to_string(need));
+    throw InputError(source, "pixels",
+                     "file is truncated: " + std::to_string(bytes.size() - start) + " raster bytes, expected " +
+                         std::to_string(need));
   }
   const auto* raster = reinterpret_cast<const unsigned char*>(bytes.data() + start);
   for (std::size_t i = 0; i < n; ++i) {

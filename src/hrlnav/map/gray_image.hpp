@@ -15,8 +15,8 @@ namespace hrlnav {
 struct GrayImage {
   int width = 0;
   int height = 0;
-  std::vector<float> value;    ///< row-major, row 0 at the top, values in [0, 255]
-  std::vector<bool> opaque;    ///< empty when the image has no alpha channel
+  std::vector<float> value;  ///< row-major, row 0 at the top, values in [0, 255]
+  std::vector<bool> opaque;  ///< empty when the image has no alpha channel
 };
 
 /// Images larger than this (in pixels) are refused as absurd.

@@ -28,7 +28,8 @@ struct GridGeometry {
     return static_cast<std::size_t>(c.y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(c.x);
   }
   CellIndex cell_of(std::size_t i) const noexcept {
-    return {static_cast<int>(i % static_cast<std::size_t>(width)), static_cast<int>(i / static_cast<std::size_t>(width))};
+    return {static_cast<int>(i % static_cast<std::size_t>(width)),
+            static_cast<int>(i / static_cast<std::size_t>(width))};
   }
   /// The cell containing world point p (may be outside the grid; a point too far away to
   /// index, or NaN, gives a cell outside every grid rather than an int overflow).

@@ -23,7 +23,8 @@ void GridPlanner::set_cell_weights(std::vector<float> weights) {
   }
   for (const float w : weights) {
     // >= 1 keeps the octile-distance heuristic admissible (the paths optimal).
-    if (!(w >= 1.0F) || !std::isfinite(w)) throw std::invalid_argument("GridPlanner: cell weights must be finite and >= 1");
+    if (!(w >= 1.0F) || !std::isfinite(w))
+      throw std::invalid_argument("GridPlanner: cell weights must be finite and >= 1");
   }
   weights_ = std::move(weights);
 }

@@ -42,7 +42,7 @@ class GridPlanner {
   const CostMap* map_;
   Connectivity connectivity_;
   std::vector<float> weights_;  ///< per cell, >= 1; empty: all 1
-  std::vector<double> g_;  ///< double: float sums of sqrt(2) steps drift past the stale-entry tolerance
+  std::vector<double> g_;       ///< double: float sums of sqrt(2) steps drift past the stale-entry tolerance
   std::vector<std::uint32_t> parent_;
   std::vector<std::uint32_t> visit_;  ///< generation stamp: avoids clearing g_ per query
   std::uint32_t generation_ = 0;

@@ -22,10 +22,14 @@ void OccupancyGrid::fill_rect(CellIndex lo, CellIndex hi, std::int8_t v) noexcep
 OccupancyGrid::Counts OccupancyGrid::counts() const noexcept {
   Counts c;
   for (const std::int8_t v : cells_) {
-    if (v == kFree) ++c.free;
-    else if (v == kOccupied) ++c.occupied;
-    else if (v < 0) ++c.unknown;
-    else ++c.intermediate;
+    if (v == kFree)
+      ++c.free;
+    else if (v == kOccupied)
+      ++c.occupied;
+    else if (v < 0)
+      ++c.unknown;
+    else
+      ++c.intermediate;
   }
   return c;
 }

@@ -68,9 +68,10 @@ OccupancyGrid generate_indoor_world(const IndoorWorldConfig& c, Rng& rng) {
   for (int cy = 0; cy < n; ++cy) {
     std::int8_t* first_row = cells.data() + static_cast<std::size_t>(cy) * up * w;
     for (int cx = 0; cx < n; ++cx) {
-      const std::int8_t v = coarse[static_cast<std::size_t>(cy) * static_cast<std::size_t>(n) + static_cast<std::size_t>(cx)] != 0
-                                ? OccupancyGrid::kOccupied
-                                : OccupancyGrid::kFree;
+      const std::int8_t v =
+          coarse[static_cast<std::size_t>(cy) * static_cast<std::size_t>(n) + static_cast<std::size_t>(cx)] != 0
+              ? OccupancyGrid::kOccupied
+              : OccupancyGrid::kFree;
       std::memset(first_row + static_cast<std::size_t>(cx) * up, v, up);
     }
     for (std::size_t k = 1; k < up; ++k) std::memcpy(first_row + k * w, first_row, w);
@@ -89,7 +90,8 @@ OccupancyGrid generate_outdoor_world(const OutdoorWorldConfig& c, Rng& rng) {
   grid.fill_rect({c.border, c.border}, {c.size - 1 - c.border, c.size - 1 - c.border}, OccupancyGrid::kFree);
   for (int i = 0; i < c.obstacles; ++i) {
     const auto half = static_cast<int>(c.half_width_scale * rng.uniform(c.u_min, c.u_max));
-    const CellIndex centre{static_cast<int>(rng.uniform_int(0, c.size - 1)), static_cast<int>(rng.uniform_int(0, c.size - 1))};
+    const CellIndex centre{static_cast<int>(rng.uniform_int(0, c.size - 1)),
+                           static_cast<int>(rng.uniform_int(0, c.size - 1))};
     grid.fill_rect({centre.x - half, centre.y - half}, {centre.x + half, centre.y + half}, OccupancyGrid::kOccupied);
   }
   return grid;

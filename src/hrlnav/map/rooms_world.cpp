@@ -73,8 +73,10 @@ class Divider {
   void build_wall(bool vertical, double at, double lo, double hi, double door_lo, double door_hi) {
     const auto fill = [&](double a0, double a1) {
       if (a1 <= a0) return;
-      if (vertical) fill_metres(at, a0, at + c_.wall_thickness, a1);
-      else fill_metres(a0, at, a1, at + c_.wall_thickness);
+      if (vertical)
+        fill_metres(at, a0, at + c_.wall_thickness, a1);
+      else
+        fill_metres(a0, at, a1, at + c_.wall_thickness);
     };
     fill(lo, door_lo);
     fill(door_hi, hi);

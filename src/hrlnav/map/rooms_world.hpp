@@ -10,14 +10,14 @@
 namespace hrlnav {
 
 struct RoomsWorldConfig {
-  double size = 30.0;            ///< m, the floor is size x size
-  double resolution = 0.05;      ///< m per cell
-  double wall_thickness = 0.2;   ///< m, outer and inner walls
-  double min_room = 4.0;         ///< m: no wall closer than this to a parallel one
-  double max_room = 10.0;        ///< m: a region this small on both sides is not divided further
-  double min_door = 1.6;         ///< m, each door's width ~ U[min_door, max_door]
+  double size = 30.0;           ///< m, the floor is size x size
+  double resolution = 0.05;     ///< m per cell
+  double wall_thickness = 0.2;  ///< m, outer and inner walls
+  double min_room = 4.0;        ///< m: no wall closer than this to a parallel one
+  double max_room = 10.0;       ///< m: a region this small on both sides is not divided further
+  double min_door = 1.6;        ///< m, each door's width ~ U[min_door, max_door]
   double max_door = 2.6;
-  double door_margin = 0.3;      ///< m of wall kept at each end of a door
+  double door_margin = 0.3;            ///< m of wall kept at each end of a door
   double furniture_probability = 0.5;  ///< per room: a desk-like block in its middle
 };
 

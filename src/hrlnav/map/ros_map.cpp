@@ -6,8 +6,8 @@
 #include <set>
 #include <string>
 
-#include "hrlnav/core/file_reading.hpp"
 #include "hrlnav/core/error.hpp"
+#include "hrlnav/core/file_reading.hpp"
 
 namespace hrlnav {
 
@@ -73,11 +73,15 @@ RosMapMetadata parse_ros_map_yaml(const std::string& yaml_text, const std::strin
 
   if (const YAML::Node negate = root["negate"]) {
     const std::string text = scalar<std::string>(negate, "negate", source);
-    if (text == "0" || text == "false") meta.negate = false;
-    else if (text == "1" || text == "true") meta.negate = true;
-    else throw InputError(source, "negate", "must be 0 or 1, got '" + text + "'");
+    if (text == "0" || text == "false")
+      meta.negate = false;
+    else if (text == "1" || text == "true")
+      meta.negate = true;
+    else
+      throw InputError(source, "negate", "must be 0 or 1, got '" + text + "'");
   }
-  if (const YAML::Node occ = root["occupied_thresh"]) meta.occupied_thresh = finite_number(occ, "occupied_thresh", source);
+  if (const YAML::Node occ = root["occupied_thresh"])
+    meta.occupied_thresh = finite_number(occ, "occupied_thresh", source);
   if (const YAML::Node fr = root["free_thresh"]) meta.free_thresh = finite_number(fr, "free_thresh", source);
   if (meta.occupied_thresh < 0.0 || meta.occupied_thresh > 1.0) {
     throw InputError(source, "occupied_thresh", "must be in [0, 1]");
@@ -88,10 +92,14 @@ RosMapMetadata parse_ros_map_yaml(const std::string& yaml_text, const std::strin
   }
   if (const YAML::Node mode = root["mode"]) {
     const std::string m = scalar<std::string>(mode, "mode", source);
-    if (m == "trinary") meta.mode = RosMapMetadata::Mode::kTrinary;
-    else if (m == "scale") meta.mode = RosMapMetadata::Mode::kScale;
-    else if (m == "raw") meta.mode = RosMapMetadata::Mode::kRaw;
-    else throw InputError(source, "mode", "unknown mode '" + m + "' (expected trinary, scale or raw)");
+    if (m == "trinary")
+      meta.mode = RosMapMetadata::Mode::kTrinary;
+    else if (m == "scale")
+      meta.mode = RosMapMetadata::Mode::kScale;
+    else if (m == "raw")
+      meta.mode = RosMapMetadata::Mode::kRaw;
+    else
+      throw InputError(source, "mode", "unknown mode '" + m + "' (expected trinary, scale or raw)");
   }
   return meta;
 }
@@ -99,8 +107,7 @@ RosMapMetadata parse_ros_map_yaml(const std::string& yaml_text, const std::strin
 OccupancyGrid occupancy_from_image(const GrayImage& image, const RosMapMetadata& meta, const MapLoadOptions& options,
                                    const std::string& source) {
   if (!(options.resolution_scale >= kMinResolutionScale && options.resolution_scale <= kMaxResolutionScale)) {
-    throw InputError(source, "resolution_scale",
-                     "must be a number in 0.01-100");
+    throw InputError(source, "resolution_scale", "must be a number in 0.01-100");
   }
   GridGeometry g;
   g.width = image.width;
@@ -112,7 +119,8 @@ OccupancyGrid occupancy_from_image(const GrayImage& image, const RosMapMetadata&
   for (int row = 0; row < image.height; ++row) {
     const int y = image.height - 1 - row;  // image top row is the grid's last row
     for (int x = 0; x < image.width; ++x) {
-      const std::size_t i = static_cast<std::size_t>(row) * static_cast<std::size_t>(image.width) + static_cast<std::size_t>(x);
+      const std::size_t i =
+          static_cast<std::size_t>(row) * static_cast<std::size_t>(image.width) + static_cast<std::size_t>(x);
       double color = image.value[i];  // float -> double: exact
       if (meta.negate) color = 255.0 - color;
       const bool opaque = image.opaque.empty() || image.opaque[i];
@@ -122,9 +130,12 @@ OccupancyGrid occupancy_from_image(const GrayImage& image, const RosMapMetadata&
         v = raw <= 100.0 ? static_cast<std::int8_t>(raw) : OccupancyGrid::kUnknown;
       } else {
         const double occ = (255.0 - color) / 255.0;
-        if (occ > meta.occupied_thresh) v = OccupancyGrid::kOccupied;
-        else if (occ < meta.free_thresh) v = OccupancyGrid::kFree;
-        else if (meta.mode == RosMapMetadata::Mode::kTrinary || !opaque) v = OccupancyGrid::kUnknown;
+        if (occ > meta.occupied_thresh)
+          v = OccupancyGrid::kOccupied;
+        else if (occ < meta.free_thresh)
+          v = OccupancyGrid::kFree;
+        else if (meta.mode == RosMapMetadata::Mode::kTrinary || !opaque)
+          v = OccupancyGrid::kUnknown;
         else {
           const double ratio = (occ - meta.free_thresh) / (meta.occupied_thresh - meta.free_thresh);
           v = static_cast<std::int8_t>(1.0 + 98.0 * ratio);

@@ -18,7 +18,8 @@ void check(bool ok, const char* field, const std::string& problem) {
 
 /// Whether a 4-neighbour of `c` is an obstacle in `cells`, laid out as `g`.
 bool touches_wall(const std::vector<std::int8_t>& cells, const GridGeometry& g, CellIndex c) {
-  for (const CellIndex n : {CellIndex{c.x - 1, c.y}, CellIndex{c.x + 1, c.y}, CellIndex{c.x, c.y - 1}, CellIndex{c.x, c.y + 1}}) {
+  for (const CellIndex n :
+       {CellIndex{c.x - 1, c.y}, CellIndex{c.x + 1, c.y}, CellIndex{c.x, c.y - 1}, CellIndex{c.x, c.y + 1}}) {
     if (g.contains(n) && cells[g.index(n)] == OccupancyGrid::kOccupied) return true;
   }
   return false;
@@ -59,7 +60,8 @@ void add_slam_artifacts(OccupancyGrid& grid, const SlamArtifactsConfig& config, 
   if (config.speckle > 0.0) {
     const auto band = static_cast<float>(config.speckle_band_m / res);
     for (std::size_t i = 0; i < cells.size(); ++i) {
-      if (clearance[i] > 0.0F && clearance[i] <= band && rng.bernoulli(config.speckle)) cells[i] = OccupancyGrid::kOccupied;
+      if (clearance[i] > 0.0F && clearance[i] <= band && rng.bernoulli(config.speckle))
+        cells[i] = OccupancyGrid::kOccupied;
     }
   }
   // Clutter: small squares dropped on free cells.
@@ -76,9 +78,10 @@ void add_slam_artifacts(OccupancyGrid& grid, const SlamArtifactsConfig& config, 
     const double free_m2 = static_cast<double>(free_cells) * res * res;
     const auto blobs = static_cast<int>(std::lround(config.clutter_per_100m2 * free_m2 / 100.0));
     for (int b = 0; b < blobs; ++b) {
-      const CellIndex c = free[static_cast<std::size_t>(rng.uniform_int(0, static_cast<std::int64_t>(free.size()) - 1))];
-      const int side = std::max(1, static_cast<int>(std::lround(rng.uniform(config.clutter_size_min_m,
-                                                                             config.clutter_size_max_m) / res)));
+      const CellIndex c =
+          free[static_cast<std::size_t>(rng.uniform_int(0, static_cast<std::int64_t>(free.size()) - 1))];
+      const int side = std::max(
+          1, static_cast<int>(std::lround(rng.uniform(config.clutter_size_min_m, config.clutter_size_max_m) / res)));
       grid.fill_rect(c, {std::min(g.width - 1, c.x + side - 1), std::min(g.height - 1, c.y + side - 1)},
                      OccupancyGrid::kOccupied);
     }

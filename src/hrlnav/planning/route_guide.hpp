@@ -77,7 +77,7 @@ class RouteGuide {
   GridPlanner narrow_planner_;
   Vec2 goal_;
   std::vector<Vec2> route_;
-  std::vector<double> arc_;  ///< cumulative arc length along route_
+  std::vector<double> arc_;   ///< cumulative arc length along route_
   std::size_t progress_ = 0;  ///< index of the route point nearest the robot (never moves back)
   int replans_ = 0;
   int failed_replans_ = 0;

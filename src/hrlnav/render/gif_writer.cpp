@@ -46,7 +46,8 @@ std::uint8_t cube_index(std::uint32_t argb) {
 
 GifWriter::GifWriter(std::filesystem::path path, int width, int height, int delay_cs)
     : path_(std::move(path)), width_(width), height_(height), delay_cs_(delay_cs) {
-  if (width < 1 || height < 1 || width > 65535 || height > 65535) throw std::invalid_argument("GifWriter: bad frame size");
+  if (width < 1 || height < 1 || width > 65535 || height > 65535)
+    throw std::invalid_argument("GifWriter: bad frame size");
   if (path_.has_parent_path()) std::filesystem::create_directories(path_.parent_path());
   tmp_ = path_;
   tmp_ += ".tmp." + std::to_string(::getpid());

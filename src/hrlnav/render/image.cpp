@@ -15,8 +15,9 @@ namespace {
 /// A Cairo surface over the image's own pixels (ARGB32 rows are width * 4 bytes,
 /// always a valid stride); Cairo only reads it here.
 cairo_surface_t* surface_over(const Image& image) {
-  return cairo_image_surface_create_for_data(reinterpret_cast<unsigned char*>(const_cast<std::uint32_t*>(image.argb.data())),
-                                             CAIRO_FORMAT_ARGB32, image.width, image.height, image.width * 4);
+  return cairo_image_surface_create_for_data(
+      reinterpret_cast<unsigned char*>(const_cast<std::uint32_t*>(image.argb.data())), CAIRO_FORMAT_ARGB32, image.width,
+      image.height, image.width * 4);
 }
 
 }  // namespace

@@ -41,8 +41,8 @@ struct Scene {
   std::vector<Vec2> planned_path;  ///< e.g. the A* reference route
   std::vector<Circle> circles;     ///< dynamic obstacles
   std::vector<OrientedBox> boxes;
-  std::vector<Overlay> overlays;   ///< drawn above the map, below everything else
-  std::vector<Label> labels;       ///< drawn above everything
+  std::vector<Overlay> overlays;  ///< drawn above the map, below everything else
+  std::vector<Label> labels;      ///< drawn above everything
 };
 
 /// The current state of an environment (after reset()).

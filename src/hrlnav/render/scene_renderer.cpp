@@ -8,7 +8,6 @@
 #include <stdexcept>
 #include <string>
 
-
 namespace hrlnav {
 
 namespace {
@@ -33,8 +32,10 @@ SurfacePtr map_surface(const OccupancyGrid& map) {
     for (int x = 0; x < map.width(); ++x) {
       const std::int8_t v = map.at({x, y});
       std::uint32_t grey = 0;
-      if (v < 0) grey = 0xB4;
-      else grey = static_cast<std::uint32_t>(255 - (v * 215) / 100);  // free white, occupied dark grey
+      if (v < 0)
+        grey = 0xB4;
+      else
+        grey = static_cast<std::uint32_t>(255 - (v * 215) / 100);  // free white, occupied dark grey
       row[x] = (grey << 16U) | (grey << 8U) | grey;
     }
   }
@@ -46,16 +47,20 @@ void polygon(cairo_t* cr, const Pose2& pose, const Rect& r) {
   const auto corners = r.corners();
   for (std::size_t i = 0; i < corners.size(); ++i) {
     const Vec2 p = pose.transform(corners[i]);
-    if (i == 0) cairo_move_to(cr, p.x, p.y);
-    else cairo_line_to(cr, p.x, p.y);
+    if (i == 0)
+      cairo_move_to(cr, p.x, p.y);
+    else
+      cairo_line_to(cr, p.x, p.y);
   }
   cairo_close_path(cr);
 }
 
 void polyline(cairo_t* cr, const std::vector<Vec2>& pts) {
   for (std::size_t i = 0; i < pts.size(); ++i) {
-    if (i == 0) cairo_move_to(cr, pts[i].x, pts[i].y);
-    else cairo_line_to(cr, pts[i].x, pts[i].y);
+    if (i == 0)
+      cairo_move_to(cr, pts[i].x, pts[i].y);
+    else
+      cairo_line_to(cr, pts[i].x, pts[i].y);
   }
 }
 
@@ -90,7 +95,8 @@ Image render_scene(const Scene& scene, const RenderOptions& options) {
     cairo_translate(cr, map.origin().x, map.origin().y + map.geometry().height_m());
     cairo_scale(cr, map.resolution(), -map.resolution());
     cairo_set_source_surface(cr, img.get(), 0, 0);
-    cairo_pattern_set_filter(cairo_get_source(cr), s * map.resolution() >= 1.0 ? CAIRO_FILTER_NEAREST : CAIRO_FILTER_GOOD);
+    cairo_pattern_set_filter(cairo_get_source(cr),
+                             s * map.resolution() >= 1.0 ? CAIRO_FILTER_NEAREST : CAIRO_FILTER_GOOD);
     cairo_paint(cr);
     cairo_restore(cr);
   }

@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 #include <cstdio>
 #include <numbers>
+#include <stdexcept>
 
 #include "hrlnav/render/image.hpp"
 
@@ -12,11 +12,12 @@ namespace hrlnav {
 
 namespace {
 
-constexpr double kPalette[][3] = {{0.0, 0.45, 0.70}, {0.90, 0.62, 0.0}, {0.0, 0.62, 0.45}, {0.80, 0.47, 0.65},
+constexpr double kPalette[][3] = {{0.0, 0.45, 0.70},  {0.90, 0.62, 0.0}, {0.0, 0.62, 0.45},  {0.80, 0.47, 0.65},
                                   {0.34, 0.71, 0.91}, {0.84, 0.37, 0.0}, {0.94, 0.89, 0.26}, {0.4, 0.4, 0.4}};
 
 void text(cairo_t* cr, double x, double y, const std::string& s, double size, double align = 0.0, bool bold = false) {
-  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL,
+                         bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
   cairo_set_font_size(cr, size);
   cairo_text_extents_t ext;
   cairo_text_extents(cr, s.c_str(), &ext);
@@ -26,8 +27,10 @@ void text(cairo_t* cr, double x, double y, const std::string& s, double size, do
 
 std::string tick_label(double v) {
   char buf[32];
-  if (std::abs(v) >= 100 || v == std::floor(v)) std::snprintf(buf, sizeof buf, "%.0f", v);
-  else std::snprintf(buf, sizeof buf, "%.2g", v);
+  if (std::abs(v) >= 100 || v == std::floor(v))
+    std::snprintf(buf, sizeof buf, "%.0f", v);
+  else
+    std::snprintf(buf, sizeof buf, "%.2g", v);
   return buf;
 }
 
@@ -35,7 +38,8 @@ std::string tick_label(double v) {
 /// that neighbouring ticks never print the same.
 std::string tick_label(double v, double step) {
   int decimals = 0;
-  while (decimals < 6 && std::abs(step * std::pow(10.0, decimals) - std::round(step * std::pow(10.0, decimals))) > 1e-6) {
+  while (decimals < 6 &&
+         std::abs(step * std::pow(10.0, decimals) - std::round(step * std::pow(10.0, decimals))) > 1e-6) {
     ++decimals;
   }
   char buf[32];
@@ -140,7 +144,9 @@ void draw_bar_chart(cairo_t* cr, const ChartBox& box, const std::string& title, 
       const auto& lo = series[s].lower;
       const auto& hi = series[s].upper;
       if (g < lo.size() && g < hi.size() && std::isfinite(lo[g]) && std::isfinite(hi[g]) && hi[g] > lo[g]) {
-        const auto to_y = [&](double value) { return plot.y + plot.height * (1.0 - std::clamp(value, 0.0, y_max) / y_max); };
+        const auto to_y = [&](double value) {
+          return plot.y + plot.height * (1.0 - std::clamp(value, 0.0, y_max) / y_max);
+        };
         const double cx = x + bar_w / 2;
         cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
         cairo_set_line_width(cr, 1.2);
@@ -193,8 +199,10 @@ void draw_line_chart(cairo_t* cr, const ChartBox& box, const std::string& title,
     for (std::size_t i = 0; i < ls.x.size() && i < ls.y.size(); ++i) {
       const double x = plot.x + plot.width * (ls.x[i] - x_min) / (x_max - x_min);
       const double y = plot.y + plot.height * (1.0 - (std::clamp(ls.y[i], y_min, y_max) - y_min) / (y_max - y_min));
-      if (i == 0) cairo_move_to(cr, x, y);
-      else cairo_line_to(cr, x, y);
+      if (i == 0)
+        cairo_move_to(cr, x, y);
+      else
+        cairo_line_to(cr, x, y);
     }
     series_colour(cr, s);
     cairo_set_line_width(cr, 1.8);

@@ -45,7 +45,8 @@ Image map_panel(const EpisodeExplanation& e, const std::vector<NotableMoment>& m
     std::size_t j = i;
     while (j < steps && dominant(e.explanations[j]) == k) ++j;
     Overlay o;
-    o.points.assign(e.path.begin() + static_cast<std::ptrdiff_t>(i), e.path.begin() + static_cast<std::ptrdiff_t>(j + 1));
+    o.points.assign(e.path.begin() + static_cast<std::ptrdiff_t>(i),
+                    e.path.begin() + static_cast<std::ptrdiff_t>(j + 1));
     const auto c = series_rgb(k);
     o.r = c[0], o.g = c[1], o.b = c[2];
     o.width_px = 4.0;
@@ -66,7 +67,8 @@ Image map_panel(const EpisodeExplanation& e, const std::vector<NotableMoment>& m
 void write_episode_explanation(const EpisodeExplanation& e, const std::filesystem::path& path) {
   if (e.explanations.empty() || e.names.empty()) throw std::invalid_argument("episode explanation: nothing to draw");
   const std::vector<NotableMoment> moments = notable_moments(e.context);
-  const std::optional<Image> map = e.map != nullptr && e.path.size() > 1 ? std::optional(map_panel(e, moments)) : std::nullopt;
+  const std::optional<Image> map =
+      e.map != nullptr && e.path.size() > 1 ? std::optional(map_panel(e, moments)) : std::nullopt;
   double value_max = 0.0;
   for (const auto& step : e.explanations) {
     for (const double v : step) value_max = std::max(value_max, v);
@@ -94,7 +96,8 @@ void write_episode_explanation(const EpisodeExplanation& e, const std::filesyste
         const std::vector<double>& values = e.explanations[std::min(pose, e.explanations.size() - 1)];
         std::vector<BarSeries> series;
         for (std::size_t k = 0; k < e.names.size(); ++k) {
-          series.push_back({e.names[k], {k < values.size() ? values[k] : std::numeric_limits<double>::quiet_NaN()}, {}, {}});
+          series.push_back(
+              {e.names[k], {k < values.size() ? values[k] : std::numeric_limits<double>::quiet_NaN()}, {}, {}});
         }
         char title[96];
         std::snprintf(title, sizeof title, "%c: %s, t = %.1f s", static_cast<char>('A' + m), moments[m].what.c_str(),
@@ -112,8 +115,8 @@ void write_episode_explanation(const EpisodeExplanation& e, const std::filesyste
       }
       lines.push_back(std::move(s));
     }
-    draw_line_chart(cr, {0, y, static_cast<double>(kWidth), series_h - 10.0}, "Along the episode", "time (s)", lines, 0.0,
-                    value_max * 1.05);
+    draw_line_chart(cr, {0, y, static_cast<double>(kWidth), series_h - 10.0}, "Along the episode", "time (s)", lines,
+                    0.0, value_max * 1.05);
   });
 }
 

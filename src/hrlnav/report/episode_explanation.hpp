@@ -19,11 +19,11 @@ struct EpisodeExplanation {
   const OccupancyGrid* map = nullptr;  ///< null for per-episode worlds: no map panel
   std::optional<Vec2> goal;
   double goal_tolerance = 0.0;
-  std::vector<Vec2> path;                        ///< every pose
-  std::vector<PoseContext> context;              ///< per pose (may be empty: no moments)
-  std::vector<std::string> names;                ///< of the explanation values
-  std::vector<std::vector<double>> explanations; ///< per step: the decision taken at pose i
-  double dt = 0.2;                               ///< seconds per step
+  std::vector<Vec2> path;                         ///< every pose
+  std::vector<PoseContext> context;               ///< per pose (may be empty: no moments)
+  std::vector<std::string> names;                 ///< of the explanation values
+  std::vector<std::vector<double>> explanations;  ///< per step: the decision taken at pose i
+  double dt = 0.2;                                ///< seconds per step
 };
 
 /// Writes the figure as a PNG. Throws std::invalid_argument without explanations.

@@ -33,7 +33,10 @@ std::vector<NotableMoment> notable_moments(const std::vector<PoseContext>& conte
     }
   };
   add(best(
-          n, [&](std::size_t i) { return far_from_goal(i) && no_pedestrian_near(i) && context[i].clearance_m > rules.open_clearance_m; },
+          n,
+          [&](std::size_t i) {
+            return far_from_goal(i) && no_pedestrian_near(i) && context[i].clearance_m > rules.open_clearance_m;
+          },
           [&](std::size_t i) { return -context[i].clearance_m; }),
       "open space");
   add(best(
@@ -46,14 +49,16 @@ std::vector<NotableMoment> notable_moments(const std::vector<PoseContext>& conte
   add(best(
           n,
           [&](std::size_t i) {
-            return far_from_goal(i) && context[i].pedestrian_gap_m >= 0 && context[i].pedestrian_gap_m < rules.crowd_gap_m;
+            return far_from_goal(i) && context[i].pedestrian_gap_m >= 0 &&
+                   context[i].pedestrian_gap_m < rules.crowd_gap_m;
           },
           [&](std::size_t i) { return context[i].pedestrian_gap_m; }),
       "crowd");
   add(best(
           n, [&](std::size_t i) { return !far_from_goal(i); }, [&](std::size_t i) { return static_cast<double>(i); }),
       "near goal");
-  std::sort(moments.begin(), moments.end(), [](const NotableMoment& a, const NotableMoment& b) { return a.pose < b.pose; });
+  std::sort(moments.begin(), moments.end(),
+            [](const NotableMoment& a, const NotableMoment& b) { return a.pose < b.pose; });
   return moments;
 }
 

@@ -16,11 +16,11 @@ struct NotableMoment {
 };
 
 struct NotableMomentRules {
-  double near_goal_m = 3.0;       ///< goal distance that counts as near (and excludes the others)
-  double crowd_gap_m = 1.5;       ///< a pedestrian at most this close makes a crowd moment
-  double pedestrian_free_m = 2.5; ///< no pedestrian nearer for open space / narrow passage
-  double narrow_width_m = 3.0;    ///< passage width below which it is narrow
-  double open_clearance_m = 2.0;  ///< clearance above which it is open space
+  double near_goal_m = 3.0;        ///< goal distance that counts as near (and excludes the others)
+  double crowd_gap_m = 1.5;        ///< a pedestrian at most this close makes a crowd moment
+  double pedestrian_free_m = 2.5;  ///< no pedestrian nearer for open space / narrow passage
+  double narrow_width_m = 3.0;     ///< passage width below which it is narrow
+  double open_clearance_m = 2.0;   ///< clearance above which it is open space
 };
 
 /// At most one moment of each kind, in time order; a kind whose condition never

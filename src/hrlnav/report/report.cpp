@@ -6,17 +6,17 @@
 #include <array>
 #include <cmath>
 #include <cstring>
-#include <optional>
 #include <fstream>
 #include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 #include <sstream>
 
 #include "hrlnav/core/atomic_file.hpp"
-#include "hrlnav/core/file_reading.hpp"
 #include "hrlnav/core/error.hpp"
+#include "hrlnav/core/file_reading.hpp"
 #include "hrlnav/render/scene_renderer.hpp"
 #include "hrlnav/report/charts.hpp"
 #include "hrlnav/report/episode_explanation.hpp"
@@ -92,8 +92,9 @@ Csv read_csv(const std::filesystem::path& path) {
     if (line.empty()) continue;
     auto row = split_csv_line(line);
     if (row.size() != csv.header.size()) {
-      throw InputError(csv.source, "line " + std::to_string(csv.rows.size() + 2),
-                       "has " + std::to_string(row.size()) + " fields, the header " + std::to_string(csv.header.size()));
+      throw InputError(
+          csv.source, "line " + std::to_string(csv.rows.size() + 2),
+          "has " + std::to_string(row.size()) + " fields, the header " + std::to_string(csv.header.size()));
     }
     csv.rows.push_back(std::move(row));
   }
@@ -109,8 +110,9 @@ EvalData::Metric rate(const nlohmann::json& j, const std::string& key, const std
     // A rate and its interval lie in [0, 1], the rate inside its interval.
     constexpr double kRounding = 1e-9;  // summaries written before the interval was clamped to its rate
     if (!(lo >= 0.0 && lo <= value + kRounding && value <= hi + kRounding && hi <= 1.0)) {
-      throw InputError(source, key, "value " + r.at("value").dump() + " and ci95 " + r.at("ci95").dump() +
-                                        " are not a rate in [0, 1] inside its interval");
+      throw InputError(source, key,
+                       "value " + r.at("value").dump() + " and ci95 " + r.at("ci95").dump() +
+                           " are not a rate in [0, 1] inside its interval");
     }
     return {value, lo, hi, 0.0, 0};
   } catch (const nlohmann::json::exception& e) {
@@ -125,7 +127,8 @@ EvalData::Metric stat(const nlohmann::json& j, const std::string& key, const std
     const double ci = s.at("ci95").get<double>();
     const double sd = s.at("std").get<double>();
     const int n = s.at("n").get<int>();
-    if (n < 0 || (n > 0 && !(std::isfinite(mean) && ci >= 0.0 && std::isfinite(ci) && sd >= 0.0 && std::isfinite(sd)))) {
+    if (n < 0 ||
+        (n > 0 && !(std::isfinite(mean) && ci >= 0.0 && std::isfinite(ci) && sd >= 0.0 && std::isfinite(sd)))) {
       throw InputError(source, key, "needs n >= 0 and, where n > 0, a finite mean and finite ci95 and std >= 0");
     }
     return {mean, mean - ci, mean + ci, sd, n};
@@ -207,7 +210,8 @@ std::string layer_labels(const nlohmann::json& j) {
   const auto has = [&](const char* key) { return j.contains(key) && !j.at(key).is_null(); };
   if (has("route_guide")) labels += "+route";
   if (has("rotation_shim")) labels += "+shim";
-  if (has("safety_shield")) labels += j.at("safety_shield").value("noise_margin_factor", 0.0) > 0.0 ? "+shield+noise" : "+shield";
+  if (has("safety_shield"))
+    labels += j.at("safety_shield").value("noise_margin_factor", 0.0) > 0.0 ? "+shield+noise" : "+shield";
   if (has("back_up")) labels += j.at("back_up").value("people_wait_s", 0.0) > 0.0 ? "+backup+wait" : "+backup";
   return labels;
 }
@@ -302,7 +306,7 @@ EvalData load_eval_dir(const std::filesystem::path& dir) {
   d.collision = rate(j, "collision_rate", source);
   d.timeout = rate(j, "timeout_rate", source);
   for (const auto& [key, metric] : {std::pair{"collision_while_stopped_rate", &d.collision_while_stopped},
-                                     std::pair{"collision_with_pedestrian_rate", &d.collision_with_pedestrian}}) {
+                                    std::pair{"collision_with_pedestrian_rate", &d.collision_with_pedestrian}}) {
     if (!j.contains(key)) continue;
     *metric = rate(j, key, source);
     metric->n = d.episodes;
@@ -337,11 +341,13 @@ EvalData load_eval_dir(const std::filesystem::path& dir) {
     std::array<std::size_t, 4> cc{};
     if (has_context) {
       d.contexts.resize(d.outcomes.size());
-      cc = {tr.column("clearance_m"), tr.column("passage_width_m"), tr.column("pedestrian_gap_m"), tr.column("goal_distance_m")};
+      cc = {tr.column("clearance_m"), tr.column("passage_width_m"), tr.column("pedestrian_gap_m"),
+            tr.column("goal_distance_m")};
     }
     for (std::size_t i = 0; i < tr.rows.size(); ++i) {
       const auto e = static_cast<std::size_t>(tr.number(i, ec));
-      if (e >= d.trajectories.size()) throw InputError(tr.source, "episode (line " + std::to_string(i + 2) + ")", "no such episode");
+      if (e >= d.trajectories.size())
+        throw InputError(tr.source, "episode (line " + std::to_string(i + 2) + ")", "no such episode");
       d.trajectories[e].push_back({tr.number(i, xc), tr.number(i, yc)});
       if (has_context) {
         d.contexts[e].push_back({tr.number(i, cc[0]), tr.number(i, cc[1]), tr.number(i, cc[2]), tr.number(i, cc[3])});
@@ -358,7 +364,8 @@ EvalData load_eval_dir(const std::filesystem::path& dir) {
     d.explanations.resize(d.outcomes.size());
     for (std::size_t i = 0; i < ex.rows.size(); ++i) {
       const auto e = static_cast<std::size_t>(ex.number(i, ec));
-      if (e >= d.explanations.size()) throw InputError(ex.source, "episode (line " + std::to_string(i + 2) + ")", "no such episode");
+      if (e >= d.explanations.size())
+        throw InputError(ex.source, "episode (line " + std::to_string(i + 2) + ")", "no such episode");
       std::vector<double> v;
       for (std::size_t c = 2; c < ex.header.size(); ++c) v.push_back(ex.number(i, c));
       d.explanations[e].push_back(std::move(v));
@@ -366,7 +373,6 @@ EvalData load_eval_dir(const std::filesystem::path& dir) {
   }
   return d;
 }
-
 
 ReportFiles make_report(const std::vector<EvalData>& runs, const std::filesystem::path& out) {
   if (runs.empty()) throw std::invalid_argument("make_report: no evaluation folders");
@@ -397,9 +403,12 @@ ReportFiles make_report(const std::vector<EvalData>& runs, const std::filesystem
     };
     const std::filesystem::path path = out / "fig7_metrics.png";
     write_figure_png(path, 1200, 900, [&](cairo_t* cr) {
-      draw_bar_chart(cr, {0, 40, 600, 420}, "Success rate", "%", scenarios, series_for(&EvalData::success, 100.0), 100.0);
-      draw_bar_chart(cr, {600, 40, 600, 420}, "Collision rate", "%", scenarios, series_for(&EvalData::collision, 100.0), 100.0);
-      draw_bar_chart(cr, {0, 470, 600, 420}, "Time to goal (successes)", "s", scenarios, series_for(&EvalData::time_s, 1.0));
+      draw_bar_chart(cr, {0, 40, 600, 420}, "Success rate", "%", scenarios, series_for(&EvalData::success, 100.0),
+                     100.0);
+      draw_bar_chart(cr, {600, 40, 600, 420}, "Collision rate", "%", scenarios, series_for(&EvalData::collision, 100.0),
+                     100.0);
+      draw_bar_chart(cr, {0, 470, 600, 420}, "Time to goal (successes)", "s", scenarios,
+                     series_for(&EvalData::time_s, 1.0));
       draw_bar_chart(cr, {600, 470, 600, 420}, "Path length (successes)", "m", scenarios,
                      series_for(&EvalData::path_length_m, 1.0));
       draw_legend(cr, 20, 24, agents);
@@ -410,8 +419,10 @@ ReportFiles make_report(const std::vector<EvalData>& runs, const std::filesystem
   // The same numbers as a Markdown table.
   {
     std::ostringstream md;
-    md << "| scenario | agent | episodes | success % | collision % | of them standing % | with pedestrians % | timeout % | "
-          "time to goal (s) | path length (m) | min gap to pedestrians (m) | personal-space intrusions | wall time (s) |\n";
+    md << "| scenario | agent | episodes | success % | collision % | of them standing % | with pedestrians % | timeout "
+          "% | "
+          "time to goal (s) | path length (m) | min gap to pedestrians (m) | personal-space intrusions | wall time (s) "
+          "|\n";
     md << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
     char buf[512];
     for (const std::string& sc : scenarios) {
@@ -430,12 +441,14 @@ ReportFiles make_report(const std::vector<EvalData>& runs, const std::filesystem
           std::snprintf(b, sizeof b, "%.0f", 100 * m.value);
           return std::string(b);
         };
-        std::snprintf(buf, sizeof buf, "| %s | %s | %d | %.0f [%.0f, %.0f] | %.0f [%.0f, %.0f] | %s | %s | %.0f | %s | %s | %s | %.2f | %.1f |\n",
-                      sc.c_str(), a.c_str(), r->episodes, 100 * r->success.value, 100 * r->success.lo, 100 * r->success.hi,
-                      100 * r->collision.value, 100 * r->collision.lo, 100 * r->collision.hi,
-                      percent(r->collision_while_stopped).c_str(), percent(r->collision_with_pedestrian).c_str(), 100 * r->timeout.value,
-                      mean_sd(r->time_s).c_str(),
-                      mean_sd(r->path_length_m).c_str(), mean_sd(r->min_gap_m).c_str(), r->intrusions.value, r->wall_time_s);
+        std::snprintf(
+            buf, sizeof buf,
+            "| %s | %s | %d | %.0f [%.0f, %.0f] | %.0f [%.0f, %.0f] | %s | %s | %.0f | %s | %s | %s | %.2f | %.1f |\n",
+            sc.c_str(), a.c_str(), r->episodes, 100 * r->success.value, 100 * r->success.lo, 100 * r->success.hi,
+            100 * r->collision.value, 100 * r->collision.lo, 100 * r->collision.hi,
+            percent(r->collision_while_stopped).c_str(), percent(r->collision_with_pedestrian).c_str(),
+            100 * r->timeout.value, mean_sd(r->time_s).c_str(), mean_sd(r->path_length_m).c_str(),
+            mean_sd(r->min_gap_m).c_str(), r->intrusions.value, r->wall_time_s);
         md << buf;
       }
     }
@@ -463,9 +476,12 @@ ReportFiles make_report(const std::vector<EvalData>& runs, const std::filesystem
       Overlay o;
       o.points = r.trajectories[e];
       const std::string& outcome = e < r.outcomes.size() ? r.outcomes[e] : "";
-      if (outcome == "success") o = {o.points, 0.1, 0.65, 0.2, 0.5, 2.0};
-      else if (outcome == "collision") o = {o.points, 0.85, 0.1, 0.1, 0.7, 2.0};
-      else o = {o.points, 0.45, 0.45, 0.45, 0.5, 2.0};
+      if (outcome == "success")
+        o = {o.points, 0.1, 0.65, 0.2, 0.5, 2.0};
+      else if (outcome == "collision")
+        o = {o.points, 0.85, 0.1, 0.1, 0.7, 2.0};
+      else
+        o = {o.points, 0.45, 0.45, 0.45, 0.5, 2.0};
       scene.overlays.push_back(std::move(o));
     }
     const GridGeometry& g = scene.map->geometry();
@@ -525,7 +541,8 @@ ReportFiles make_report(const std::vector<EvalData>& runs, const std::filesystem
     write_figure_png(fig8, 1000, 480, [&](cairo_t* cr) {
       std::vector<std::string> legend;
       for (const auto& s : series) legend.push_back(s.name);
-      draw_bar_chart(cr, {0, 40, 1000, 430}, "Explanation per scenario: mean ± std (" + a + ")", "value", names, series);
+      draw_bar_chart(cr, {0, 40, 1000, 430}, "Explanation per scenario: mean ± std (" + a + ")", "value", names,
+                     series);
       draw_legend(cr, 20, 24, legend);
     });
     files.written.push_back(fig8);

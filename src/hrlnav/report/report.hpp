@@ -33,9 +33,9 @@ struct EvalData {
   Metric collision_while_stopped;
   /// Crashes with a pedestrian (the rest: with the map); n = 0 for folders from before the metric.
   Metric collision_with_pedestrian;
-  std::vector<std::string> outcomes;                 ///< per episode
-  std::vector<std::vector<Vec2>> trajectories;       ///< per episode
-  std::vector<std::vector<PoseContext>> contexts;    ///< per episode, per pose (empty in older folders)
+  std::vector<std::string> outcomes;               ///< per episode
+  std::vector<std::vector<Vec2>> trajectories;     ///< per episode
+  std::vector<std::vector<PoseContext>> contexts;  ///< per episode, per pose (empty in older folders)
   std::vector<std::string> explanation_names;
   std::vector<std::vector<std::vector<double>>> explanations;  ///< per episode, per step
   /// From summary.json, per explanation value over all steps: mean, std, and the share

@@ -22,7 +22,7 @@ std::vector<float> resample_scan(const LaserScanData& scan, int rays, double max
   const double two_pi = 2.0 * std::numbers::pi;
   const double inc = std::abs(static_cast<double>(scan.angle_increment));
   const double dir = scan.angle_increment > 0.0F ? 1.0 : -1.0;  // scans may turn either way
-  const double period = two_pi / inc;                             // source indices per full turn
+  const double period = two_pi / inc;                           // source indices per full turn
   for (int i = 0; i < rays; ++i) {
     const double target = -std::numbers::pi + two_pi * i / rays;
     // Fractional source index of the target direction, in [0, period).
@@ -48,13 +48,16 @@ std::vector<float> resample_scan(const LaserScanData& scan, int rays, double max
 namespace {
 
 OccupancyGrid to_grid(const MapData& map, int occupied_threshold) {
-  if (map.width <= 0 || map.height <= 0) throw std::invalid_argument("controller: map width and height must be positive");
+  if (map.width <= 0 || map.height <= 0)
+    throw std::invalid_argument("controller: map width and height must be positive");
   if (!(map.resolution > 0.0) || !std::isfinite(map.resolution)) {
     throw std::invalid_argument("controller: map resolution must be a positive number of metres");
   }
-  if (!std::isfinite(map.origin_x) || !std::isfinite(map.origin_y)) throw std::invalid_argument("controller: map origin must be finite");
+  if (!std::isfinite(map.origin_x) || !std::isfinite(map.origin_y))
+    throw std::invalid_argument("controller: map origin must be finite");
   if (map.cells.size() != static_cast<std::size_t>(map.width) * static_cast<std::size_t>(map.height)) {
-    throw std::invalid_argument("controller: map has " + std::to_string(map.cells.size()) + " cells, width x height is " +
+    throw std::invalid_argument("controller: map has " + std::to_string(map.cells.size()) +
+                                " cells, width x height is " +
                                 std::to_string(static_cast<long long>(map.width) * map.height));
   }
   OccupancyGrid grid(GridGeometry{map.width, map.height, map.resolution, {map.origin_x, map.origin_y}});

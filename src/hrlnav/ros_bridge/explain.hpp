@@ -12,8 +12,8 @@
 namespace hrlnav::ros_bridge {
 
 struct Recording {
-  std::vector<LaserScanData> scans;  ///< in time order
-  std::vector<OdomData> odometry;    ///< in time order
+  std::vector<LaserScanData> scans;               ///< in time order
+  std::vector<OdomData> odometry;                 ///< in time order
   std::optional<std::pair<double, double>> goal;  ///< odometry frame, if recorded
 };
 

@@ -41,9 +41,12 @@ void SimCore::step(double v, double w) {
   if (!std::isfinite(v) || !std::isfinite(w)) v = w = 0.0;
   const StepResult r = impl_->env->step({v, w});
   impl_->crashes += r.info.crash ? 1 : 0;
-  if (r.info.success) impl_->status = "success";
-  else if (r.terminated) impl_->status = "collision";
-  else if (r.truncated) impl_->status = "timeout";
+  if (r.info.success)
+    impl_->status = "success";
+  else if (r.terminated)
+    impl_->status = "collision";
+  else if (r.truncated)
+    impl_->status = "timeout";
 }
 
 double SimCore::dt() const { return impl_->env->config().robot.dt; }

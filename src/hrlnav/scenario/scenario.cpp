@@ -11,8 +11,8 @@
 #include <string_view>
 #include <vector>
 
-#include "hrlnav/core/file_reading.hpp"
 #include "hrlnav/core/error.hpp"
+#include "hrlnav/core/file_reading.hpp"
 #include "hrlnav/core/install_paths.hpp"
 #include "hrlnav/map/grid_planner.hpp"
 #include "hrlnav/map/ros_map.hpp"
@@ -25,7 +25,6 @@
 namespace hrlnav {
 
 namespace {
-
 
 /// The map file `name` (relative) along the search path, then in `base_dir`.
 std::filesystem::path find_map(const std::filesystem::path& name, const YamlReader& r, const MapSearchPath& map_path,
@@ -64,10 +63,14 @@ void parse_map(const YAML::Node& node, const YamlReader& r, const std::filesyste
                 {"type", "seed", "indoor_probability", "rooms_probability", "corridor_radius", "door_width", "slam"});
     const std::string type = gen["type"] ? r.text(gen["type"], "map.generate.type") : "mixed";
     WorldKind kind = WorldKind::kMixed;
-    if (type == "indoor") kind = WorldKind::kIndoor;
-    else if (type == "outdoor") kind = WorldKind::kOutdoor;
-    else if (type == "rooms") kind = WorldKind::kRooms;
-    else if (type != "mixed") r.fail("map.generate.type", "unknown world type '" + type + "' (indoor, outdoor, rooms or mixed)");
+    if (type == "indoor")
+      kind = WorldKind::kIndoor;
+    else if (type == "outdoor")
+      kind = WorldKind::kOutdoor;
+    else if (type == "rooms")
+      kind = WorldKind::kRooms;
+    else if (type != "mixed")
+      r.fail("map.generate.type", "unknown world type '" + type + "' (indoor, outdoor, rooms or mixed)");
     const auto probability = [&](const char* key, double& out) {
       if (!gen[key]) return;
       const std::string field = std::string("map.generate.") + key;
@@ -160,8 +163,10 @@ void parse_robot(const YAML::Node& node, const YamlReader& r, Scenario& s) {
       r.fail("robot.goal_tolerance", "must be in (0, 10] m");
     }
   }
-  if (node["min_goal_distance"]) s.env.min_goal_distance = r.number(node["min_goal_distance"], "robot.min_goal_distance");
-  if (node["max_goal_distance"]) s.env.max_goal_distance = r.number(node["max_goal_distance"], "robot.max_goal_distance");
+  if (node["min_goal_distance"])
+    s.env.min_goal_distance = r.number(node["min_goal_distance"], "robot.min_goal_distance");
+  if (node["max_goal_distance"])
+    s.env.max_goal_distance = r.number(node["max_goal_distance"], "robot.max_goal_distance");
   if (s.env.min_goal_distance < 0.0 || s.env.max_goal_distance <= s.env.min_goal_distance) {
     r.fail("robot.max_goal_distance", "need 0 <= min_goal_distance < max_goal_distance");
   }
@@ -210,7 +215,8 @@ void parse_humans(const YAML::Node& node, const YamlReader& r, Scenario& s) {
   s.humans.max_count = static_cast<int>(hi);
   if (node["legs_fraction"]) {
     s.humans.legs_fraction = r.number(node["legs_fraction"], "humans.legs_fraction");
-    if (s.humans.legs_fraction < 0.0 || s.humans.legs_fraction > 1.0) r.fail("humans.legs_fraction", "must be in [0, 1]");
+    if (s.humans.legs_fraction < 0.0 || s.humans.legs_fraction > 1.0)
+      r.fail("humans.legs_fraction", "must be in [0, 1]");
   }
 }
 
@@ -284,9 +290,9 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source,
     r.fail("yaml", "invalid YAML at line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
   }
   if (!root.IsMap()) r.fail("", "a scenario must be a mapping of keys to values");
-  r.only_keys(root, "", {"name", "map", "robot", "humans", "human_speed", "human_robot_clearance",
-                         "human_keep_out_of_robot", "human_turn_back_when_stuck", "max_steps",
-                         "end_on_crash", "planning_inflation", "scan_noise_max"});
+  r.only_keys(root, "",
+              {"name", "map", "robot", "humans", "human_speed", "human_robot_clearance", "human_keep_out_of_robot",
+               "human_turn_back_when_stuck", "max_steps", "end_on_crash", "planning_inflation", "scan_noise_max"});
   Scenario s;
   s.source = source;
   s.name = root["name"] ? r.text(root["name"], "name") : std::filesystem::path(source).stem().string();
@@ -348,7 +354,8 @@ std::vector<std::string> builtin_worlds() {
   std::vector<std::string> names;
   std::error_code ec;
   for (const auto& entry : std::filesystem::directory_iterator(worlds_dir(), ec)) {
-    if (std::filesystem::is_regular_file(entry.path() / "scenario.yaml", ec)) names.push_back(entry.path().filename().string());
+    if (std::filesystem::is_regular_file(entry.path() / "scenario.yaml", ec))
+      names.push_back(entry.path().filename().string());
   }
   std::sort(names.begin(), names.end());
   return names;

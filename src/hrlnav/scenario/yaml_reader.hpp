@@ -72,10 +72,12 @@ class YamlReader {
     return node.Scalar();
   }
 
-  std::vector<double> numbers(const YAML::Node& node, const std::string& key, std::size_t min_n, std::size_t max_n) const {
+  std::vector<double> numbers(const YAML::Node& node, const std::string& key, std::size_t min_n,
+                              std::size_t max_n) const {
     if (!node.IsSequence() || node.size() < min_n || node.size() > max_n) {
-      fail(key, min_n == max_n ? "expected a list of " + std::to_string(min_n) + " numbers"
-                               : "expected a list of " + std::to_string(min_n) + " to " + std::to_string(max_n) + " numbers");
+      fail(key, min_n == max_n
+                    ? "expected a list of " + std::to_string(min_n) + " numbers"
+                    : "expected a list of " + std::to_string(min_n) + " to " + std::to_string(max_n) + " numbers");
     }
     std::vector<double> out;
     for (std::size_t i = 0; i < node.size(); ++i) out.push_back(number(node[i], key));

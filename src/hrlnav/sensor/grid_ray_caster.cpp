@@ -120,7 +120,7 @@ inline int exact_cell_at(double p, double inv_d, int s, double t, int from, int 
 /// What every ray of a scan shares: its origin in cell units, its range in cells.
 struct ScanStart {
   double px, py, t_max;
-  bool finite;  ///< the origin is finite (else every range is NaN)
+  bool finite;    ///< the origin is finite (else every range is NaN)
   bool in_reach;  ///< the origin's cell coordinates did not overflow and the range is positive
 
   ScanStart(const GridGeometry& g, Vec2 origin, double max_range) {
@@ -222,7 +222,7 @@ static inline bool advance_ray(RayState& r, const std::int8_t* cells, const std:
     // Branch-free: which side the ray leaves by is unpredictable.
     const bool by_x = ex < ey;
     r.t = by_x ? ex : ey;
-    if (r.t >= r.t_max) return true;  // also before positions at t = inf (a zero direction)
+    if (r.t >= r.t_max) return true;         // also before positions at t = inf (a zero direction)
     const int xin = r.sx > 0 ? xb - 1 : xb;  // the square's last cell column / row
     const int yin = r.sy > 0 ? yb - 1 : yb;
     // The other axis's cell from the position (p + t d), which is exact unless the
@@ -255,7 +255,8 @@ static inline bool advance_ray(RayState& r, const std::int8_t* cells, const std:
   r.ix += by_x ? r.sx : 0;
   r.iy += by_x ? 0 : r.sy;
   if (r.t >= r.t_max) return true;
-  if (static_cast<unsigned>(r.ix) >= static_cast<unsigned>(w) || static_cast<unsigned>(r.iy) >= static_cast<unsigned>(h)) {
+  if (static_cast<unsigned>(r.ix) >= static_cast<unsigned>(w) ||
+      static_cast<unsigned>(r.iy) >= static_cast<unsigned>(h)) {
     r.t = r.t_max;  // left the grid: no return
     return true;
   }

@@ -60,7 +60,8 @@ void Lidar::cast_dynamic(Vec2 origin, double heading, const Circle& bound, std::
 
 void Lidar::scan(const GridRayCaster& map, const Pose2& pose, const DynamicObstacles& dynamic,
                  std::span<float> out) const {
-  if (out.size() != static_cast<std::size_t>(config_.rays)) throw std::invalid_argument("Lidar::scan: wrong output size");
+  if (out.size() != static_cast<std::size_t>(config_.rays))
+    throw std::invalid_argument("Lidar::scan: wrong output size");
   const double c = std::cos(pose.theta);
   const double s = std::sin(pose.theta);
   const Vec2 origin = pose.position();
@@ -75,7 +76,8 @@ void Lidar::scan(const GridRayCaster& map, const Pose2& pose, const DynamicObsta
     cast_dynamic(origin, pose.theta, circle, out, [&](Vec2 o, Vec2 d) { return ray_intersect(o, d, circle); });
   }
   for (const OrientedBox& box : dynamic.boxes) {
-    cast_dynamic(origin, pose.theta, bounding_circle(box), out, [&](Vec2 o, Vec2 d) { return ray_intersect(o, d, box); });
+    cast_dynamic(origin, pose.theta, bounding_circle(box), out,
+                 [&](Vec2 o, Vec2 d) { return ray_intersect(o, d, box); });
   }
 }
 

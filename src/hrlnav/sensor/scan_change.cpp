@@ -46,7 +46,8 @@ int ScanChangeDetector::ray_towards(double bearing) const {
 
 bool ScanChangeDetector::changed(const std::vector<float>& scan, const Pose2& moved) const {
   const int n = lidar_.rays();
-  if (reference_.empty() || scan.size() != reference_.size() || scan.size() != static_cast<std::size_t>(n)) return false;
+  if (reference_.empty() || scan.size() != reference_.size() || scan.size() != static_cast<std::size_t>(n))
+    return false;
   const auto ref = [&](int j) { return static_cast<double>(reference_[static_cast<std::size_t>(wrapped(j))]); };
   int count = 0;
   for (int i = 0; i < n; ++i) {

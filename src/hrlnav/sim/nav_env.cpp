@@ -44,7 +44,8 @@ namespace {
 constexpr int kMaxWorldRegenerations = 20;
 
 void validate(const NavEnvConfig& c) {
-  if (c.world == WorldKind::kFixedMap && !c.fixed_map) throw std::invalid_argument("NavEnvConfig: kFixedMap needs fixed_map");
+  if (c.world == WorldKind::kFixedMap && !c.fixed_map)
+    throw std::invalid_argument("NavEnvConfig: kFixedMap needs fixed_map");
   if (!(c.goal_tolerance > 0.0)) throw std::invalid_argument("NavEnvConfig: goal_tolerance must be positive");
   if (c.max_steps < 1) throw std::invalid_argument("NavEnvConfig: max_steps must be >= 1");
   check_goal_distance_range(c.min_goal_distance, c.max_goal_distance);
@@ -71,7 +72,8 @@ NavEnv::NavEnv(NavEnvConfig config, std::unique_ptr<Population> population)
   validate(config_);
   collision_thr_ = lidar_.threshold_scan(config_.robot.collision);
   discomfort_thr_ = lidar_.threshold_scan(config_.robot.discomfort);
-  if (config_.world == WorldKind::kFixedMap) world_ = std::make_shared<const World>(config_.fixed_map, config_.cost_map);
+  if (config_.world == WorldKind::kFixedMap)
+    world_ = std::make_shared<const World>(config_.fixed_map, config_.cost_map);
 }
 
 NavEnv::NavEnv(const NavEnv& o)
@@ -288,7 +290,9 @@ std::vector<BoxSpace> NavEnv::observation_space() const {
   const auto rays = lidar_.rays();
   const RobotConfig& rc = config_.robot;
   return {
-      {"scan", {rays}, std::vector<double>(static_cast<std::size_t>(rays), 0.0),
+      {"scan",
+       {rays},
+       std::vector<double>(static_cast<std::size_t>(rays), 0.0),
        std::vector<double>(static_cast<std::size_t>(rays), lidar_.config().max_range)},
       {"velocity", {2}, {rc.v_min, -rc.w_max}, {rc.v_max, rc.w_max}},
       {"goal_polar", {2}, {0.0, -std::numbers::pi}, {std::numeric_limits<double>::infinity(), std::numbers::pi}},

@@ -23,7 +23,7 @@ struct RobotConfig {
   /// space starts at v_min = 0 and they never ask for it; a recovery layer may
   /// (BackUpRecoveryAgent), where the deployment allows it.
   double reverse_max = 0.0;
-  double dt = 0.2;      ///< control period (s)
+  double dt = 0.2;  ///< control period (s)
   /// The centre of rotation lies this far ahead of the base origin along the heading.
   double rotation_center_offset = 0.14474;
   Rect body{-0.70, 0.30, -0.40, 0.40};        ///< the physical footprint (base frame)

@@ -73,9 +73,9 @@ class VecEnv {
  private:
   struct Slot {
     std::unique_ptr<NavEnv> active;
-    std::unique_ptr<NavEnv> next;      ///< being reset for episode+1 (auto_reset only)
+    std::unique_ptr<NavEnv> next;  ///< being reset for episode+1 (auto_reset only)
     std::shared_ptr<DeferredJob> prepare;
-    std::uint64_t episode = 0;         ///< index of the active episode
+    std::uint64_t episode = 0;  ///< index of the active episode
     std::optional<std::pair<double, double>> active_range, next_range;
   };
   void prepare_next(std::size_t k);

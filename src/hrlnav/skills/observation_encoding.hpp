@@ -10,14 +10,14 @@
 #include <span>
 #include <vector>
 
-#include "hrlnav/sim/robot.hpp"
 #include "hrlnav/sim/nav_env.hpp"
+#include "hrlnav/sim/robot.hpp"
 #include "hrlnav/skills/skill_vector.hpp"
 
 namespace hrlnav {
 
 struct ObservationEncoding {
-  double scan_clip = 6.0;       ///< m
+  double scan_clip = 6.0;             ///< m
   double goal_distance_scale = 20.0;  ///< m
   /// m; farther goals are encoded as this far. 0: no clip (the reference's, and
   /// that of policies trained before the clip; their files do not record one).
@@ -27,7 +27,7 @@ struct ObservationEncoding {
   double goal_distance_limit() const noexcept {
     return goal_distance_clip > 0.0 ? goal_distance_clip : std::numeric_limits<double>::infinity();
   }
-  RobotConfig robot;            ///< velocity ranges for min-max scaling
+  RobotConfig robot;  ///< velocity ranges for min-max scaling
 
   /// 4 goal/velocity features, plus 5 when a skill is given.
   static constexpr int kBaseFeatures = 4;

@@ -87,9 +87,9 @@ std::optional<RunCheckpoints::Generation> RunCheckpoints::current() const {
     const std::uintmax_t actual = fs::file_size(file, ec);
     if (ec) throw InputError(file.string(), "file", "missing, though " + current_file().string() + " names it");
     if (!size.is_number_unsigned() || actual != size.get<std::uintmax_t>()) {
-      throw InputError(file.string(), "file",
-                       fmt::format("has {} bytes, {} recorded {} (damaged on disk?)", actual, current_file().string(),
-                                   size.dump()));
+      throw InputError(
+          file.string(), "file",
+          fmt::format("has {} bytes, {} recorded {} (damaged on disk?)", actual, current_file().string(), size.dump()));
     }
   }
   return Generation{folder / kStateFile, folder / kReplayFile, false};

@@ -27,8 +27,9 @@ ObservationEncoding skill_encoding_of(const learn::Policy& policy, int rays) {
     throw InputError(source, "header", "expects 9 features and 2 actions");
   }
   if (policy.observation().signal_length != rays) {
-    throw InputError(source, "signal_length", "the network takes " + std::to_string(policy.observation().signal_length) +
-                                                  " rays, this LiDAR has " + std::to_string(rays));
+    throw InputError(source, "signal_length",
+                     "the network takes " + std::to_string(policy.observation().signal_length) +
+                         " rays, this LiDAR has " + std::to_string(rays));
   }
   return encoding_from_policy_info(info, source);
 }
@@ -40,14 +41,16 @@ ObservationEncoding encoding_from_policy_info(const nlohmann::json& info, const 
     const std::string field = std::string("info.") + key;
     if (!info.contains(key) || !info.at(key).is_number()) throw InputError(source, field, "missing");
     const double v = info.at(key).get<double>();
-    if (!std::isfinite(v) || v < lo || v > hi) throw InputError(source, field, "is " + info.at(key).dump() + ", " + rule);
+    if (!std::isfinite(v) || v < lo || v > hi)
+      throw InputError(source, field, "is " + info.at(key).dump() + ", " + rule);
     return v;
   };
   e.scan_clip = number("scan_clip", 0.1, 100.0, "expected 0.1-100 m");
   e.goal_distance_scale = number("goal_distance_scale", 1e-3, 1e4, "must be a positive number (up to 1e4 m)");
   // Files from before the clip have none: they keep reading distances unclipped.
-  e.goal_distance_clip =
-      info.contains("goal_distance_clip") ? number("goal_distance_clip", 0.0, 1e4, "must be 0-1e4 m (0: no clip)") : 0.0;
+  e.goal_distance_clip = info.contains("goal_distance_clip")
+                             ? number("goal_distance_clip", 0.0, 1e4, "must be 0-1e4 m (0: no clip)")
+                             : 0.0;
   e.robot.v_max = number("v_max", 1e-3, 10.0, "expected 0.001-10 m/s");
   e.robot.v_min = number("v_min", -10.0, e.robot.v_max - 1e-6, "expected -10 m/s up to below v_max");
   e.robot.w_max = number("w_max", 1e-3, 20.0, "expected 0.001-20 rad/s");

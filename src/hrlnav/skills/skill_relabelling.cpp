@@ -62,16 +62,15 @@ std::pair<torch::Tensor, torch::Tensor> relabelled_skill_reward(const learn::Rel
   return {t.reward + terms.reward_scale * delta, new_success.logical_or(crashed).to(torch::kFloat)};
 }
 
-learn::GoalRelabelling skill_relabelling(double ratio, const ObservationEncoding& encoding, const SkillRewardTerms& terms) {
+learn::GoalRelabelling skill_relabelling(double ratio, const ObservationEncoding& encoding,
+                                         const SkillRewardTerms& terms) {
   learn::GoalRelabelling her;
   her.ratio = ratio;
   her.goal_dim = 2;
   her.relabel_features = [encoding](const torch::Tensor& f, const torch::Tensor& pose, const torch::Tensor& goal) {
     return relabel_goal_features(f, pose, goal, encoding);
   };
-  her.reward = [terms](const learn::RelabelledTransitions& t) {
-    return relabelled_skill_reward(t, terms);
-  };
+  her.reward = [terms](const learn::RelabelledTransitions& t) { return relabelled_skill_reward(t, terms); };
   return her;
 }
 

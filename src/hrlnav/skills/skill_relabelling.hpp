@@ -48,6 +48,7 @@ std::pair<torch::Tensor, torch::Tensor> relabelled_skill_reward(const learn::Rel
 
 /// The phase-1 relabelling setup for the learning core's replay buffer (achieved
 /// goal: the robot's pose x, y, heading and its distance to the episode's goal).
-learn::GoalRelabelling skill_relabelling(double ratio, const ObservationEncoding& encoding, const SkillRewardTerms& terms);
+learn::GoalRelabelling skill_relabelling(double ratio, const ObservationEncoding& encoding,
+                                         const SkillRewardTerms& terms);
 
 }  // namespace hrlnav

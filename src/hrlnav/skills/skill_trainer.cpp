@@ -69,7 +69,8 @@ class SkillTask : public TrainingTask {
 
   std::unique_ptr<Agent> evaluation_agent(const std::filesystem::path& policy_file) const override {
     auto policy = std::make_shared<const learn::Policy>(learn::Policy::load(policy_file));
-    return std::make_unique<SkillAgent>(policy, eval_skill_, "skill:" + policy_file.string() + ":" + config_.eval_skill, rays_);
+    return std::make_unique<SkillAgent>(policy, eval_skill_, "skill:" + policy_file.string() + ":" + config_.eval_skill,
+                                        rays_);
   }
 
  private:

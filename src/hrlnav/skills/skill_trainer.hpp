@@ -35,11 +35,11 @@ struct TrainSummary {
   std::int64_t env_steps = 0;
   std::int64_t updates = 0;
   double wall_time_s = 0;
-  double updates_per_s = 0;     ///< during update phases
-  double env_steps_per_s = 0;   ///< during collection phases
-  double last_eval_success = -1;  ///< -1 if never evaluated
-  int best_eval_epoch = 0;         ///< the epoch of policy_best.pt; 0 if never evaluated
-  double best_eval_success = -1;   ///< its evaluation's success rate
+  double updates_per_s = 0;             ///< during update phases
+  double env_steps_per_s = 0;           ///< during collection phases
+  double last_eval_success = -1;        ///< -1 if never evaluated
+  int best_eval_epoch = 0;              ///< the epoch of policy_best.pt; 0 if never evaluated
+  double best_eval_success = -1;        ///< its evaluation's success rate
   std::int64_t replay_transitions = 0;  ///< in the replay buffer at the end (a resumed run's included)
   bool interrupted = false;
 };

@@ -40,7 +40,8 @@ SkillVector parse_skill(const std::string& text) {
       w[n++] = value;
     }
     if (n != w.size()) {
-      throw std::invalid_argument("skill '" + text + "': expected five weights w=crash,progress,forward,rotation,discomfort");
+      throw std::invalid_argument("skill '" + text +
+                                  "': expected five weights w=crash,progress,forward,rotation,discomfort");
     }
     return w;
   }
@@ -50,8 +51,8 @@ SkillVector parse_skill(const std::string& text) {
 
 double skill_reward(const RewardTerms& t, const SkillVector& w, double scale, double arrival_credit,
                     double crash_steps) {
-  return scale * (t.success * (1.0 + w[2] * arrival_credit) - w[0] * crash_steps * t.crash + w[1] * t.progress + w[2] * t.forward -
-                  w[3] * t.rotation - w[4] * t.discomfort);
+  return scale * (t.success * (1.0 + w[2] * arrival_credit) - w[0] * crash_steps * t.crash + w[1] * t.progress +
+                  w[2] * t.forward - w[3] * t.rotation - w[4] * t.discomfort);
 }
 
 }  // namespace hrlnav

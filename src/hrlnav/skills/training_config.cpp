@@ -39,9 +39,10 @@ TrainingConfig parse_training_config(const std::string& yaml_text, const std::st
     return v;
   };
   if (const YAML::Node n = root["sac"]) {
-    r.only_keys(n, "sac", {"actor_lr", "critic_lr", "alpha_lr", "tau", "gamma", "batch_size", "initial_alpha",
-                           "auto_entropy", "target_entropy", "channels", "encoder_hidden", "hidden",
-                           "encoder_precision", "anchor_weight", "anchor_decay_updates"});
+    r.only_keys(n, "sac",
+                {"actor_lr", "critic_lr", "alpha_lr", "tau", "gamma", "batch_size", "initial_alpha", "auto_entropy",
+                 "target_entropy", "channels", "encoder_hidden", "hidden", "encoder_precision", "anchor_weight",
+                 "anchor_decay_updates"});
     learn::SacConfig& s = c.sac;
     if (n["actor_lr"]) s.actor_lr = in_range(n["actor_lr"], "sac.actor_lr", 1e-8, 1.0);
     if (n["critic_lr"]) s.critic_lr = in_range(n["critic_lr"], "sac.critic_lr", 1e-8, 1.0);
@@ -56,7 +57,8 @@ TrainingConfig parse_training_config(const std::string& yaml_text, const std::st
     if (n["encoder_hidden"]) s.network.encoder_hidden = positive(n["encoder_hidden"], "sac.encoder_hidden");
     if (n["hidden"]) s.network.hidden = positive(n["hidden"], "sac.hidden");
     if (n["anchor_weight"]) s.anchor_weight = in_range(n["anchor_weight"], "sac.anchor_weight", 0.0, 1e6);
-    if (n["anchor_decay_updates"]) s.anchor_decay_updates = positive(n["anchor_decay_updates"], "sac.anchor_decay_updates");
+    if (n["anchor_decay_updates"])
+      s.anchor_decay_updates = positive(n["anchor_decay_updates"], "sac.anchor_decay_updates");
     if (n["encoder_precision"]) {
       const std::string text = r.text(n["encoder_precision"], "sac.encoder_precision");
       try {
@@ -67,14 +69,16 @@ TrainingConfig parse_training_config(const std::string& yaml_text, const std::st
     }
   }
   if (const YAML::Node n = root["schedule"]) {
-    r.only_keys(n, "schedule", {"epochs", "steps_per_epoch", "updates_per_epoch", "warmup_steps", "critic_warmup_updates"});
+    r.only_keys(n, "schedule",
+                {"epochs", "steps_per_epoch", "updates_per_epoch", "warmup_steps", "critic_warmup_updates"});
     if (n["epochs"]) c.epochs = positive(n["epochs"], "schedule.epochs");
     if (n["steps_per_epoch"]) c.steps_per_epoch = positive(n["steps_per_epoch"], "schedule.steps_per_epoch");
     if (n["updates_per_epoch"]) c.updates_per_epoch = r.integer(n["updates_per_epoch"], "schedule.updates_per_epoch");
     if (c.updates_per_epoch < 0) r.fail("schedule.updates_per_epoch", "must not be negative");
     if (n["warmup_steps"]) c.warmup_steps = r.integer(n["warmup_steps"], "schedule.warmup_steps");
     if (c.warmup_steps < 0) r.fail("schedule.warmup_steps", "must not be negative");
-    if (n["critic_warmup_updates"]) c.critic_warmup_updates = r.integer(n["critic_warmup_updates"], "schedule.critic_warmup_updates");
+    if (n["critic_warmup_updates"])
+      c.critic_warmup_updates = r.integer(n["critic_warmup_updates"], "schedule.critic_warmup_updates");
     if (c.critic_warmup_updates < 0) r.fail("schedule.critic_warmup_updates", "must not be negative");
   }
   if (const YAML::Node n = root["replay"]) {
@@ -89,8 +93,9 @@ TrainingConfig parse_training_config(const std::string& yaml_text, const std::st
     if (n["save_with_checkpoint"]) c.save_replay = r.boolean(n["save_with_checkpoint"], "replay.save_with_checkpoint");
   }
   if (const YAML::Node n = root["env"]) {
-    r.only_keys(n, "env", {"envs", "scenario", "reward_scale", "arrival_credit", "crash_debit", "crash_cost", "crash_ends_episode",
-                         "goal_curriculum"});
+    r.only_keys(n, "env",
+                {"envs", "scenario", "reward_scale", "arrival_credit", "crash_debit", "crash_cost",
+                 "crash_ends_episode", "goal_curriculum"});
     if (n["envs"]) c.envs = positive(n["envs"], "env.envs");
     if (n["scenario"]) c.scenario = r.text(n["scenario"], "env.scenario");
     if (n["reward_scale"]) c.reward_scale = in_range(n["reward_scale"], "env.reward_scale", 1e-6, 1e6);
@@ -99,7 +104,8 @@ TrainingConfig parse_training_config(const std::string& yaml_text, const std::st
     if (n["crash_cost"]) c.crash_cost = in_range(n["crash_cost"], "env.crash_cost", 0.0, 1e6);
     if (n["crash_ends_episode"]) c.crash_ends_episode = r.boolean(n["crash_ends_episode"], "env.crash_ends_episode");
     if (c.crash_ends_episode && c.crash_cost < 1.0) {
-      r.fail("env.crash_cost", "must be at least 1 when env.crash_ends_episode is true (a crash must cost more than a step)");
+      r.fail("env.crash_cost",
+             "must be at least 1 when env.crash_ends_episode is true (a crash must cost more than a step)");
     }
     if (const YAML::Node g = n["goal_curriculum"]) {
       r.only_keys(g, "env.goal_curriculum", {"epochs", "start"});
@@ -108,7 +114,8 @@ TrainingConfig parse_training_config(const std::string& yaml_text, const std::st
       if (gc.epochs < 0) r.fail("env.goal_curriculum.epochs", "must not be negative");
       if (g["start"]) {
         const std::vector<double> v = r.numbers(g["start"], "env.goal_curriculum.start", 2, 2);
-        if (!(v[0] >= 0.0) || !(v[1] > v[0])) r.fail("env.goal_curriculum.start", "need [min, max] with 0 <= min < max");
+        if (!(v[0] >= 0.0) || !(v[1] > v[0]))
+          r.fail("env.goal_curriculum.start", "need [min, max] with 0 <= min < max");
         gc.start_min = v[0];
         gc.start_max = v[1];
       }
@@ -147,7 +154,8 @@ TrainingConfig load_training_config(const std::string& phase, const std::string&
   if (name.find('/') == std::string::npos && name.find('.') == std::string::npos) {
     file = configs_dir() / (phase + "_" + name + ".yaml");
     if (!std::filesystem::exists(file)) {
-      throw InputError(name, "config", "no preset of that name in " + configs_dir().string() + " (paper, cpu) and no such file");
+      throw InputError(name, "config",
+                       "no preset of that name in " + configs_dir().string() + " (paper, cpu) and no such file");
     }
   }
   return parse_training_config(read_file(file), file.string());

@@ -17,9 +17,9 @@ struct TrainingConfig {
   std::string source;  ///< file it came from
   learn::SacConfig sac;
   int epochs = 121;
-  int steps_per_epoch = 5000;   ///< environment steps (all environments together)
+  int steps_per_epoch = 5000;  ///< environment steps (all environments together)
   int updates_per_epoch = 1000;
-  int warmup_steps = 5000;      ///< uniform random actions before the policy acts
+  int warmup_steps = 5000;  ///< uniform random actions before the policy acts
   /// A fine-tuning run (TrainOptions::init_policy) trains only its fresh critics
   /// for this many updates before the loaded actor learns too. The warm-up's random
   /// actions stay: a critic that has seen only the loaded actor's actions misjudges
@@ -29,7 +29,7 @@ struct TrainingConfig {
   /// Keep the buffer with every checkpoint, so that a resumed run carries on with
   /// the same data (large: ~1.1 KB per transition).
   bool save_replay = true;
-  int envs = 8;                 ///< parallel environments
+  int envs = 8;  ///< parallel environments
   std::string scenario = "training";
   double reward_scale = 15.0;
   /// Phase 1: success also pays the forward term the episode forgoes by ending,
@@ -51,7 +51,7 @@ struct TrainingConfig {
   bool crash_ends_episode = false;
   /// Near goals first, widening to the scenario's range (off in the reference).
   GoalCurriculum goal_curriculum;
-  int eval_every = 5;           ///< epochs between evaluations (0: never)
+  int eval_every = 5;  ///< epochs between evaluations (0: never)
   int eval_episodes = 20;
   std::string eval_skill = "goal-oriented";  ///< phase 1: the skill evaluated during training
   /// Phase 1: each episode's skill weight i ~ U[skill_low[i], skill_high[i]]

@@ -94,8 +94,9 @@ std::vector<Observation> restore_envs(VecEnv& envs, TrainingTask& task, std::vec
   try {
     const nlohmann::json& slots = j.at("slots");
     if (slots.size() != tracks.size()) {
-      throw InputError(source, "state.envs.slots",
-                       "has " + std::to_string(slots.size()) + " environments, this run " + std::to_string(tracks.size()));
+      throw InputError(
+          source, "state.envs.slots",
+          "has " + std::to_string(slots.size()) + " environments, this run " + std::to_string(tracks.size()));
     }
     for (std::size_t i = 0; i < slots.size(); ++i) {
       const nlohmann::json& s = slots[i];
@@ -335,7 +336,8 @@ class TrainingRun {
       nlohmann::json loaded = sac_.load_actor(options_.init_policy);
       loaded.erase("evaluation");  // a best-policy file says how it scored; the task is the same
       if (loaded != task_.policy_info()) {
-        throw InputError(options_.init_policy.string(), "info", "the policy was trained for another phase or robot than this run");
+        throw InputError(options_.init_policy.string(), "info",
+                         "the policy was trained for another phase or robot than this run");
       }
       init_policy_ = options_.init_policy.string();
     }
@@ -448,7 +450,8 @@ class TrainingRun {
     torch::Tensor actions;
     if (summary_.env_steps < config_.warmup_steps) {
       actions = torch::empty({config_.envs, actions_n_});
-      for (std::int64_t k = 0; k < actions.numel(); ++k) actions.data_ptr<float>()[k] = static_cast<float>(rng_.uniform(-1, 1));
+      for (std::int64_t k = 0; k < actions.numel(); ++k)
+        actions.data_ptr<float>()[k] = static_cast<float>(rng_.uniform(-1, 1));
     } else {
       const auto act = [&] { return sac_.act(s, f, false, rng_).contiguous(); };
       actions = act_tuner_ ? act_tuner_->run(act) : act();
@@ -518,7 +521,8 @@ class TrainingRun {
     save_all({epoch + 1, 0, 0}, EpochStats{});
     if (options_.progress) {
       const auto [goal_lo, goal_hi] = goal_range(epoch);
-      fmt::print(stderr, "\nepoch {}: return {:.2f}, success {:.2f}, crash {:.2f}{}, alpha {:.3f}, {:.1f} updates/s{}\n",
+      fmt::print(stderr,
+                 "\nepoch {}: return {:.2f}, success {:.2f}, crash {:.2f}{}, alpha {:.3f}, {:.1f} updates/s{}\n",
                  epoch + 1, stats_.mean_return(), stats_.success_rate(), stats_.crash_rate(),
                  eval_success >= 0 ? fmt::format(", eval success {:.2f}", eval_success) : "", sac_.alpha(),
                  summary_.updates_per_s,
@@ -538,7 +542,9 @@ class TrainingRun {
     if (best_.beaten_by(es.success.value, es.collision.value)) {
       best_ = {epoch + 1, es.success.value, es.collision.value};
       nlohmann::json info = policy_info_;
-      info["evaluation"] = {{"epoch", best_.epoch}, {"success", best_.success}, {"collision", best_.collision},
+      info["evaluation"] = {{"epoch", best_.epoch},
+                            {"success", best_.success},
+                            {"collision", best_.collision},
                             {"episodes", config_.eval_episodes}};
       sac_.save_policy(best_file_, info);  // the weights policy.pt got this epoch
     }

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
 #include <torch/types.h>
+#include <nlohmann/json.hpp>
 
 #include "hrlnav/agents/agent.hpp"
 #include "hrlnav/learn/replay_buffer.hpp"

@@ -45,10 +45,10 @@ double EpochStats::pre_tanh_abs_mean() const { return ratio(pre_tanh_sum_, updat
 double EpochStats::saturated_share() const { return ratio(saturated_sum_, updates_); }
 
 nlohmann::json EpochStats::to_json() const {
-  return {{"episodes", episodes_}, {"successes", successes_}, {"crashes", crashes_}, {"updates", updates_},
-          {"return_sum", return_sum_}, {"length_sum", length_sum_}, {"critic_sum", critic_sum_},
-          {"actor_sum", actor_sum_}, {"q_sum", q_sum_}, {"log_prob_sum", log_prob_sum_},
-          {"pre_tanh_sum", pre_tanh_sum_}, {"saturated_sum", saturated_sum_}};
+  return {{"episodes", episodes_},         {"successes", successes_},       {"crashes", crashes_},
+          {"updates", updates_},           {"return_sum", return_sum_},     {"length_sum", length_sum_},
+          {"critic_sum", critic_sum_},     {"actor_sum", actor_sum_},       {"q_sum", q_sum_},
+          {"log_prob_sum", log_prob_sum_}, {"pre_tanh_sum", pre_tanh_sum_}, {"saturated_sum", saturated_sum_}};
 }
 
 EpochStats EpochStats::from_json(const nlohmann::json& j, const std::string& source) {
@@ -76,7 +76,8 @@ TrainingMetrics::TrainingMetrics(std::filesystem::path csv) : csv_(std::move(csv
 
 const char* TrainingMetrics::header() {
   return "epoch,env_steps,updates,episodes,return_mean,episode_length_mean,success_rate,crash_rate,critic_loss,"
-         "actor_loss,q_mean,alpha,updates_per_s,env_steps_per_s,eval_success,eval_crash,wall_s,entropy,pre_tanh_abs_mean,"
+         "actor_loss,q_mean,alpha,updates_per_s,env_steps_per_s,eval_success,eval_crash,wall_s,entropy,pre_tanh_abs_"
+         "mean,"
          "saturated_share";
 }
 
@@ -117,7 +118,8 @@ void TrainingMetrics::append(int epoch, std::int64_t env_steps, std::int64_t upd
                              double wall_s) {
   const auto optional = [](double v) { return v < 0 ? std::string() : fmt::format("{:.4f}", v); };
   rows_.push_back(fmt::format(
-      "{},{},{},{},{:.4f},{:.1f},{:.4f},{:.4f},{:.5g},{:.5g},{:.5g},{:.5g},{:.2f},{:.1f},{},{},{:.1f},{:.4g},{:.4g},{:.4f}",
+      "{},{},{},{},{:.4f},{:.1f},{:.4f},{:.4f},{:.5g},{:.5g},{:.5g},{:.5g},{:.2f},{:.1f},{},{},{:.1f},{:.4g},{:.4g},{:."
+      "4f}",
       epoch, env_steps, updates, s.episodes(), s.mean_return(), s.mean_length(), s.success_rate(), s.crash_rate(),
       s.critic_loss(), s.actor_loss(), s.q_mean(), alpha, updates_per_s, env_steps_per_s, optional(eval_success),
       optional(eval_crash), wall_s, s.entropy(), s.pre_tanh_abs_mean(), s.saturated_share()));
@@ -155,8 +157,8 @@ void TrainingMetrics::plot(const std::filesystem::path& dir) const {
   plot_series(dir / "learning_returns.png", "Mean episode return per epoch", "environment steps (thousands)", steps,
               {"return"}, {returns});
   if (eval_steps.size() >= 2) {
-    plot_series(dir / "learning_eval.png", "Evaluation: success rate of the evaluated skill", "environment steps (thousands)",
-                eval_steps, {"eval success"}, {eval_success});
+    plot_series(dir / "learning_eval.png", "Evaluation: success rate of the evaluated skill",
+                "environment steps (thousands)", eval_steps, {"eval success"}, {eval_success});
   }
 }
 
