@@ -146,6 +146,20 @@ TEST(Hierarchy, TrainingNeverChangesTheLowLevel) {
   }
 }
 
+TEST(Hierarchy, EndingEpisodesAtACrashNeedsACrashCost) {
+  const std::filesystem::path low = train_low("crash_cost", 1);
+  TrainOptions o;
+  o.out = std::filesystem::temp_directory_path() / "hrlnav_hierarchy_test_high_crash_cost";
+  std::filesystem::remove_all(o.out);
+  o.progress = false;
+  TrainingConfig c = tiny(1);
+  c.source = "high.yaml";
+  c.crash_ends_episode = true;
+  c.crash_cost = 0.5;
+  testing::expect_input_error([&] { (void)train_hierarchy(c, room(), low, o); }, "high.yaml", "env.crash_cost",
+                              "a crash must cost more than a step");
+}
+
 TEST(Hierarchy, AMismatchedLowLevelIsRefused) {
   const std::filesystem::path low_a = train_low("a", 1), low_b = train_low("b", 2);
   TrainOptions o;

@@ -108,6 +108,33 @@ TEST(SkillTrainer, ArrivalCreditIsPaidWhenConfigured) {
   EXPECT_NEAR(returns[1] - returns[0], success[0] * 15 * 0.2 * 0.5 / (1 - 0.99), 1e-3 * returns[1]);
 }
 
+TEST(SkillTrainer, WithoutEndingEpisodesAtACrashTheRobotIsPutBackAndDrivesOn) {
+  // Uniform random actions in a cluttered room: with the reference's rule some episodes
+  // end at a crash before their 40 steps; without it, all run their 40 steps and the
+  // crashes still count.
+  double length[2] = {0, 0}, crashes[2] = {0, 0};
+  for (int i = 0; i < 2; ++i) {
+    TrainingConfig c = testing::tiny_training(1);
+    c.steps_per_epoch = c.warmup_steps = 800;
+    c.crash_ends_episode = i == 0;
+    TrainOptions o;
+    o.out = fresh_dir("crash_ends_episode");
+    o.progress = false;
+    Scenario cluttered = small_room();
+    cluttered.env.outdoor.obstacles = 8;
+    cluttered.env.min_goal_distance = 6.0;  // far enough that random driving hardly arrives
+    cluttered.env.max_goal_distance = 8.0;
+    (void)train_skills(c, cluttered, o);
+    length[i] = first_epoch_value(o.out / "metrics.csv", 5);
+    crashes[i] = first_epoch_value(o.out / "metrics.csv", 7);
+    std::filesystem::remove_all(o.out);
+  }
+  ASSERT_GT(crashes[0], 0.0) << "random driving must crash for the test to mean anything";
+  EXPECT_LT(length[0], 40.0);
+  EXPECT_GT(crashes[1], 0.0);
+  EXPECT_GT(length[1], length[0]);
+}
+
 TEST(SkillTrainer, ResumeContinuesFromTheCheckpoint) {
   TrainOptions o;
   o.out = fresh_dir("resume");

@@ -33,6 +33,8 @@ TEST(TrainingConfig, PresetsLoadAndThePaperPresetIsTheReference) {
   EXPECT_EQ(paper.goal_curriculum.epochs, 0);                        // and its goal distances from the start
   EXPECT_EQ(her_ratio_for(paper, "low"), 0.0);                       // no low-level relabelling
   EXPECT_EQ(her_ratio_for(load_training_config("high", "paper"), "high"), 0.8);
+  EXPECT_TRUE(crash_ends_episode_for(paper, "low"));  // a crash ends phase 1's episodes
+  EXPECT_FALSE(crash_ends_episode_for(load_training_config("high", "paper"), "high"));  // and puts phase 2's robot back
   EXPECT_EQ(paper.replay_capacity, defaults.replay_capacity);
   EXPECT_DOUBLE_EQ(paper.sac.critic_lr, defaults.sac.critic_lr);
   const TrainingConfig cpu = load_training_config("low", "cpu");
@@ -101,7 +103,7 @@ threads: 1
   EXPECT_TRUE(c.arrival_credit);
   EXPECT_TRUE(c.crash_debit);
   EXPECT_DOUBLE_EQ(c.crash_cost, 5.0);
-  EXPECT_TRUE(c.crash_ends_episode);
+  EXPECT_EQ(c.crash_ends_episode, std::optional<bool>(true));
   EXPECT_EQ(c.goal_curriculum.epochs, 7);
   EXPECT_DOUBLE_EQ(c.goal_curriculum.start_min, 1.0);
   EXPECT_DOUBLE_EQ(c.goal_curriculum.start_max, 3.0);
@@ -137,7 +139,6 @@ TEST(TrainingConfig, BadValuesNameTheFileAndKey) {
       {"env: {arrival_credit: maybe}", "env.arrival_credit"},
       {"env: {crash_debit: 2}", "env.crash_debit"},
       {"env: {crash_cost: -1}", "env.crash_cost"},
-      {"env: {crash_ends_episode: true}", "env.crash_cost"},
       {"env: {crash_ends_episode: yes please}", "env.crash_ends_episode"},
       {"env: {goal_curriculum: {epochs: -2}}", "env.goal_curriculum.epochs"},
       {"env: {goal_curriculum: {start: [5, 2]}}", "env.goal_curriculum.start"},

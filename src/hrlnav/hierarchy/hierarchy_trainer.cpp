@@ -21,7 +21,7 @@ class HighLevelTask : public TrainingTask {
       : low_(std::move(low)),
         low_file_(std::move(low_file)),
         encoding_(skill_encoding_of(*low_, env.lidar.rays)),
-        crash_{config.crash_cost, config.crash_ends_episode},
+        crash_{config.crash_cost, crash_ends_episode_for(config, "high")},
         relabelling_(goal_relabelling(her_ratio_for(config, "high"), encoding_, env.goal_tolerance, crash_)),
         rays_(env.lidar.rays) {}
 
@@ -74,11 +74,16 @@ TrainSummary train_hierarchy(const TrainingConfig& config, const Scenario& scena
   if (options.resume && std::filesystem::exists(options.out / "policy.pt")) {
     (void)load_matching_low_level(learn::Policy::load(options.out / "policy.pt"), low_policy.string());
   }
+  const bool crash_ends = crash_ends_episode_for(config, "high");
+  if (crash_ends && config.crash_cost < 1.0) {
+    throw InputError(config.source, "env.crash_cost",
+                     "must be at least 1 when env.crash_ends_episode is true (a crash must cost more than a step)");
+  }
   Scenario phase2 = scenario;
   // The reference: only the goal or the time limit ends an episode, a crash puts the
   // robot back where it was.
-  phase2.env.end_on_crash = config.crash_ends_episode;
-  phase2.env.restore_pose_on_crash = !config.crash_ends_episode;
+  phase2.env.end_on_crash = crash_ends;
+  phase2.env.restore_pose_on_crash = !crash_ends;
   HighLevelTask task(config, phase2.env, std::move(low), std::filesystem::absolute(low_policy).string());
   return run_training(task, config, phase2, options);
 }

@@ -87,8 +87,12 @@ class SkillTask : public TrainingTask {
 }  // namespace
 
 TrainSummary train_skills(const TrainingConfig& config, const Scenario& scenario, const TrainOptions& options) {
-  SkillTask task(config, scenario.env);
-  return run_training(task, config, scenario, options);
+  Scenario phase1 = scenario;
+  // The reference ends an episode at a crash; without, the robot is put back where it was.
+  phase1.env.end_on_crash = crash_ends_episode_for(config, "low");
+  phase1.env.restore_pose_on_crash = true;
+  SkillTask task(config, phase1.env);
+  return run_training(task, config, phase1, options);
 }
 
 }  // namespace hrlnav

@@ -12,6 +12,10 @@ namespace hrlnav {
 
 std::filesystem::path configs_dir() { return data_dir("HRLNAV_CONFIGS", "configs", HRLNAV_CONFIGS_DIR); }
 
+bool crash_ends_episode_for(const TrainingConfig& config, const std::string& phase) {
+  return config.crash_ends_episode.value_or(phase == "low");
+}
+
 double her_ratio_for(const TrainingConfig& config, const std::string& phase) {
   return config.her_ratio.value_or(phase == "high" ? 0.8 : 0.0);
 }

@@ -45,10 +45,12 @@ struct TrainingConfig {
   /// learns that a crash (forgiven in training, a failure in evaluation) is worse
   /// than a slow step. 0 in the reference, which prices a crash only by lost time.
   double crash_cost = 0.0;
-  /// Phase 2: a crash ends the episode, as it does in evaluation, instead of putting
-  /// the robot back (the reference). Needs crash_cost >= 1; with crash_cost =
-  /// gamma / (1 - gamma) a crash is worth exactly what never arriving is.
-  bool crash_ends_episode = false;
+  /// A crash ends the episode, as it does in evaluation. Unset: the reference's choice,
+  /// crash_ends_episode_for(). Phase 1 with false puts the robot back where it was and
+  /// goes on, so that no crash ends the per-step penalties (docs/TRAINING.md); phase 2
+  /// with true needs crash_cost >= 1, and crash_cost = gamma / (1 - gamma) makes a crash
+  /// worth exactly what never arriving is.
+  std::optional<bool> crash_ends_episode;
   /// Near goals first, widening to the scenario's range (off in the reference).
   GoalCurriculum goal_curriculum;
   int eval_every = 5;  ///< epochs between evaluations (0: never)
@@ -67,6 +69,10 @@ struct TrainingConfig {
   /// N: fixed, for bit-reproducible runs.
   int threads = 0;
 };
+
+/// Whether a crash ends a training episode of `phase` ("low" or "high"): the config's
+/// choice, else the reference's (phase 1 ends it, phase 2 puts the robot back).
+bool crash_ends_episode_for(const TrainingConfig& config, const std::string& phase);
 
 /// The share of relabelled goals for `phase` ("low" or "high"), defaults applied.
 double her_ratio_for(const TrainingConfig& config, const std::string& phase);

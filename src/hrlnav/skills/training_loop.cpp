@@ -32,6 +32,7 @@ double seconds_since(Clock::time_point t) { return std::chrono::duration<double>
 struct EpisodeTrack {
   double return_ = 0;
   int length = 0;
+  bool crashed = false;  ///< at any step (where a crash does not end the episode)
   std::vector<Twist> commands;  ///< what the episode has done so far: replayed on an exact resume
 };
 
@@ -80,6 +81,7 @@ nlohmann::json envs_to_json(const VecEnv& envs, const TrainingTask& task, const 
                      {"commands", std::move(commands)},
                      {"return", tracks[i].return_},
                      {"length", tracks[i].length},
+                     {"crashed", tracks[i].crashed},
                      {"task", task.episode_state(static_cast<int>(i))}});
   }
   return {{"seed", envs.seed()}, {"slots", std::move(slots)}};
@@ -107,6 +109,7 @@ std::vector<Observation> restore_envs(VecEnv& envs, TrainingTask& task, std::vec
       commands.push_back(std::move(taken));
       tracks[i].return_ = s.at("return").get<double>();
       tracks[i].length = s.at("length").get<int>();
+      tracks[i].crashed = s.value("crashed", false);
       task.restore_episode_state(static_cast<int>(i), s.at("task"), source);
     }
     const std::uint64_t seed = j.at("seed").get<std::uint64_t>();
@@ -473,9 +476,10 @@ class TrainingRun {
       buffer_.add_step(static_cast<int>(i), action, static_cast<float>(reward), task_.terminal(r), view(i), over);
       track.return_ += reward;
       ++track.length;
+      track.crashed = track.crashed || r.info.crash;
       track.commands.push_back(commands[i]);
       if (over) {
-        stats_.add_episode(track.return_, track.length, r.info.success, r.info.crash);
+        stats_.add_episode(track.return_, track.length, r.info.success, track.crashed);
         track = EpisodeTrack{};
         task_.begin_episode(static_cast<int>(i), rng_);
         encode(i, r.observation, envs_.env(static_cast<int>(i)).pose());
