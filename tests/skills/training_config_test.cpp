@@ -33,6 +33,7 @@ TEST(TrainingConfig, PresetsLoadAndThePaperPresetIsTheReference) {
   EXPECT_EQ(paper.goal_curriculum.epochs, 0);                        // and its goal distances from the start
   EXPECT_EQ(her_ratio_for(paper, "low"), 0.0);                       // no low-level relabelling
   EXPECT_EQ(her_ratio_for(load_training_config("high", "paper"), "high"), 0.8);
+  EXPECT_FALSE(parse_training_config("env: {crash_ends_episode: false}", "x").crash_ends_episode.value_or(true));
   EXPECT_TRUE(crash_ends_episode_for(paper, "low"));  // a crash ends phase 1's episodes
   EXPECT_FALSE(crash_ends_episode_for(load_training_config("high", "paper"), "high"));  // and puts phase 2's robot back
   EXPECT_EQ(paper.replay_capacity, defaults.replay_capacity);

@@ -107,10 +107,6 @@ TrainingConfig parse_training_config(const std::string& yaml_text, const std::st
     if (n["crash_debit"]) c.crash_debit = r.boolean(n["crash_debit"], "env.crash_debit");
     if (n["crash_cost"]) c.crash_cost = in_range(n["crash_cost"], "env.crash_cost", 0.0, 1e6);
     if (n["crash_ends_episode"]) c.crash_ends_episode = r.boolean(n["crash_ends_episode"], "env.crash_ends_episode");
-    if (c.crash_ends_episode && c.crash_cost < 1.0) {
-      r.fail("env.crash_cost",
-             "must be at least 1 when env.crash_ends_episode is true (a crash must cost more than a step)");
-    }
     if (const YAML::Node g = n["goal_curriculum"]) {
       r.only_keys(g, "env.goal_curriculum", {"epochs", "start"});
       GoalCurriculum& gc = c.goal_curriculum;
