@@ -23,6 +23,9 @@ SacConfig small_config() {
   c.network = {4, 16, 16};
   c.batch_size = 32;
   c.actor_lr = c.critic_lr = c.alpha_lr = 3e-3;
+  // The maths in float32, as policy files act: a bfloat16 encoder (the default on CPUs
+  // with AVX512-BF16) acts a little differently from the float32 policy it saves.
+  c.encoder_precision = Precision::float32;
   return c;
 }
 
