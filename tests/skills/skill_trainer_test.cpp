@@ -248,11 +248,13 @@ TEST(SkillTrainer, ARunStoppedAnywhereAndResumedIsTheRunThatWasNotStopped) {
   o.out = fresh_dir("exact_stopped");
   o.progress = false;
   int stops = 0;
-  for (int attempt = 0; attempt < 50; ++attempt) {
+  // The wait grows with each attempt, so that a slow build (the sanitizers) still gets
+  // through the run, whatever a resume costs.
+  for (int attempt = 0; attempt < 200; ++attempt) {
     std::atomic<bool> stop{false}, done{false};
     o.stop = &stop;
     std::thread watcher([&, attempt] {
-      std::this_thread::sleep_for(std::chrono::milliseconds(20 + 37 * (attempt % 5)));
+      std::this_thread::sleep_for(std::chrono::milliseconds(20 + 37 * (attempt % 5) + 10 * attempt));
       stop = true;
       done = true;
     });

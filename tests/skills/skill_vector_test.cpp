@@ -69,20 +69,6 @@ TEST(SkillReward, ArrivalCreditIsPaidOnlyOnSuccessAndScalesWithTheForwardWeight)
       << "a skill without the forward term is unchanged";
 }
 
-TEST(SkillReward, CrashDebitChargesOnlyTheCrashTermThatManyTimes) {
-  RewardTerms t;
-  t.forward = 0.5;
-  t.rotation = 0.25;
-  t.discomfort = 0.4;
-  const SkillVector w{0.2, 0.1, 0.05, 0.2, 0.15};
-  EXPECT_DOUBLE_EQ(skill_reward(t, w, 15.0, 0.0, 100.0), skill_reward(t, w, 15.0, 0.0, 1.0)) << "no crash, no debit";
-  t.crash = 1;
-  EXPECT_NEAR(skill_reward(t, w, 15.0, 0.0, 100.0) - skill_reward(t, w, 15.0, 0.0, 1.0), -15 * 0.2 * 99, 1e-9);
-  EXPECT_DOUBLE_EQ(skill_reward(t, {0, 0.1, 0.05, 0.2, 0.15}, 15.0, 0.0, 100.0),
-                   skill_reward(t, {0, 0.1, 0.05, 0.2, 0.15}, 15.0, 0.0, 1.0))
-      << "a crash weight of 0 stays crash-indifferent";
-}
-
 TEST(ObservationEncoding, NormalisesAsTheReference) {
   ObservationEncoding e;
   Observation o;

@@ -27,8 +27,7 @@ TEST(TrainingConfig, PresetsLoadAndThePaperPresetIsTheReference) {
   const TrainingConfig paper = load_training_config("low", "paper");
   const TrainingConfig defaults = parse_training_config("{}", "x");
   EXPECT_EQ(paper.epochs, defaults.epochs);
-  EXPECT_FALSE(paper.arrival_credit);  // the reference reward, unchanged
-  EXPECT_FALSE(paper.crash_debit);
+  EXPECT_FALSE(paper.arrival_credit);                                // the reference reward, unchanged
   EXPECT_EQ(load_training_config("high", "paper").crash_cost, 0.0);  // phase 2: the paper's reward
   EXPECT_EQ(paper.goal_curriculum.epochs, 0);                        // and its goal distances from the start
   EXPECT_EQ(her_ratio_for(paper, "low"), 0.0);                       // no low-level relabelling
@@ -83,7 +82,7 @@ sac: {actor_lr: 0.001, batch_size: 64, hidden: 32, auto_entropy: false, encoder_
       anchor_decay_updates: 500}
 schedule: {epochs: 3, steps_per_epoch: 100, updates_per_epoch: 0, warmup_steps: 0, critic_warmup_updates: 40}
 replay: {capacity: 5000, save_with_checkpoint: true}
-env: {envs: 2, scenario: mall, reward_scale: 10, arrival_credit: true, crash_debit: true, crash_cost: 5, crash_ends_episode: true,
+env: {envs: 2, scenario: mall, reward_scale: 10, arrival_credit: true, crash_cost: 5, crash_ends_episode: true,
       goal_curriculum: {epochs: 7, start: [1, 3]}}
 skills: {low: [0.1, 0.2, 0, 0, 0], high: [0.1, 0.2, 0, 0, 0.2]}
 eval: {every: 0, episodes: 3, skill: safe}
@@ -102,7 +101,6 @@ threads: 1
   EXPECT_TRUE(c.save_replay);
   EXPECT_EQ(c.scenario, "mall");
   EXPECT_TRUE(c.arrival_credit);
-  EXPECT_TRUE(c.crash_debit);
   EXPECT_DOUBLE_EQ(c.crash_cost, 5.0);
   EXPECT_EQ(c.crash_ends_episode, std::optional<bool>(true));
   EXPECT_EQ(c.goal_curriculum.epochs, 7);
@@ -138,7 +136,6 @@ TEST(TrainingConfig, BadValuesNameTheFileAndKey) {
       {"replay: {capacity: 10}", "replay.capacity"},
       {"env: {envs: 0}", "env.envs"},
       {"env: {arrival_credit: maybe}", "env.arrival_credit"},
-      {"env: {crash_debit: 2}", "env.crash_debit"},
       {"env: {crash_cost: -1}", "env.crash_cost"},
       {"env: {crash_ends_episode: yes please}", "env.crash_ends_episode"},
       {"env: {goal_curriculum: {epochs: -2}}", "env.goal_curriculum.epochs"},

@@ -23,7 +23,6 @@ class SkillTask : public TrainingTask {
     encoding_.robot = env.robot;
     rays_ = env.lidar.rays;
     arrival_credit_ = config.arrival_credit ? env.robot.v_max / (1.0 - config.sac.gamma) : 0.0;
-    crash_steps_ = config.crash_debit ? 1.0 / (1.0 - config.sac.gamma) : 1.0;
     if (const double ratio = her_ratio_for(config, "low"); ratio > 0.0) {
       relabelling_ = skill_relabelling(ratio, encoding_, {config.reward_scale, arrival_credit_, env.goal_tolerance});
     }
@@ -59,8 +58,7 @@ class SkillTask : public TrainingTask {
   }
 
   double reward(int env, const StepResult& step) const override {
-    return skill_reward(step.terms, skills_[static_cast<std::size_t>(env)], config_.reward_scale, arrival_credit_,
-                        crash_steps_);
+    return skill_reward(step.terms, skills_[static_cast<std::size_t>(env)], config_.reward_scale, arrival_credit_);
   }
 
   const learn::GoalRelabelling* relabelling() const override { return relabelling_ ? &*relabelling_ : nullptr; }
@@ -78,7 +76,6 @@ class SkillTask : public TrainingTask {
   ObservationEncoding encoding_;
   int rays_ = 0;
   double arrival_credit_ = 0.0;
-  double crash_steps_ = 1.0;
   std::vector<SkillVector> skills_;
   SkillVector eval_skill_;
   std::optional<learn::GoalRelabelling> relabelling_;

@@ -30,10 +30,8 @@ SkillVector parse_skill(const std::string& text);
 /// than one that arrives and ends its episode. `arrival_credit` (in metres per
 /// second times steps; 0 in the reference) pays that forgone term once on arrival:
 /// success adds scale * w_forward * arrival_credit, and v_max / (1 - gamma) makes
-/// arriving worth driving on at full speed forever. `crash_steps` (1 in the
-/// reference) charges a crash's weight that many times: 1 / (1 - gamma) charges it
-/// at every step the crash forgoes, as arrival credit pays the forward term.
+/// arriving worth driving on at full speed forever.
 double skill_reward(const RewardTerms& terms, const SkillVector& skill, double scale = 15.0,
-                    double arrival_credit = 0.0, double crash_steps = 1.0);
+                    double arrival_credit = 0.0);
 
 }  // namespace hrlnav

@@ -35,11 +35,6 @@ struct TrainingConfig {
   /// Phase 1: success also pays the forward term the episode forgoes by ending,
   /// w_forward * v_max / (1 - gamma) (skill_reward). Off in the reference.
   bool arrival_credit = false;
-  /// Phase 1: a crash costs its weight at every step it forgoes, w_crash / (1 - gamma),
-  /// instead of once (the reference). Tried on the SLAM-like worlds, where a crash
-  /// charged once changes no behaviour: the family learned to creep and reached no goal
-  /// (docs/experiments/2026-12-20-the-crash-weight-is-no-lever.md).
-  bool crash_debit = false;
   /// Phase 2: a crash step costs this much on top of its -1, so that the high level
   /// learns that a crash (forgiven in training, a failure in evaluation) is worse
   /// than a slow step. 0 in the reference, which prices a crash only by lost time.
