@@ -173,6 +173,7 @@ TEST(Scenario, MapFileRelativeToTheScenario) {
 TEST(Scenario, UnknownCellsAreOccupiedOrFreeAndNothingElse) {
   expect_error("map: {file: small_map.yaml, unknown_as: lava}\n", "map.unknown_as");
   expect_error("map: {file: small_map.yaml, unknown_is_occupied: false}\n", "map.unknown_is_occupied");
+  expect_error("map: file:small_map.yaml\n", "map");  // not a mapping: refused, not thrown past the reader
 }
 
 /// Sets an environment variable for the lifetime of the object.

@@ -54,7 +54,9 @@ std::filesystem::path find_map(const std::filesystem::path& name, const YamlRead
 
 void parse_map(const YAML::Node& node, const YamlReader& r, const std::filesystem::path& base_dir,
                const MapSearchPath& map_path, Scenario& s) {
-  if (node["unknown_is_occupied"]) r.fail("map.unknown_is_occupied", "renamed: use unknown_as: occupied or free");
+  if (node.IsMap() && node["unknown_is_occupied"]) {
+    r.fail("map.unknown_is_occupied", "renamed: use unknown_as: occupied or free");
+  }
   r.only_keys(node, "map", {"file", "resolution_scale", "origin", "unknown_as", "generate"});
   if (node["generate"]) {
     if (node["file"]) r.fail("map", "give either 'file' or 'generate', not both");
