@@ -136,6 +136,8 @@ TEST(NavEnv, CrashWithoutEndingKeepsTheRobotOut) {
     const StepResult r = env.step({0.5, 0.0});
     crashes += r.info.crash ? 1 : 0;
     ASSERT_FALSE(r.terminated);
+    // Put back, it did not move: no forward bonus for pressing on into the wall.
+    EXPECT_DOUBLE_EQ(r.terms.forward, r.info.crash ? 0.0 : 0.5);
     for (std::size_t k = 0; k < r.observation.scan.size(); ++k) {
       ASSERT_GE(r.observation.scan[k], env.collision_thresholds()[k]);
     }

@@ -264,7 +264,8 @@ StepResult NavEnv::step(const Twist& action) {
     discomfort = std::isfinite(worst);
     if (discomfort) disc_penalty = 1.0 - worst;
   }
-  if (crash && config_.restore_pose_on_crash) {
+  const bool put_back = crash && config_.restore_pose_on_crash;
+  if (put_back) {
     pose_ = previous;
     sense(r.observation);
   }
@@ -275,7 +276,9 @@ StepResult NavEnv::step(const Twist& action) {
   r.terms.success = success ? 1.0 : 0.0;
   r.terms.crash = crash ? 1.0 : 0.0;
   r.terms.progress = previous_distance - dist;
-  r.terms.forward = cmd.twist.v;
+  // Put back with the episode going on, the robot did not move: no forward bonus, or
+  // driving into a wall for ever would pay as much as driving anywhere.
+  r.terms.forward = put_back && !config_.end_on_crash ? 0.0 : cmd.twist.v;
   r.terms.rotation = cmd.twist.w * cmd.twist.w;
   r.terms.discomfort = disc_penalty;
   r.terminated = success || (crash && config_.end_on_crash);

@@ -44,8 +44,10 @@ struct NavEnvConfig {
 
   double goal_tolerance = 0.5;
   int max_steps = 1000;
-  bool end_on_crash = true;           ///< phase 1 ends episodes at a crash; phase 2 does not
-  bool restore_pose_on_crash = true;  ///< a crash puts the robot back where it was
+  bool end_on_crash = true;  ///< phase 1 ends episodes at a crash; phase 2 does not
+  /// A crash puts the robot back where it was; when the episode goes on, that step's
+  /// forward term is 0 (it did not move).
+  bool restore_pose_on_crash = true;
 };
 
 /// A new random world of `kind` (kMixed: drawn with the config's probabilities).
