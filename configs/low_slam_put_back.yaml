@@ -6,8 +6,8 @@
 # goal distance clipped at 20 m (docs/TRAINING.md), the bfloat16 encoder (as the
 # doors family was trained; 1.7x the float32 update rate here) and the replay buffer
 # kept with every checkpoint, so that the run resumes in one piece. A crash puts the
-# robot back where it was and the episode goes on (env.crash_ends_episode: false), so
-# that no crash ends the per-step penalties
+# robot back where it was and the episode goes on (env.crash_ends_episode: false).
+# Tried, not adopted: the robot, unable to reverse, is trapped facing walls
 # (docs/experiments/2026-12-20-the-crash-weight-is-no-lever.md).
 sac: {actor_lr: 3.0e-4, critic_lr: 3.0e-4, alpha_lr: 3.0e-4, tau: 5.0e-3, gamma: 0.99, batch_size: 256, initial_alpha: 0.2, encoder_precision: bfloat16}
 schedule: {epochs: 121, steps_per_epoch: 5000, updates_per_epoch: 1000, warmup_steps: 5000}
