@@ -83,6 +83,20 @@ double first_epoch_value(const std::filesystem::path& metrics, int column) {
   return std::stod(cell);
 }
 
+/// Trains `c` on `scenario` in a fresh folder and returns the first epoch's metrics in
+/// `columns` (0-based).
+std::vector<double> first_epoch_of(const TrainingConfig& c, const Scenario& scenario, const std::string& name,
+                                   const std::vector<int>& columns) {
+  TrainOptions o;
+  o.out = fresh_dir(name);
+  o.progress = false;
+  (void)train_skills(c, scenario, o);
+  std::vector<double> values;
+  for (const int column : columns) values.push_back(first_epoch_value(o.out / "metrics.csv", column));
+  std::filesystem::remove_all(o.out);
+  return values;
+}
+
 TEST(SkillTrainer, ArrivalCreditIsPaidWhenConfigured) {
   // Uniform random actions throughout (the same with and without the credit): the
   // mean return differs by exactly success rate * 15 * w_forward * v_max / (1 - gamma).
@@ -92,16 +106,12 @@ TEST(SkillTrainer, ArrivalCreditIsPaidWhenConfigured) {
     c.steps_per_epoch = c.warmup_steps = 400;  // many 40-step episodes
     c.skill_low = c.skill_high = {0, 0.2, 0.2, 0, 0};
     c.arrival_credit = i == 1;
-    TrainOptions o;
-    o.out = fresh_dir("arrival_credit");
-    o.progress = false;
     Scenario near = small_room();  // goals close enough for random driving to reach some
     near.env.min_goal_distance = 0.6;
     near.env.max_goal_distance = 1.0;
-    (void)train_skills(c, near, o);
-    returns[i] = first_epoch_value(o.out / "metrics.csv", 4);
-    success[i] = first_epoch_value(o.out / "metrics.csv", 6);
-    std::filesystem::remove_all(o.out);
+    const std::vector<double> row = first_epoch_of(c, near, "arrival_credit", {4, 6});
+    returns[i] = row[0];
+    success[i] = row[1];
   }
   ASSERT_GT(success[0], 0.0) << "some random episodes must arrive for the test to mean anything";
   EXPECT_DOUBLE_EQ(success[1], success[0]);
@@ -117,17 +127,13 @@ TEST(SkillTrainer, WithoutEndingEpisodesAtACrashTheRobotIsPutBackAndDrivesOn) {
     TrainingConfig c = testing::tiny_training(1);
     c.steps_per_epoch = c.warmup_steps = 800;
     c.crash_ends_episode = i == 0;
-    TrainOptions o;
-    o.out = fresh_dir("crash_ends_episode");
-    o.progress = false;
     Scenario cluttered = small_room();
     cluttered.env.outdoor.obstacles = 8;
     cluttered.env.min_goal_distance = 6.0;  // far enough that random driving hardly arrives
     cluttered.env.max_goal_distance = 8.0;
-    (void)train_skills(c, cluttered, o);
-    length[i] = first_epoch_value(o.out / "metrics.csv", 5);
-    crashes[i] = first_epoch_value(o.out / "metrics.csv", 7);
-    std::filesystem::remove_all(o.out);
+    const std::vector<double> row = first_epoch_of(c, cluttered, "crash_ends_episode", {5, 7});
+    length[i] = row[0];
+    crashes[i] = row[1];
   }
   ASSERT_GT(crashes[0], 0.0) << "random driving must crash for the test to mean anything";
   EXPECT_LT(length[0], 40.0);

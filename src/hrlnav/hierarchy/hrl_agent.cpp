@@ -81,11 +81,7 @@ Twist HrlAgent::act(const Observation& obs) {
   return encoding_.action_to_twist(a.data_ptr<float>()[0], a.data_ptr<float>()[1]);
 }
 
-std::optional<Explanation> HrlAgent::explanation() const {
-  return Explanation{{kSkillNames.begin(), kSkillNames.end()},
-                     {last_skill_.begin(), last_skill_.end()},
-                     std::pair<double, double>{0.0, kSkillWeightMax}};
-}
+std::optional<Explanation> HrlAgent::explanation() const { return skill_explanation(last_skill_); }
 
 std::unique_ptr<Agent> make_navigation_agent(const std::string& spec, const AgentContext& context) {
   if (spec.rfind("skill:", 0) == 0) {

@@ -75,10 +75,12 @@ Twist SkillAgent::act(const Observation& obs) {
   return encoding_.action_to_twist(a[0][0].item<float>(), a[0][1].item<float>());
 }
 
-std::optional<Explanation> SkillAgent::explanation() const {
+Explanation skill_explanation(const SkillVector& skill) {
   return Explanation{{kSkillNames.begin(), kSkillNames.end()},
-                     {skill_.begin(), skill_.end()},
+                     {skill.begin(), skill.end()},
                      std::pair<double, double>{0.0, kSkillWeightMax}};
 }
+
+std::optional<Explanation> SkillAgent::explanation() const { return skill_explanation(skill_); }
 
 }  // namespace hrlnav

@@ -19,6 +19,8 @@ nlohmann::json skill_policy_info(const ObservationEncoding& encoding);
 ObservationEncoding skill_encoding_of(const learn::Policy& policy, int rays);
 /// The encoding recorded in a policy file's info (`source` names the file in errors).
 ObservationEncoding encoding_from_policy_info(const nlohmann::json& info, const std::string& source);
+/// A skill vector as an explanation: the five named weights and their range [0, 0.2].
+Explanation skill_explanation(const SkillVector& skill);
 
 class SkillAgent : public Agent {
  public:
