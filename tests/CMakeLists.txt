@@ -171,6 +171,7 @@ set_tests_properties(cli.sim_skill_missing_policy PROPERTIES PASS_REGULAR_EXPRES
 add_test(NAME cli.bench_learn_json COMMAND hrlnav bench learn --json --min-time 0.05)
 set_tests_properties(cli.bench_learn_json PROPERTIES PASS_REGULAR_EXPRESSION "\"sac_updates_per_s\"")
 hrlnav_test(hierarchy SOURCES hierarchy/hierarchy_test.cpp DEPS hrlnav::hierarchy)
+hrlnav_test(baselines SOURCES baselines/long_test.cpp DEPS hrlnav::hierarchy)
 add_test(NAME cli.train_high_tiny COMMAND hrlnav train high --config ${CMAKE_CURRENT_SOURCE_DIR}/data/train_high_tiny.yaml
   --low ${CMAKE_CURRENT_BINARY_DIR}/cli_train_low/policy.pt --out ${CMAKE_CURRENT_BINARY_DIR}/cli_train_high --seed 5)
 set_tests_properties(cli.train_high_tiny PROPERTIES FIXTURES_REQUIRED tiny_skills FIXTURES_SETUP tiny_hierarchy

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "hrlnav/baselines/long_trainer.hpp"
 #include "hrlnav/hierarchy/hierarchy_trainer.hpp"
 #include "hrlnav/scenario/scenario.hpp"
 #include "hrlnav/skills/skill_trainer.hpp"
@@ -46,27 +47,29 @@ void report(const TrainSummary& s, const std::string& out) {
   }
 }
 
-void add_common(CLI::App* cmd, TrainArgs& a) {
+void add_common(CLI::App* cmd, TrainArgs& a, bool fine_tuning = true) {
   cmd->add_option("--config", a.config, "preset (paper, cpu) or a YAML file")->capture_default_str();
   cmd->add_option("--out", a.out, "output folder (checkpoint, policy, metrics, curves)")
       ->required()
       ->check(output_folder());
-  cmd->add_flag("--resume", a.resume, "continue from OUT/checkpoint/ where the run stopped, with its replay buffer");
+  cmd->add_flag("--resume", a.resume,
+                "continue from OUT/checkpoint/ where the run stopped (SAC runs with their replay buffer)");
   cmd->add_option("--seed", a.seed, "run seed")->check(seed_check())->capture_default_str();
   cmd->add_option("--device", a.device, "cpu, cuda or cuda:N")->capture_default_str();
   cmd->add_option("--threads", a.threads,
                   "CPU threads for the updates (replaces the config's `threads`; 0: $OMP_NUM_THREADS or all cores, "
                   "fewer while another process is busy)")
       ->check(CLI::Range(0, kMaxJobs));
+  if (!fine_tuning) return;
   cmd->add_option("--init", a.init,
                   "fine-tune: start the actor from this policy file (same phase; its critics first learn alone "
                   "for schedule.critic_warmup_updates)");
 }
 
-/// Loads the phase's config and scenario, arms Ctrl-C, trains and reports.
-void run_phase(const std::string& phase, const TrainArgs& a,
-               const std::function<TrainSummary(const TrainingConfig&, const Scenario&, const TrainOptions&)>& train) {
-  TrainingConfig config = load_training_config(phase, a.config);
+/// Arms Ctrl-C, trains with the config's scenario and reports.
+template <typename Config>
+void run_with(Config config, const TrainArgs& a,
+              const std::function<TrainSummary(const Config&, const Scenario&, const TrainOptions&)>& train) {
   if (a.threads) config.threads = *a.threads;
   const Scenario scenario = resolve_scenario(config.scenario);
   std::signal(SIGINT, request_stop);
@@ -76,6 +79,12 @@ void run_phase(const std::string& phase, const TrainArgs& a,
   report(summary, a.out);
   // 130, as shells report a SIGINT: scripts can tell a stopped run from a finished one.
   if (summary.interrupted) throw CLI::RuntimeError(130);
+}
+
+/// Loads the phase's config, then as run_with.
+void run_phase(const std::string& phase, const TrainArgs& a,
+               const std::function<TrainSummary(const TrainingConfig&, const Scenario&, const TrainOptions&)>& train) {
+  run_with(load_training_config(phase, a.config), a, train);
 }
 
 }  // namespace
@@ -102,6 +111,13 @@ void add_train_command(CLI::App& app) {
                 return train_hierarchy(config, scenario, high_args->low, options);
               });
   });
+  auto* long_cmd = train->add_subcommand(
+      "long", "The LONG baseline (Long et al. 2018): PPO on stacked scans, deployed as long:OUT/policy.pt");
+  auto long_args = std::make_shared<TrainArgs>();
+  long_args->config = "paper";
+  add_common(long_cmd, *long_args, false);
+  long_cmd->callback(
+      [long_args] { run_with<LongTrainingConfig>(load_long_config(long_args->config), *long_args, train_long); });
 }
 
 }  // namespace hrlnav::cli

@@ -51,15 +51,15 @@ std::int64_t parameter_count(int members, ObservationShape obs, int extra_dim, i
   const std::int64_t c = shape.channels, h = shape.encoder_hidden, hidden = shape.hidden;
   const auto conv = [](std::int64_t length, int kernel) { return (length + 2 - kernel) / 2 + 1; };  // stride 2, pad 1
   const std::int64_t flat = c * conv(conv(obs.signal_length, 5), 3);
-  const std::int64_t member = (c * 5 + c) + (c * c * 3 + c) + (flat * h + h) + ((h + extra_dim) * hidden + hidden) +
-                              (hidden * out_dim + out_dim);
+  const std::int64_t member = (c * obs.signal_channels * 5 + c) + (c * c * 3 + c) + (flat * h + h) +
+                              ((h + extra_dim) * hidden + hidden) + (hidden * out_dim + out_dim);
   return members * member;
 }
 
 EnsembleNetImpl::EnsembleNetImpl(int members, ObservationShape obs, int extra_dim, int out_dim, NetworkShape shape)
     : members_(members), obs_(obs), shape_(shape) {
-  if (members < 1 || extra_dim < 0 || out_dim < 1 || shape.channels < 1 || shape.encoder_hidden < 1 ||
-      shape.hidden < 1) {
+  if (members < 1 || extra_dim < 0 || out_dim < 1 || obs.signal_channels < 1 || shape.channels < 1 ||
+      shape.encoder_hidden < 1 || shape.hidden < 1) {
     throw std::invalid_argument("invalid network dimensions");
   }
   const int c = shape.channels, h = shape.encoder_hidden;
@@ -67,7 +67,7 @@ EnsembleNetImpl::EnsembleNetImpl(int members, ObservationShape obs, int extra_di
   for (int k = 0; k < members; ++k) {
     const std::string m = "m" + std::to_string(k) + "_";
     Member p;
-    p.conv1_w = register_parameter(m + "conv1_w", torch::zeros({c, 1, 5}));
+    p.conv1_w = register_parameter(m + "conv1_w", torch::zeros({c, obs.signal_channels, 5}));
     p.conv1_b = register_parameter(m + "conv1_b", torch::zeros({c}));
     p.conv2_w = register_parameter(m + "conv2_w", torch::zeros({c, c, 3}));
     p.conv2_b = register_parameter(m + "conv2_b", torch::zeros({c}));
@@ -86,8 +86,8 @@ EnsembleNetImpl::EnsembleNetImpl(int members, ObservationShape obs, int extra_di
 void EnsembleNetImpl::initialise(Rng& rng) {
   const auto bound = [](std::int64_t fan_in) { return 1.0 / std::sqrt(static_cast<double>(fan_in)); };
   for (Member& p : members_params_) {
-    fill_uniform(p.conv1_w, bound(5), rng);
-    fill_uniform(p.conv1_b, bound(5), rng);
+    fill_uniform(p.conv1_w, bound(5L * obs_.signal_channels), rng);
+    fill_uniform(p.conv1_b, bound(5L * obs_.signal_channels), rng);
     fill_uniform(p.conv2_w, bound(3L * shape_.channels), rng);
     fill_uniform(p.conv2_b, bound(3L * shape_.channels), rng);
     fill_uniform(p.enc_w, bound(p.enc_w.size(0)), rng);
@@ -110,7 +110,7 @@ torch::Tensor EnsembleNetImpl::encode(const torch::Tensor& signal) const {
   const bool bf16 = precision_ == Precision::bfloat16;
   // Casts are differentiable: the float32 weights get their gradients through them.
   const auto in = [bf16](const torch::Tensor& t) { return bf16 ? t.to(torch::kBFloat16) : t; };
-  const torch::Tensor input = in(signal.view({batch, 1, -1}));
+  const torch::Tensor input = in(signal.view({batch, obs_.signal_channels, -1}));
   std::vector<torch::Tensor> encoded;
   for (const Member& p : members_params_) {
     const torch::Tensor x1 = F::conv1d(input, in(p.conv1_w), options(in(p.conv1_b))).relu_();

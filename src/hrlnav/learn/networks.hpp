@@ -1,6 +1,6 @@
 #pragma once
 // The Long et al. (2018) network of PAPER.md §4, generic over what the inputs
-// mean: a 1-D signal (a LiDAR scan) goes through two strided convolutions and a
+// mean: a 1-D signal (a LiDAR scan, or several stacked as channels) goes through two strided convolutions and a
 // dense layer; a flat feature vector joins after the encoder.
 //
 // Ensembles (the twin critics) are K members in one module, evaluated together.
@@ -16,8 +16,11 @@
 namespace hrlnav::learn {
 
 struct ObservationShape {
-  int signal_length = 512;  ///< e.g. LiDAR rays
+  int signal_length = 512;  ///< e.g. LiDAR rays, per channel
   int feature_dim = 9;      ///< e.g. goal polar (2) + velocity (2) + skill (5)
+  /// Signals side by side, e.g. consecutive scans (LONG stacks 3). A signal tensor is
+  /// [B, signal_channels * signal_length], channel after channel.
+  int signal_channels = 1;
 };
 
 struct NetworkShape {
@@ -55,7 +58,7 @@ class EnsembleNetImpl : public torch::nn::Module {
   /// `extra_dim`: inputs joined after the encoder; `out_dim`: outputs per member.
   EnsembleNetImpl(int members, ObservationShape obs, int extra_dim, int out_dim, NetworkShape shape);
 
-  /// signal [B, L] -> [K, B, encoder_hidden].
+  /// signal [B, channels * L] -> [K, B, encoder_hidden].
   torch::Tensor encode(const torch::Tensor& signal) const;
   /// encoded [K, B, H], extra [B, E] -> [K, B, out]. With `frozen`, the head's
   /// parameters are detached: gradients flow only into `extra` (SAC's policy loss
@@ -82,8 +85,8 @@ class EnsembleNetImpl : public torch::nn::Module {
   NetworkShape shape_;
   Precision precision_ = Precision::float32;
   struct Member {
-    torch::Tensor conv1_w, conv1_b;  // [C, 1, 1, 5]
-    torch::Tensor conv2_w, conv2_b;  // [C, C, 1, 3]
+    torch::Tensor conv1_w, conv1_b;  // [C, signal channels, 5]
+    torch::Tensor conv2_w, conv2_b;  // [C, C, 3]
     torch::Tensor enc_w, enc_b;      // [flat, H]
     torch::Tensor hid_w, hid_b;      // [H + E, hidden]
     torch::Tensor out_w, out_b;      // [hidden, out]

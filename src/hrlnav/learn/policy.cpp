@@ -42,16 +42,19 @@ Policy::Policy(EnsembleNet actor, int action_dim, double log_std_min, double log
 
 nlohmann::json actor_header(ObservationShape obs, int action_dim, NetworkShape shape, double log_std_min,
                             double log_std_max) {
-  return {{"format", "hrlnav-sac"},
-          {"version", 1},
-          {"signal_length", obs.signal_length},
-          {"feature_dim", obs.feature_dim},
-          {"action_dim", action_dim},
-          {"channels", shape.channels},
-          {"encoder_hidden", shape.encoder_hidden},
-          {"hidden", shape.hidden},
-          {"log_std_min", log_std_min},
-          {"log_std_max", log_std_max}};
+  nlohmann::json header = {{"format", "hrlnav-sac"},
+                           {"version", 1},
+                           {"signal_length", obs.signal_length},
+                           {"feature_dim", obs.feature_dim},
+                           {"action_dim", action_dim},
+                           {"channels", shape.channels},
+                           {"encoder_hidden", shape.encoder_hidden},
+                           {"hidden", shape.hidden},
+                           {"log_std_min", log_std_min},
+                           {"log_std_max", log_std_max}};
+  // Written only where it is not 1, so that files of one-scan networks stay as they were.
+  if (obs.signal_channels != 1) header["signal_channels"] = obs.signal_channels;
+  return header;
 }
 
 Policy Policy::load(const std::filesystem::path& path, torch::Device device) {
@@ -64,7 +67,8 @@ Policy Policy::load(const std::filesystem::path& path, torch::Device device) {
   // Each dimension within what any LiDAR network needs; together they must fit the file
   // (float32 weights), so that a forged header cannot drive a huge allocation.
   const ObservationShape obs{bounded_int(head, "signal_length", 1 << 16, source),
-                             bounded_int(head, "feature_dim", 1 << 12, source)};
+                             bounded_int(head, "feature_dim", 1 << 12, source),
+                             head.contains("signal_channels") ? bounded_int(head, "signal_channels", 64, source) : 1};
   const NetworkShape shape{bounded_int(head, "channels", 1 << 10, source),
                            bounded_int(head, "encoder_hidden", 1 << 16, source),
                            bounded_int(head, "hidden", 1 << 16, source)};

@@ -20,6 +20,21 @@ double her_ratio_for(const TrainingConfig& config, const std::string& phase) {
   return config.her_ratio.value_or(phase == "high" ? 0.8 : 0.0);
 }
 
+GoalCurriculum read_goal_curriculum(const YamlReader& r, const YAML::Node& node, const std::string& key,
+                                    const std::string& length_key) {
+  r.only_keys(node, key, {length_key, "start"});
+  GoalCurriculum gc;
+  if (node[length_key]) gc.epochs = r.integer(node[length_key], key + "." + length_key);
+  if (gc.epochs < 0) r.fail(key + "." + length_key, "must not be negative");
+  if (node["start"]) {
+    const std::vector<double> v = r.numbers(node["start"], key + ".start", 2, 2);
+    if (!(v[0] >= 0.0) || !(v[1] > v[0])) r.fail(key + ".start", "need [min, max] with 0 <= min < max");
+    gc.start_min = v[0];
+    gc.start_max = v[1];
+  }
+  return gc;
+}
+
 TrainingConfig parse_training_config(const std::string& yaml_text, const std::string& source) {
   const YamlReader r(source);
   YAML::Node root;
@@ -106,19 +121,8 @@ TrainingConfig parse_training_config(const std::string& yaml_text, const std::st
     if (n["arrival_credit"]) c.arrival_credit = r.boolean(n["arrival_credit"], "env.arrival_credit");
     if (n["crash_cost"]) c.crash_cost = in_range(n["crash_cost"], "env.crash_cost", 0.0, 1e6);
     if (n["crash_ends_episode"]) c.crash_ends_episode = r.boolean(n["crash_ends_episode"], "env.crash_ends_episode");
-    if (const YAML::Node g = n["goal_curriculum"]) {
-      r.only_keys(g, "env.goal_curriculum", {"epochs", "start"});
-      GoalCurriculum& gc = c.goal_curriculum;
-      if (g["epochs"]) gc.epochs = r.integer(g["epochs"], "env.goal_curriculum.epochs");
-      if (gc.epochs < 0) r.fail("env.goal_curriculum.epochs", "must not be negative");
-      if (g["start"]) {
-        const std::vector<double> v = r.numbers(g["start"], "env.goal_curriculum.start", 2, 2);
-        if (!(v[0] >= 0.0) || !(v[1] > v[0]))
-          r.fail("env.goal_curriculum.start", "need [min, max] with 0 <= min < max");
-        gc.start_min = v[0];
-        gc.start_max = v[1];
-      }
-    }
+    if (const YAML::Node g = n["goal_curriculum"])
+      c.goal_curriculum = read_goal_curriculum(r, g, "env.goal_curriculum", "epochs");
   }
   if (const YAML::Node n = root["skills"]) {
     r.only_keys(n, "skills", {"low", "high"});
@@ -148,15 +152,20 @@ TrainingConfig parse_training_config(const std::string& yaml_text, const std::st
   return c;
 }
 
-TrainingConfig load_training_config(const std::string& phase, const std::string& name) {
+std::filesystem::path config_file(const std::string& kind, const std::string& name) {
   std::filesystem::path file = name;
   if (name.find('/') == std::string::npos && name.find('.') == std::string::npos) {
-    file = configs_dir() / (phase + "_" + name + ".yaml");
+    file = configs_dir() / (kind + "_" + name + ".yaml");
     if (!std::filesystem::exists(file)) {
       throw InputError(name, "config",
                        "no preset of that name in " + configs_dir().string() + " (paper, cpu) and no such file");
     }
   }
+  return file;
+}
+
+TrainingConfig load_training_config(const std::string& phase, const std::string& name) {
+  const std::filesystem::path file = config_file(phase, name);
   return parse_training_config(read_file(file), file.string());
 }
 

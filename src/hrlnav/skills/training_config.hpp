@@ -11,6 +11,10 @@
 #include "hrlnav/learn/sac.hpp"
 #include "hrlnav/skills/goal_curriculum.hpp"
 
+namespace YAML {
+class Node;
+}
+
 namespace hrlnav {
 
 struct TrainingConfig {
@@ -75,9 +79,19 @@ double her_ratio_for(const TrainingConfig& config, const std::string& phase);
 /// (PREFIX/share/hrlnav/configs), else the source tree's configs/.
 std::filesystem::path configs_dir();
 
+/// The file a config name means: `name` itself where it is a path or has an extension,
+/// else the preset configs/<kind>_<name>.yaml (InputError if there is none).
+std::filesystem::path config_file(const std::string& kind, const std::string& name);
+
 /// `phase` is "low" or "high"; `name` a preset ("paper", "cpu": configs/<phase>_<name>.yaml)
 /// or a YAML file. Unknown keys and bad values are InputErrors naming file and key.
 TrainingConfig load_training_config(const std::string& phase, const std::string& name);
 TrainingConfig parse_training_config(const std::string& yaml_text, const std::string& source);
+
+class YamlReader;
+/// A goal curriculum's YAML mapping at `key`: {<length_key>: N, start: [min, max]}
+/// (the length counted in the trainer's unit: epochs, iterations).
+GoalCurriculum read_goal_curriculum(const YamlReader& reader, const YAML::Node& node, const std::string& key,
+                                    const std::string& length_key);
 
 }  // namespace hrlnav

@@ -19,6 +19,7 @@
 #include "hrlnav/sim/vec_env.hpp"
 #include "hrlnav/skills/observation_encoding.hpp"
 #include "hrlnav/skills/run_checkpoints.hpp"
+#include "hrlnav/skills/run_state.hpp"
 #include "hrlnav/skills/training_metrics.hpp"
 
 namespace hrlnav {
@@ -32,7 +33,7 @@ double seconds_since(Clock::time_point t) { return std::chrono::duration<double>
 struct EpisodeTrack {
   double return_ = 0;
   int length = 0;
-  bool crashed = false;  ///< at any step (where a crash does not end the episode)
+  bool crashed = false;         ///< at any step (where a crash does not end the episode)
   std::vector<Twist> commands;  ///< what the episode has done so far: replayed on an exact resume
 };
 
@@ -121,58 +122,6 @@ std::vector<Observation> restore_envs(VecEnv& envs, TrainingTask& task, std::vec
   } catch (const std::runtime_error& e) {
     if (dynamic_cast<const InputError*>(&e) != nullptr) throw;
     throw InputError(source, "state.envs", e.what());
-  }
-}
-
-nlohmann::json rng_to_json(const Rng& rng) {
-  const Rng::State s = rng.state();
-  return {{"words", {s.words[0], s.words[1], s.words[2], s.words[3]}}, {"has_spare", s.has_spare}, {"spare", s.spare}};
-}
-
-Rng rng_from_json(const nlohmann::json& j, const std::string& source) {
-  try {
-    Rng::State s{};
-    for (int i = 0; i < 4; ++i) s.words[i] = j.at("words").at(static_cast<std::size_t>(i)).get<std::uint64_t>();
-    s.has_spare = j.at("has_spare").get<bool>();
-    s.spare = j.at("spare").get<double>();
-    Rng rng;
-    rng.set_state(s);
-    return rng;
-  } catch (const nlohmann::json::exception&) {
-    throw InputError(source, "state.rng", "missing or malformed");
-  }
-}
-
-/// The best evaluation of a run so far, the one policy_best.pt holds: a higher
-/// success rate wins, then fewer collisions; a tie keeps the earlier epoch.
-struct BestEvaluation {
-  int epoch = 0;  ///< 0: none yet
-  double success = -1, collision = 1;
-  bool beaten_by(double s, double c) const { return s > success || (s == success && c < collision); }
-};
-
-nlohmann::json best_to_json(const BestEvaluation& b) {
-  return {{"epoch", b.epoch}, {"success", b.success}, {"collision", b.collision}};
-}
-
-BestEvaluation best_from_json(const nlohmann::json& j, const std::string& source) {
-  try {
-    return {j.at("epoch").get<int>(), j.at("success").get<double>(), j.at("collision").get<double>()};
-  } catch (const nlohmann::json::exception&) {
-    throw InputError(source, "state.best", "missing or malformed");
-  }
-}
-
-/// The evaluation saved in a best-policy file's info (a resume continues the
-/// comparison from it); none when the file does not exist.
-BestEvaluation read_best(const std::filesystem::path& file) {
-  if (!std::filesystem::exists(file)) return {};
-  const learn::Policy policy = learn::Policy::load(file);
-  try {
-    const nlohmann::json& e = policy.info().at("evaluation");
-    return {e.at("epoch").get<int>(), e.at("success").get<double>(), e.at("collision").get<double>()};
-  } catch (const nlohmann::json::exception&) {
-    throw InputError(file.string(), "info.evaluation", "missing or malformed");
   }
 }
 

@@ -1,0 +1,208 @@
+// LONG: its stacked-scan inputs, its reward, its config, its policy files and agent,
+// and its PPO trainer's outputs, stop and resume.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <torch/torch.h>
+
+#include "hrlnav/baselines/long_agent.hpp"
+#include "hrlnav/baselines/long_config.hpp"
+#include "hrlnav/baselines/long_reward.hpp"
+#include "hrlnav/baselines/long_trainer.hpp"
+#include "hrlnav/baselines/scan_history.hpp"
+#include "hrlnav/core/error.hpp"
+#include "hrlnav/hierarchy/hrl_agent.hpp"
+#include "hrlnav/learn/ppo.hpp"
+#include "hrlnav/skills/skill_agent.hpp"
+#include "support/training_fixtures.hpp"
+
+namespace hrlnav {
+namespace {
+
+TEST(ScanHistory, HoldsTheLastScansOldestFirstAndTheFirstScanAtAnEpisodesStart) {
+  ScanHistory history(3, 2);
+  std::vector<float> out(6);
+  history.reset(std::vector<float>{1, 2});
+  history.write(out);
+  EXPECT_EQ(out, (std::vector<float>{1, 2, 1, 2, 1, 2}));
+  history.push(std::vector<float>{3, 4});
+  history.push(std::vector<float>{5, 6});
+  history.push(std::vector<float>{7, 8});
+  history.write(out);
+  EXPECT_EQ(out, (std::vector<float>{3, 4, 5, 6, 7, 8}));
+  EXPECT_THROW(history.push(std::vector<float>{1, 2, 3}), std::invalid_argument);
+  EXPECT_THROW(ScanHistory(0, 2), std::invalid_argument);
+}
+
+StepResult step_with(double success, double crash, double progress, double w) {
+  StepResult r;
+  r.terms.success = success;
+  r.terms.crash = crash;
+  r.terms.progress = progress;
+  r.terms.rotation = w * w;
+  return r;
+}
+
+TEST(LongReward, AddsArrivalOrProgressCollisionAndFastTurning) {
+  const LongReward reward;
+  const double w_max = 1.0;  // Long et al.'s robots: the penalty starts at 0.7 rad/s
+  EXPECT_DOUBLE_EQ(long_reward(reward, step_with(0, 0, 0.1, 0.5), w_max), 2.5 * 0.1);
+  EXPECT_DOUBLE_EQ(long_reward(reward, step_with(0, 0, 0.1, -0.8), w_max), 2.5 * 0.1 - 0.1 * 0.8);
+  EXPECT_DOUBLE_EQ(long_reward(reward, step_with(1, 0, 0.1, 0.0), w_max), 15.0);
+  EXPECT_DOUBLE_EQ(long_reward(reward, step_with(0, 1, -0.05, 0.0), w_max), -15.0 - 2.5 * 0.05);
+  // Our robot turns at most at 0.64 rad/s: the threshold scales with it.
+  EXPECT_NEAR(long_reward(reward, step_with(0, 0, 0.0, 0.5), 0.64), -0.05, 1e-12);
+  EXPECT_DOUBLE_EQ(long_reward(reward, step_with(0, 0, 0.0, 0.4), 0.64), 0.0);
+}
+
+TEST(LongConfig, ThePresetHasLongEtAlsSettingsAndBadKeysAreNamed) {
+  const LongTrainingConfig c = load_long_config("paper");
+  EXPECT_DOUBLE_EQ(c.ppo.gae_lambda, 0.95);
+  EXPECT_DOUBLE_EQ(c.ppo.policy_lr, 5e-5);
+  EXPECT_DOUBLE_EQ(c.ppo.value_lr, 1e-3);
+  EXPECT_EQ(c.ppo.policy_epochs, 20);
+  EXPECT_EQ(c.ppo.value_epochs, 10);
+  EXPECT_EQ(c.steps_per_iteration, 8000);
+  EXPECT_EQ(c.frames, 3);
+  EXPECT_EQ(c.goal_curriculum.epochs, 20);
+  const auto error_of = [](const std::string& yaml) {
+    try {
+      (void)parse_long_config(yaml, "cfg.yaml");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(error_of("ppo: {clip: 2}").find("ppo.clip"), std::string::npos);
+  EXPECT_NE(error_of("ppo: {learning_rate: 1}").find("ppo.learning_rate: unknown key"), std::string::npos);
+  EXPECT_NE(error_of("inputs: {frames: 0}").find("inputs.frames"), std::string::npos);
+  EXPECT_NE(error_of("env: {goal_curriculum: {epochs: 3}}").find("env.goal_curriculum.epochs"), std::string::npos);
+  EXPECT_NE(error_of("schedule: {steps_per_iteration: 4}\nenv: {envs: 8}").find("schedule.steps_per_iteration"),
+            std::string::npos);
+  EXPECT_NE(error_of("[1, 2]").find("cfg.yaml"), std::string::npos);
+  EXPECT_THROW((void)load_long_config("no_such_preset"), InputError);
+}
+
+class LongFiles : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() /
+           ("hrlnav_long_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+
+  static learn::PpoConfig small_ppo() {
+    learn::PpoConfig c;
+    c.network = {4, 16, 16};
+    c.encoder_precision = learn::Precision::float32;
+    return c;
+  }
+  std::filesystem::path dir_;
+};
+
+TEST_F(LongFiles, ALongPolicyDrivesAndOtherPoliciesAreRefusedByName) {
+  const int rays = LidarConfig{}.rays;
+  LongInputs inputs;
+  const learn::Ppo ppo({rays, ObservationEncoding::kBaseFeatures, inputs.frames}, 2, small_ppo(), 1);
+  ppo.save_policy(dir_ / "long.pt", long_policy_info(inputs));
+  const std::unique_ptr<Agent> agent = make_navigation_agent("long:" + (dir_ / "long.pt").string());
+  agent->reset(1);
+  Observation obs;
+  obs.scan.assign(static_cast<std::size_t>(rays), 3.0F);
+  obs.goal_distance = 5.0;
+  const Twist first = agent->act(obs);
+  EXPECT_TRUE(std::isfinite(first.v) && std::isfinite(first.w));
+  EXPECT_EQ(agent->clone()->act(obs).v, agent->clone()->act(obs).v);
+
+  // A skill family's file (one scan, 9 features) is not a LONG policy.
+  const learn::Ppo skills({rays, ObservationEncoding::kBaseFeatures + 5, 1}, 2, small_ppo(), 2);
+  skills.save_policy(dir_ / "skills.pt", skill_policy_info(ObservationEncoding{}));
+  try {
+    (void)make_navigation_agent("long:" + (dir_ / "skills.pt").string());
+    FAIL() << "a skill family was accepted as LONG";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "info.kind");
+    EXPECT_NE(std::string(e.what()).find("skills.pt"), std::string::npos);
+  }
+  // Nor is a LONG file whose info disagrees with its network.
+  LongInputs two = inputs;
+  two.frames = 2;
+  ppo.save_policy(dir_ / "mismatch.pt", long_policy_info(two));
+  try {
+    (void)make_navigation_agent("long:" + (dir_ / "mismatch.pt").string());
+    FAIL() << "frames and network disagree";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "signal_channels");
+  }
+  // And a LONG file is not a skill family.
+  EXPECT_THROW((void)make_navigation_agent("skill:" + (dir_ / "long.pt").string() + ":safe"), InputError);
+  EXPECT_THROW((void)make_navigation_agent("long:"), std::invalid_argument);
+}
+
+LongTrainingConfig tiny_long(int iterations) {
+  LongTrainingConfig c;
+  c.source = "tiny";
+  c.ppo.network = {4, 16, 16};
+  c.ppo.policy_epochs = 2;
+  c.ppo.value_epochs = 2;
+  c.ppo.minibatch_size = 32;
+  c.iterations = iterations;
+  c.steps_per_iteration = 64;
+  c.envs = 2;
+  c.eval_every = 2;
+  c.eval_episodes = 2;
+  c.threads = 1;
+  return c;
+}
+
+TEST_F(LongFiles, TrainingWritesItsOutputsAndAResumedRunCarriesOnFromTheLastIteration) {
+  const Scenario room = testing::small_room();
+  TrainOptions options;
+  options.out = dir_;
+  options.seed = 5;
+  options.progress = false;
+  const TrainSummary first = train_long(tiny_long(2), room, options);
+  EXPECT_EQ(first.epochs_done, 2);
+  EXPECT_EQ(first.env_steps, 128);
+  EXPECT_EQ(first.updates, 2);
+  EXPECT_EQ(first.best_eval_epoch, 2);
+  for (const char* f : {"policy.pt", "policy_best.pt", "metrics.csv", "learning_curve.png"})
+    EXPECT_TRUE(std::filesystem::exists(dir_ / f)) << f;
+  const learn::Policy policy = learn::Policy::load(dir_ / "policy.pt");
+  EXPECT_EQ(policy.observation().signal_channels, 3);
+  EXPECT_EQ(policy.info().at("kind"), "long");
+
+  options.resume = true;
+  const TrainSummary resumed = train_long(tiny_long(3), room, options);
+  EXPECT_EQ(resumed.epochs_done, 3);
+  EXPECT_EQ(resumed.env_steps, 192);
+  EXPECT_EQ(resumed.updates, 3);
+  std::ifstream csv(dir_ / "metrics.csv");
+  int lines = 0;
+  for (std::string line; std::getline(csv, line);) ++lines;
+  EXPECT_EQ(lines, 4);  // the header and a row per iteration, the first run's kept
+
+  // A stop drops the iteration being collected: nothing moves on.
+  std::atomic<bool> stop{true};
+  options.stop = &stop;
+  const TrainSummary stopped = train_long(tiny_long(5), room, options);
+  EXPECT_TRUE(stopped.interrupted);
+  EXPECT_EQ(stopped.epochs_done, 3);
+
+  // A checkpoint of another network is refused by name.
+  LongTrainingConfig other = tiny_long(5);
+  other.frames = 2;
+  options.stop = nullptr;
+  EXPECT_THROW((void)train_long(other, room, options), InputError);
+}
+
+}  // namespace
+}  // namespace hrlnav
