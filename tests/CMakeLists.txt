@@ -172,6 +172,21 @@ add_test(NAME cli.bench_learn_json COMMAND hrlnav bench learn --json --min-time 
 set_tests_properties(cli.bench_learn_json PROPERTIES PASS_REGULAR_EXPRESSION "\"sac_updates_per_s\"")
 hrlnav_test(hierarchy SOURCES hierarchy/hierarchy_test.cpp DEPS hrlnav::hierarchy)
 hrlnav_test(baselines SOURCES baselines/long_test.cpp DEPS hrlnav::hierarchy)
+add_test(NAME cli.train_long_tiny COMMAND hrlnav train long --config ${CMAKE_CURRENT_SOURCE_DIR}/data/train_long_tiny.yaml
+  --out ${CMAKE_CURRENT_BINARY_DIR}/cli_train_long --seed 4)
+set_tests_properties(cli.train_long_tiny PROPERTIES FIXTURES_SETUP tiny_long
+  PASS_REGULAR_EXPRESSION "done after 2 iterations: 80 environment steps, 2 updates")
+add_test(NAME cli.eval_long_tiny COMMAND hrlnav eval --scenario mall --episodes 1 --quiet
+  --agent long:${CMAKE_CURRENT_BINARY_DIR}/cli_train_long/policy.pt --out ${CMAKE_CURRENT_BINARY_DIR}/cli_eval_long)
+set_tests_properties(cli.eval_long_tiny PROPERTIES FIXTURES_REQUIRED tiny_long
+  PASS_REGULAR_EXPRESSION "1 episodes")
+# A skill family is not a LONG policy: the error names the file and the field.
+add_test(NAME cli.eval_long_wrong_kind COMMAND hrlnav eval --scenario mall --episodes 1
+  --agent long:${PROJECT_SOURCE_DIR}/models/skills.pt --out ${CMAKE_CURRENT_BINARY_DIR}/cli_eval_long_wrong)
+set_tests_properties(cli.eval_long_wrong_kind PROPERTIES PASS_REGULAR_EXPRESSION "models/skills.pt: info.kind")
+add_test(NAME cli.train_long_bad_config COMMAND hrlnav train long --config ${CMAKE_CURRENT_SOURCE_DIR}/data/train_low_tiny.yaml
+  --out ${CMAKE_CURRENT_BINARY_DIR}/cli_train_long_bad)
+set_tests_properties(cli.train_long_bad_config PROPERTIES PASS_REGULAR_EXPRESSION "train_low_tiny.yaml: sac: unknown key")
 add_test(NAME cli.train_high_tiny COMMAND hrlnav train high --config ${CMAKE_CURRENT_SOURCE_DIR}/data/train_high_tiny.yaml
   --low ${CMAKE_CURRENT_BINARY_DIR}/cli_train_low/policy.pt --out ${CMAKE_CURRENT_BINARY_DIR}/cli_train_high --seed 5)
 set_tests_properties(cli.train_high_tiny PROPERTIES FIXTURES_REQUIRED tiny_skills FIXTURES_SETUP tiny_hierarchy

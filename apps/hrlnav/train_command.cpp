@@ -35,14 +35,15 @@ struct TrainArgs {
   std::optional<int> threads;  ///< replaces the config's `threads`
 };
 
-void report(const TrainSummary& s, const std::string& out) {
+/// `unit`: what the trainer counts (epoch, iteration).
+void report(const TrainSummary& s, const std::string& out, const char* unit) {
   fmt::print(
-      "{} after {} epochs: {} environment steps, {} updates, {:.0f} s ({:.1f} updates/s, {:.0f} env steps/s); "
+      "{} after {} {}s: {} environment steps, {} updates, {:.0f} s ({:.1f} updates/s, {:.0f} env steps/s); "
       "policy in {}/policy.pt\n",
-      s.interrupted ? "interrupted" : "done", s.epochs_done, s.env_steps, s.updates, s.wall_time_s, s.updates_per_s,
-      s.env_steps_per_s, out);
+      s.interrupted ? "interrupted" : "done", s.epochs_done, unit, s.env_steps, s.updates, s.wall_time_s,
+      s.updates_per_s, s.env_steps_per_s, out);
   if (s.best_eval_epoch > 0) {
-    fmt::print("best evaluation: epoch {}, success {:.0f} %; its policy in {}/policy_best.pt\n", s.best_eval_epoch,
+    fmt::print("best evaluation: {} {}, success {:.0f} %; its policy in {}/policy_best.pt\n", unit, s.best_eval_epoch,
                100 * s.best_eval_success, out);
   }
 }
@@ -68,7 +69,7 @@ void add_common(CLI::App* cmd, TrainArgs& a, bool fine_tuning = true) {
 
 /// Arms Ctrl-C, trains with the config's scenario and reports.
 template <typename Config>
-void run_with(Config config, const TrainArgs& a,
+void run_with(Config config, const TrainArgs& a, const char* unit,
               const std::function<TrainSummary(const Config&, const Scenario&, const TrainOptions&)>& train) {
   if (a.threads) config.threads = *a.threads;
   const Scenario scenario = resolve_scenario(config.scenario);
@@ -76,7 +77,7 @@ void run_with(Config config, const TrainArgs& a,
   std::signal(SIGTERM, request_stop);
   const TrainSummary summary =
       train(config, scenario, TrainOptions{a.out, a.resume, a.seed, a.device, true, &g_stop, a.init});
-  report(summary, a.out);
+  report(summary, a.out, unit);
   // 130, as shells report a SIGINT: scripts can tell a stopped run from a finished one.
   if (summary.interrupted) throw CLI::RuntimeError(130);
 }
@@ -84,7 +85,7 @@ void run_with(Config config, const TrainArgs& a,
 /// Loads the phase's config, then as run_with.
 void run_phase(const std::string& phase, const TrainArgs& a,
                const std::function<TrainSummary(const TrainingConfig&, const Scenario&, const TrainOptions&)>& train) {
-  run_with(load_training_config(phase, a.config), a, train);
+  run_with(load_training_config(phase, a.config), a, "epoch", train);
 }
 
 }  // namespace
@@ -116,8 +117,9 @@ void add_train_command(CLI::App& app) {
   auto long_args = std::make_shared<TrainArgs>();
   long_args->config = "paper";
   add_common(long_cmd, *long_args, false);
-  long_cmd->callback(
-      [long_args] { run_with<LongTrainingConfig>(load_long_config(long_args->config), *long_args, train_long); });
+  long_cmd->callback([long_args] {
+    run_with<LongTrainingConfig>(load_long_config(long_args->config), *long_args, "iteration", train_long);
+  });
 }
 
 }  // namespace hrlnav::cli

@@ -51,6 +51,23 @@ TEST(Networks, EnsembleMembersAreIndependentNetworks) {
   EXPECT_FALSE(torch::equal(before[1], after[1]));
 }
 
+TEST(Networks, StackedSignalsAreChannelsOfTheFirstConvolution) {
+  const ObservationShape stacked{64, 3, 3};
+  EnsembleNet net(1, stacked, 3, 2, kShape);
+  std::int64_t weights = 0;
+  for (const auto& p : net->parameters()) weights += p.numel();
+  EXPECT_EQ(weights, parameter_count(1, stacked, 3, 2, kShape));
+  EXPECT_EQ(weights - parameter_count(1, kObs, 3, 2, kShape), 2 * 4 * 5);  // two more input channels of conv1
+  const torch::Tensor signal = torch::rand({5, 3 * 64}), extra = torch::rand({5, 3});
+  const torch::Tensor before = net->forward(signal, extra);
+  ASSERT_EQ(before.sizes(), (std::vector<std::int64_t>{1, 5, 2}));
+  // The oldest channel (the first 64 values) is an input: changing it changes the output.
+  torch::Tensor older = signal.clone();
+  older.narrow(1, 0, 64).add_(0.5);
+  EXPECT_FALSE(torch::allclose(net->forward(older, extra), before));
+  EXPECT_THROW(EnsembleNet(1, ObservationShape{64, 3, 0}, 3, 2, kShape), std::invalid_argument);
+}
+
 TEST(Networks, Bfloat16EncoderFollowsFloat32AndTrainsFloat32Weights) {
   // The paper network's encoder at both precisions, same weights: outputs and
   // gradients agree to within a few per cent (bfloat16 keeps ~3 significant digits,

@@ -95,6 +95,9 @@ class LongRun {
       const auto update_start = Clock::now();
       const learn::PpoMetrics m = ppo_.update(*rollout, rng_);
       const double update_s = seconds_since(update_start);
+      collect_seconds_ += collect_s;
+      update_seconds_ += update_s;
+      ++iterations_timed_;
       env_steps_ += static_cast<std::int64_t>(rounds_) * config_.envs;
       ++iteration_;
       apply_goal_range();
@@ -109,6 +112,10 @@ class LongRun {
     summary_.wall_time_s = wall_before_ + seconds_since(start_);
     summary_.best_eval_epoch = best_.epoch;
     summary_.best_eval_success = best_.success;
+    if (iterations_timed_ > 0) {
+      summary_.updates_per_s = iterations_timed_ / update_seconds_;
+      summary_.env_steps_per_s = iterations_timed_ * static_cast<double>(rounds_) * config_.envs / collect_seconds_;
+    }
     return summary_;
   }
 
@@ -338,6 +345,8 @@ class LongRun {
   BestEvaluation best_;
   TrainSummary summary_;
   Clock::time_point start_;
+  double collect_seconds_ = 0, update_seconds_ = 0;
+  int iterations_timed_ = 0;
 };
 
 }  // namespace
