@@ -171,7 +171,7 @@ set_tests_properties(cli.sim_skill_missing_policy PROPERTIES PASS_REGULAR_EXPRES
 add_test(NAME cli.bench_learn_json COMMAND hrlnav bench learn --json --min-time 0.05)
 set_tests_properties(cli.bench_learn_json PROPERTIES PASS_REGULAR_EXPRESSION "\"sac_updates_per_s\"")
 hrlnav_test(hierarchy SOURCES hierarchy/hierarchy_test.cpp DEPS hrlnav::hierarchy)
-hrlnav_test(baselines SOURCES baselines/long_test.cpp DEPS hrlnav::hierarchy)
+hrlnav_test(baselines SOURCES baselines/baselines_test.cpp DEPS hrlnav::hierarchy)
 add_test(NAME cli.train_long_tiny COMMAND hrlnav train long --config ${CMAKE_CURRENT_SOURCE_DIR}/data/train_long_tiny.yaml
   --out ${CMAKE_CURRENT_BINARY_DIR}/cli_train_long --seed 4)
 set_tests_properties(cli.train_long_tiny PROPERTIES FIXTURES_SETUP tiny_long
@@ -184,6 +184,10 @@ set_tests_properties(cli.eval_long_tiny PROPERTIES FIXTURES_REQUIRED tiny_long
 add_test(NAME cli.eval_long_wrong_kind COMMAND hrlnav eval --scenario mall --episodes 1
   --agent long:${PROJECT_SOURCE_DIR}/models/skills.pt --out ${CMAKE_CURRENT_BINARY_DIR}/cli_eval_long_wrong)
 set_tests_properties(cli.eval_long_wrong_kind PROPERTIES PASS_REGULAR_EXPRESSION "models/skills.pt: info.kind")
+add_test(NAME cli.train_gring_tiny COMMAND hrlnav train gring --config ${CMAKE_CURRENT_SOURCE_DIR}/data/train_gring_tiny.yaml
+  --out ${CMAKE_CURRENT_BINARY_DIR}/cli_train_gring --seed 4)
+set_tests_properties(cli.train_gring_tiny PROPERTIES
+  PASS_REGULAR_EXPRESSION "done after 2 iterations: 80 environment steps, 2 updates")
 add_test(NAME cli.train_long_bad_config COMMAND hrlnav train long --config ${CMAKE_CURRENT_SOURCE_DIR}/data/train_low_tiny.yaml
   --out ${CMAKE_CURRENT_BINARY_DIR}/cli_train_long_bad)
 set_tests_properties(cli.train_long_bad_config PROPERTIES PASS_REGULAR_EXPRESSION "train_low_tiny.yaml: sac: unknown key")

@@ -11,7 +11,7 @@
 #include <string>
 
 #include "commands.hpp"
-#include "hrlnav/baselines/long_trainer.hpp"
+#include "hrlnav/baselines/ppo_trainer.hpp"
 #include "hrlnav/hierarchy/hierarchy_trainer.hpp"
 #include "hrlnav/scenario/scenario.hpp"
 #include "hrlnav/skills/skill_trainer.hpp"
@@ -112,14 +112,19 @@ void add_train_command(CLI::App& app) {
                 return train_hierarchy(config, scenario, high_args->low, options);
               });
   });
-  auto* long_cmd = train->add_subcommand(
-      "long", "The LONG baseline (Long et al. 2018): PPO on stacked scans, deployed as long:OUT/policy.pt");
-  auto long_args = std::make_shared<TrainArgs>();
-  long_args->config = "paper";
-  add_common(long_cmd, *long_args, false);
-  long_cmd->callback([long_args] {
-    run_with<LongTrainingConfig>(load_long_config(long_args->config), *long_args, "iteration", train_long);
-  });
+  const auto add_baseline = [train](const char* method, const char* description) {
+    auto* cmd = train->add_subcommand(method, description);
+    auto args = std::make_shared<TrainArgs>();
+    args->config = "paper";
+    add_common(cmd, *args, false);
+    cmd->callback([args, method = std::string(method)] {
+      run_with<BaselineTrainingConfig>(load_baseline_config(method, args->config), *args, "iteration", train_baseline);
+    });
+  };
+  add_baseline("long", "The LONG baseline (Long et al. 2018): PPO on stacked scans, deployed as long:OUT/policy.pt");
+  add_baseline("gring",
+               "The GRING baseline (Guldenring et al. 2020): PPO on the scan and the next waypoint, deployed as "
+               "gring:OUT/policy.pt");
 }
 
 }  // namespace hrlnav::cli

@@ -1,5 +1,7 @@
 # Learned baselines the paper compares against, trained with PPO: LONG (Long et al.
-# 2018) with its stacked-scan inputs, reward, trainer and deployable agent.
-hrlnav_library(baselines SOURCES scan_history.cpp long_reward.cpp long_agent.cpp long_config.cpp long_trainer.cpp
+# 2018) and GRING (Guldenring et al. 2020) — their inputs and rewards, one trainer and
+# one deployable agent for both.
+hrlnav_library(baselines SOURCES scan_history.cpp long_baseline.cpp gring_baseline.cpp baseline_agent.cpp
+  baseline_config.cpp ppo_trainer.cpp
   DEPS hrlnav::skills
   PRIVATE_DEPS hrlnav::report fmt::fmt)

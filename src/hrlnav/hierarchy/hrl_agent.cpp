@@ -4,7 +4,7 @@
 
 #include <torch/torch.h>
 
-#include "hrlnav/baselines/long_agent.hpp"
+#include "hrlnav/baselines/baseline_agent.hpp"
 #include "hrlnav/core/error.hpp"
 #include "hrlnav/core/install_paths.hpp"
 #include "hrlnav/skills/skill_agent.hpp"
@@ -106,11 +106,13 @@ std::unique_ptr<Agent> make_navigation_agent(const std::string& spec, const Agen
     auto low = load_matching_low_level(*high, low_file);
     return std::make_unique<HrlAgent>(std::move(high), std::move(low), spec, context.lidar.rays);
   }
-  if (spec.rfind("long:", 0) == 0) {
-    const std::string file = spec.substr(5);
-    if (file.empty()) throw std::invalid_argument("agent '" + spec + "': expected long:POLICY_FILE");
+  for (const char* kind : {"long", "gring"}) {
+    const std::string prefix = std::string(kind) + ":";
+    if (spec.rfind(prefix, 0) != 0) continue;
+    const std::string file = spec.substr(prefix.size());
+    if (file.empty()) throw std::invalid_argument("agent '" + spec + "': expected " + prefix + "POLICY_FILE");
     auto policy = std::make_shared<const learn::Policy>(learn::Policy::load(installed_or_given(file)));
-    return std::make_unique<LongAgent>(std::move(policy), spec, context.lidar.rays);
+    return std::make_unique<BaselineAgent>(kind, std::move(policy), spec, context.lidar.rays);
   }
   return make_agent(spec, context);
 }

@@ -46,7 +46,7 @@ class HrlAgent : public Agent {
   SkillVector last_skill_{};
 };
 
-/// make_agent() plus the learned agents: "skill:FILE:SKILL", "hrl:HIGH[:LOW]" and "long:FILE".
+/// make_agent() plus the learned agents: "skill:FILE:SKILL", "hrl:HIGH[:LOW]", "long:FILE" and "gring:FILE".
 /// Throws std::invalid_argument (bad spec) or InputError (bad file).
 std::unique_ptr<Agent> make_navigation_agent(const std::string& spec, const AgentContext& context = {});
 

@@ -1,5 +1,5 @@
-// LONG: its stacked-scan inputs, its reward, its config, its policy files and agent,
-// and its PPO trainer's outputs, stop and resume.
+// The PPO baselines: LONG's stacked-scan inputs and reward, GRING's inputs and reward,
+// their configs, policy files and agents, and the trainer's outputs, stop and resume.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -11,10 +11,11 @@
 
 #include <torch/torch.h>
 
-#include "hrlnav/baselines/long_agent.hpp"
-#include "hrlnav/baselines/long_config.hpp"
-#include "hrlnav/baselines/long_reward.hpp"
-#include "hrlnav/baselines/long_trainer.hpp"
+#include "hrlnav/baselines/baseline_agent.hpp"
+#include "hrlnav/baselines/baseline_config.hpp"
+#include "hrlnav/baselines/gring_baseline.hpp"
+#include "hrlnav/baselines/long_baseline.hpp"
+#include "hrlnav/baselines/ppo_trainer.hpp"
 #include "hrlnav/baselines/scan_history.hpp"
 #include "hrlnav/core/error.hpp"
 #include "hrlnav/hierarchy/hrl_agent.hpp"
@@ -62,18 +63,18 @@ TEST(LongReward, AddsArrivalOrProgressCollisionAndFastTurning) {
 }
 
 TEST(LongConfig, ThePresetHasLongEtAlsSettingsAndBadKeysAreNamed) {
-  const LongTrainingConfig c = load_long_config("paper");
+  const BaselineTrainingConfig c = load_baseline_config("long", "paper");
   EXPECT_DOUBLE_EQ(c.ppo.gae_lambda, 0.95);
   EXPECT_DOUBLE_EQ(c.ppo.policy_lr, 5e-5);
   EXPECT_DOUBLE_EQ(c.ppo.value_lr, 1e-3);
   EXPECT_EQ(c.ppo.policy_epochs, 20);
   EXPECT_EQ(c.ppo.value_epochs, 10);
   EXPECT_EQ(c.steps_per_iteration, 8000);
-  EXPECT_EQ(c.frames, 3);
+  EXPECT_EQ(c.long_settings.frames, 3);
   EXPECT_EQ(c.goal_curriculum.epochs, 20);
   const auto error_of = [](const std::string& yaml) {
     try {
-      (void)parse_long_config(yaml, "cfg.yaml");
+      (void)parse_baseline_config("long", yaml, "cfg.yaml");
     } catch (const InputError& e) {
       return std::string(e.what());
     }
@@ -86,7 +87,8 @@ TEST(LongConfig, ThePresetHasLongEtAlsSettingsAndBadKeysAreNamed) {
   EXPECT_NE(error_of("schedule: {steps_per_iteration: 4}\nenv: {envs: 8}").find("schedule.steps_per_iteration"),
             std::string::npos);
   EXPECT_NE(error_of("[1, 2]").find("cfg.yaml"), std::string::npos);
-  EXPECT_THROW((void)load_long_config("no_such_preset"), InputError);
+  EXPECT_NE(error_of("reward: {goal: 10}").find("reward.goal: unknown key"), std::string::npos);  // GRING's
+  EXPECT_THROW((void)load_baseline_config("long", "no_such_preset"), InputError);
 }
 
 class LongFiles : public ::testing::Test {
@@ -110,9 +112,9 @@ class LongFiles : public ::testing::Test {
 
 TEST_F(LongFiles, ALongPolicyDrivesAndOtherPoliciesAreRefusedByName) {
   const int rays = LidarConfig{}.rays;
-  LongInputs inputs;
-  const learn::Ppo ppo({rays, ObservationEncoding::kBaseFeatures, inputs.frames}, 2, small_ppo(), 1);
-  ppo.save_policy(dir_ / "long.pt", long_policy_info(inputs));
+  const LongMethod method{LongSettings{}};
+  const learn::Ppo ppo(method.shape(rays), 2, small_ppo(), 1);
+  ppo.save_policy(dir_ / "long.pt", method.policy_info());
   const std::unique_ptr<Agent> agent = make_navigation_agent("long:" + (dir_ / "long.pt").string());
   agent->reset(1);
   Observation obs;
@@ -133,9 +135,9 @@ TEST_F(LongFiles, ALongPolicyDrivesAndOtherPoliciesAreRefusedByName) {
     EXPECT_NE(std::string(e.what()).find("skills.pt"), std::string::npos);
   }
   // Nor is a LONG file whose info disagrees with its network.
-  LongInputs two = inputs;
+  LongSettings two;
   two.frames = 2;
-  ppo.save_policy(dir_ / "mismatch.pt", long_policy_info(two));
+  ppo.save_policy(dir_ / "mismatch.pt", LongMethod(two).policy_info());
   try {
     (void)make_navigation_agent("long:" + (dir_ / "mismatch.pt").string());
     FAIL() << "frames and network disagree";
@@ -147,8 +149,77 @@ TEST_F(LongFiles, ALongPolicyDrivesAndOtherPoliciesAreRefusedByName) {
   EXPECT_THROW((void)make_navigation_agent("long:"), std::invalid_argument);
 }
 
-LongTrainingConfig tiny_long(int iterations) {
-  LongTrainingConfig c;
+TEST(GringReward, PaysApproachGoalAndCollisionsAsTheReferenceDoes) {
+  const GringReward weights;
+  GringRewardState reward(weights, 0.2);
+  const auto step = [](double progress, double v, double w) {
+    StepResult r;
+    r.terms.progress = progress;
+    r.observation.velocity = {v, w};
+    return r;
+  };
+  EXPECT_DOUBLE_EQ(reward.reward(step(0.1, 0.5, 0.0), nullptr), 4.5 * 0.1);
+  EXPECT_DOUBLE_EQ(reward.reward(step(-0.1, 0.5, 0.0), nullptr), -5.5 * 0.1);
+  EXPECT_DOUBLE_EQ(reward.reward(step(0.0, 0.0, 0.3), nullptr), -0.01);   // turning on the spot
+  EXPECT_DOUBLE_EQ(reward.reward(step(0.0, 0.0, 0.0), nullptr), -0.001);  // standing still
+  StepResult crash = step(0.0, 0.3, 0.0);
+  crash.info.crash = true;
+  EXPECT_DOUBLE_EQ(reward.reward(crash, nullptr), -15.0);
+  crash.info.crash_with_pedestrian = true;
+  EXPECT_DOUBLE_EQ(reward.reward(crash, nullptr), -7.0);
+  StepResult goal = step(0.05, 0.3, 0.0);
+  goal.info.success = true;
+  EXPECT_DOUBLE_EQ(reward.reward(goal, nullptr), 10.0 + 4.5 * 0.05);
+}
+
+TEST(GringInputs, TheScanInMetresAndTheGoalAsTheWaypointRoundedTo5cm) {
+  GringSettings settings;
+  GringInputs inputs(settings);
+  Observation obs;
+  obs.scan = {0.123F, 7.9F, 2.0F};
+  obs.goal_distance = 2.0;
+  obs.goal_angle = M_PI / 2;
+  inputs.begin(obs);
+  std::vector<float> signal(3), features(2);
+  inputs.write(signal, features);
+  EXPECT_FLOAT_EQ(signal[0], 0.10F);
+  EXPECT_FLOAT_EQ(signal[1], 6.0F);  // clipped to the scan range the network was built for
+  EXPECT_FLOAT_EQ(signal[2], 2.0F);
+  EXPECT_NEAR(features[0], 0.0, 1e-6);
+  EXPECT_NEAR(features[1], 2.0, 1e-6);
+}
+
+TEST_F(LongFiles, AGringPolicyDrivesAndIsNotTakenForLong) {
+  const int rays = LidarConfig{}.rays;
+  const GringMethod method{GringSettings{}};
+  const learn::Ppo ppo(method.shape(rays), 2, small_ppo(), 3);
+  ppo.save_policy(dir_ / "gring.pt", method.policy_info());
+  const std::unique_ptr<Agent> agent = make_navigation_agent("gring:" + (dir_ / "gring.pt").string());
+  Observation obs;
+  obs.scan.assign(static_cast<std::size_t>(rays), 3.0F);
+  obs.goal_distance = 5.0;
+  const Twist t = agent->act(obs);
+  EXPECT_TRUE(std::isfinite(t.v) && std::isfinite(t.w));
+  try {
+    (void)make_navigation_agent("long:" + (dir_ / "gring.pt").string());
+    FAIL() << "a GRING policy was accepted as LONG";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "info.kind");
+  }
+}
+
+TEST(BaselineConfig, GringsPresetHasItsReferenceSettings) {
+  const BaselineTrainingConfig c = load_baseline_config("gring", "paper");
+  EXPECT_EQ(c.method, "gring");
+  EXPECT_DOUBLE_EQ(c.ppo.entropy_coef, 0.003);
+  EXPECT_EQ(c.ppo.policy_epochs, 4);
+  EXPECT_EQ(c.steps_per_iteration, 16 * 700);
+  EXPECT_DOUBLE_EQ(c.gring_settings.reward.pedestrian_radius, 0.85);
+  EXPECT_THROW((void)parse_baseline_config("gring", "inputs: {frames: 3}", "g.yaml"), InputError);
+}
+
+BaselineTrainingConfig tiny_long(int iterations) {
+  BaselineTrainingConfig c;
   c.source = "tiny";
   c.ppo.network = {4, 16, 16};
   c.ppo.policy_epochs = 2;
@@ -169,7 +240,7 @@ TEST_F(LongFiles, TrainingWritesItsOutputsAndAResumedRunCarriesOnFromTheLastIter
   options.out = dir_;
   options.seed = 5;
   options.progress = false;
-  const TrainSummary first = train_long(tiny_long(2), room, options);
+  const TrainSummary first = train_baseline(tiny_long(2), room, options);
   EXPECT_EQ(first.epochs_done, 2);
   EXPECT_EQ(first.env_steps, 128);
   EXPECT_EQ(first.updates, 2);
@@ -181,7 +252,7 @@ TEST_F(LongFiles, TrainingWritesItsOutputsAndAResumedRunCarriesOnFromTheLastIter
   EXPECT_EQ(policy.info().at("kind"), "long");
 
   options.resume = true;
-  const TrainSummary resumed = train_long(tiny_long(3), room, options);
+  const TrainSummary resumed = train_baseline(tiny_long(3), room, options);
   EXPECT_EQ(resumed.epochs_done, 3);
   EXPECT_EQ(resumed.env_steps, 192);
   EXPECT_EQ(resumed.updates, 3);
@@ -193,15 +264,15 @@ TEST_F(LongFiles, TrainingWritesItsOutputsAndAResumedRunCarriesOnFromTheLastIter
   // A stop drops the iteration being collected: nothing moves on.
   std::atomic<bool> stop{true};
   options.stop = &stop;
-  const TrainSummary stopped = train_long(tiny_long(5), room, options);
+  const TrainSummary stopped = train_baseline(tiny_long(5), room, options);
   EXPECT_TRUE(stopped.interrupted);
   EXPECT_EQ(stopped.epochs_done, 3);
 
   // A checkpoint of another network is refused by name.
-  LongTrainingConfig other = tiny_long(5);
-  other.frames = 2;
+  BaselineTrainingConfig other = tiny_long(5);
+  other.long_settings.frames = 2;
   options.stop = nullptr;
-  EXPECT_THROW((void)train_long(other, room, options), InputError);
+  EXPECT_THROW((void)train_baseline(other, room, options), InputError);
 }
 
 }  // namespace

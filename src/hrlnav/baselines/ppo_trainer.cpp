@@ -1,4 +1,4 @@
-#include "hrlnav/baselines/long_trainer.hpp"
+#include "hrlnav/baselines/ppo_trainer.hpp"
 
 #include <chrono>
 #include <optional>
@@ -8,7 +8,7 @@
 #include <fmt/core.h>
 #include <torch/torch.h>
 
-#include "hrlnav/baselines/long_agent.hpp"
+#include "hrlnav/baselines/baseline_agent.hpp"
 #include "hrlnav/core/atomic_file.hpp"
 #include "hrlnav/core/error.hpp"
 #include "hrlnav/core/progress.hpp"
@@ -44,9 +44,9 @@ struct EpisodeTrack {
   int length = 0;
 };
 
-class LongRun {
+class BaselineRun {
  public:
-  LongRun(const LongTrainingConfig& config, const Scenario& scenario, const TrainOptions& options)
+  BaselineRun(const BaselineTrainingConfig& config, const Scenario& scenario, const TrainOptions& options)
       : config_(config),
         scenario_(scenario),
         options_(options),
@@ -56,15 +56,19 @@ class LongRun {
         best_file_(options.out / "policy_best.pt"),
         prototype_(scenario.make_env()),
         rays_(prototype_.config().lidar.rays),
-        inputs_(make_inputs(config, prototype_.config())),
-        ppo_({rays_, ObservationEncoding::kBaseFeatures, config.frames}, 2, config.ppo, derive_seed(options.seed, 1),
-             device_),
+        method_(config.make_method(prototype_.config().robot)),
+        shape_(method_->shape(rays_)),
+        ppo_(shape_, 2, config.ppo, derive_seed(options.seed, 1), device_),
         rng_(derive_seed(options.seed, 2)),
         envs_(prototype_, config.envs, {std::max(1, torch::get_num_threads()), true}),
-        observers_(static_cast<std::size_t>(config.envs), LongObserver(inputs_, rays_)),
         tracks_(static_cast<std::size_t>(config.envs)),
         rounds_((config.steps_per_iteration + config.envs - 1) / config.envs) {
     checkpoints_.clean();
+    encoding_.robot = prototype_.config().robot;
+    for (int i = 0; i < config.envs; ++i) {
+      inputs_.push_back(method_->inputs(rays_));
+      rewards_.push_back(method_->reward(prototype_.config()));
+    }
   }
 
   TrainSummary train() {
@@ -80,8 +84,9 @@ class LongRun {
     apply_goal_range();
     // Episodes of a resumed run are new ones: on-policy data does not outlive its iteration.
     const std::vector<Observation> first = envs_.reset(derive_seed(options_.seed, 3, iteration_));
-    for (std::size_t i = 0; i < first.size(); ++i) observers_[i].begin(first[i]);
-    ProgressLine progress("train long", config_.iterations, "iterations", options_.progress ? stderr : nullptr);
+    for (std::size_t i = 0; i < first.size(); ++i) begin_episode(i, first[i]);
+    ProgressLine progress("train " + method_->name(), config_.iterations, "iterations",
+                          options_.progress ? stderr : nullptr);
     progress.resume_from(iteration_);
     while (iteration_ < config_.iterations) {
       IterationStats stats;
@@ -120,17 +125,15 @@ class LongRun {
   }
 
  private:
-  static torch::Device prepare(const LongTrainingConfig& config, const TrainOptions& options) {
+  static torch::Device prepare(const BaselineTrainingConfig& config, const TrainOptions& options) {
     learn::configure_runtime(config.threads);
     std::filesystem::create_directories(options.out);
     return learn::parse_device(options.device);
   }
 
-  static LongInputs make_inputs(const LongTrainingConfig& config, const NavEnvConfig& env) {
-    LongInputs inputs;
-    inputs.encoding.robot = env.robot;
-    inputs.frames = config.frames;
-    return inputs;
+  void begin_episode(std::size_t i, const Observation& obs) {
+    inputs_[i]->begin(obs);
+    rewards_[i]->begin(obs);
   }
 
   /// The curriculum's goal range for the coming iteration's new episodes.
@@ -145,8 +148,9 @@ class LongRun {
 
   /// One iteration's rollout, or none when a stop was requested during it.
   std::optional<learn::Rollout> collect(IterationStats& stats) {
-    const std::int64_t n = config_.envs, t_max = rounds_, width = static_cast<std::int64_t>(config_.frames) * rays_;
-    const std::int64_t feats = ObservationEncoding::kBaseFeatures;
+    const std::int64_t n = config_.envs, t_max = rounds_;
+    const std::int64_t width = static_cast<std::int64_t>(shape_.signal_channels) * shape_.signal_length;
+    const std::int64_t feats = shape_.feature_dim;
     learn::Rollout out;
     out.signal = torch::empty({t_max * n, width});
     out.features = torch::empty({t_max * n, feats});
@@ -157,37 +161,38 @@ class LongRun {
     torch::Tensor bootstrap = torch::zeros({t_max, n});  // V(final observation) of time-limited episodes
     float* signal = out.signal.data_ptr<float>();
     float* features = out.features.data_ptr<float>();
-    const auto write_row = [&](std::int64_t row, const LongObserver& o) {
+    const auto write_row = [&](std::int64_t row, const BaselineInputs& o) {
       o.write({signal + row * width, static_cast<std::size_t>(width)},
               {features + row * feats, static_cast<std::size_t>(feats)});
     };
     torch::Tensor next_signal = torch::empty({1, width}), next_features = torch::empty({1, feats});
     for (std::int64_t t = 0; t < t_max; ++t) {
       if (stop_requested()) return std::nullopt;
-      for (std::int64_t i = 0; i < n; ++i) write_row(t * n + i, observers_[static_cast<std::size_t>(i)]);
+      for (std::int64_t i = 0; i < n; ++i) write_row(t * n + i, *inputs_[static_cast<std::size_t>(i)]);
       const learn::Ppo::Step step =
           ppo_.act(out.signal.narrow(0, t * n, n), out.features.narrow(0, t * n, n), false, rng_);
       out.pre_tanh.narrow(0, t * n, n).copy_(step.pre_tanh);
       out.log_prob.narrow(0, t * n, n).copy_(step.log_prob);
       values[t].copy_(step.value);
-      const std::vector<StepResult> results = envs_.step(twists_from_actions(inputs_.encoding, step.action));
+      const std::vector<StepResult> results = envs_.step(twists_from_actions(encoding_, step.action));
       for (std::size_t i = 0; i < results.size(); ++i) {
         const StepResult& r = results[i];
-        const double reward = long_reward(config_.reward, r, inputs_.encoding.robot.w_max);
+        const bool over = r.terminated || r.truncated;
+        const double reward = rewards_[i]->reward(r, over ? nullptr : &envs_.env(static_cast<int>(i)));
         rewards[t][static_cast<std::int64_t>(i)] = reward;
         EpisodeTrack& track = tracks_[i];
         track.return_ += reward;
         ++track.length;
-        LongObserver& observer = observers_[i];
-        if (!r.terminated && !r.truncated) {
-          observer.observe(r.observation);
+        if (!over) {
+          inputs_[i]->observe(r.observation);
           continue;
         }
         terminal[t][static_cast<std::int64_t>(i)] = r.terminated ? 1.0 : 0.0;
         ended[t][static_cast<std::int64_t>(i)] = 1.0;
         if (!r.terminated) {  // the time limit: the state still has a future worth V
-          observer.write_next(envs_.final_observations()[i],
-                              {next_signal.data_ptr<float>(), static_cast<std::size_t>(width)},
+          const std::unique_ptr<BaselineInputs> final_inputs = inputs_[i]->clone();
+          final_inputs->observe(envs_.final_observations()[i]);
+          final_inputs->write({next_signal.data_ptr<float>(), static_cast<std::size_t>(width)},
                               {next_features.data_ptr<float>(), static_cast<std::size_t>(feats)});
           bootstrap[t][static_cast<std::int64_t>(i)] = ppo_.value(next_signal, next_features)[0];
         }
@@ -197,7 +202,7 @@ class LongRun {
         stats.return_sum += track.return_;
         stats.length_sum += track.length;
         track = EpisodeTrack{};
-        observer.begin(r.observation);  // auto-reset: the next episode's first observation
+        begin_episode(i, r.observation);  // auto-reset: the next episode's first observation
       }
     }
     // V(s_{t+1}): the next row's value within an episode, the bootstrap where one ended.
@@ -206,7 +211,7 @@ class LongRun {
     {
       torch::Tensor last_signal = torch::empty({n, width}), last_features = torch::empty({n, feats});
       for (std::int64_t i = 0; i < n; ++i) {
-        observers_[static_cast<std::size_t>(i)].write(
+        inputs_[static_cast<std::size_t>(i)]->write(
             {last_signal.data_ptr<float>() + i * width, static_cast<std::size_t>(width)},
             {last_features.data_ptr<float>() + i * feats, static_cast<std::size_t>(feats)});
       }
@@ -221,7 +226,7 @@ class LongRun {
   }
 
   void end_iteration(const IterationStats& s, const learn::PpoMetrics& m, double env_steps_per_s, double update_s) {
-    const nlohmann::json info = long_policy_info(inputs_);
+    const nlohmann::json info = method_->policy_info();
     ppo_.save_policy(policy_file_, info);
     double eval_success = -1, eval_crash = -1;
     if (config_.eval_every > 0 && (iteration_ % config_.eval_every == 0 || iteration_ == config_.iterations)) {
@@ -257,7 +262,7 @@ class LongRun {
 
   std::pair<double, double> evaluate(const nlohmann::json& info) {
     auto policy = std::make_shared<const learn::Policy>(learn::Policy::load(policy_file_));
-    LongAgent agent(policy, "long:" + policy_file_.string(), rays_);
+    const BaselineAgent agent(method_->name(), policy, method_->name() + ":" + policy_file_.string(), rays_);
     EvalOptions eo;
     eo.episodes = config_.eval_episodes;
     eo.seed = derive_seed(options_.seed, 4);  // the same episodes every time: comparable points on the curve
@@ -316,13 +321,13 @@ class LongRun {
       returns.push_back(std::stod(f.at(3)));
     }
     if (steps.size() < 2) return;
-    plot_series(options_.out / "learning_curve.png", "LONG: training episodes ending in each iteration",
+    plot_series(options_.out / "learning_curve.png", method_->name() + ": training episodes ending in each iteration",
                 "environment steps (thousands)", steps, {"success", "crash", "time limit"}, {success, crash, timeout});
-    plot_series(options_.out / "learning_returns.png", "LONG: mean episode return per iteration",
+    plot_series(options_.out / "learning_returns.png", method_->name() + ": mean episode return per iteration",
                 "environment steps (thousands)", steps, {"return"}, {returns});
   }
 
-  const LongTrainingConfig& config_;
+  const BaselineTrainingConfig& config_;
   const Scenario& scenario_;
   const TrainOptions& options_;
   torch::Device device_;
@@ -330,11 +335,14 @@ class LongRun {
   std::filesystem::path policy_file_, best_file_;
   NavEnv prototype_;
   int rays_;
-  LongInputs inputs_;
+  std::unique_ptr<BaselineMethod> method_;
+  learn::ObservationShape shape_;
+  ObservationEncoding encoding_;  ///< the action-to-command mapping
   learn::Ppo ppo_;
   Rng rng_;
   VecEnv envs_;
-  std::vector<LongObserver> observers_;
+  std::vector<std::unique_ptr<BaselineInputs>> inputs_;
+  std::vector<std::unique_ptr<BaselineReward>> rewards_;
   std::vector<EpisodeTrack> tracks_;
   int rounds_;
 
@@ -351,11 +359,12 @@ class LongRun {
 
 }  // namespace
 
-TrainSummary train_long(const LongTrainingConfig& config, const Scenario& scenario, const TrainOptions& options) {
+TrainSummary train_baseline(const BaselineTrainingConfig& config, const Scenario& scenario,
+                            const TrainOptions& options) {
   Scenario training = scenario;
-  training.env.end_on_crash = true;  // Long et al.: a collision ends the robot's episode
+  training.env.end_on_crash = true;  // a collision ends the episode, as in evaluation
   training.env.restore_pose_on_crash = true;
-  LongRun run(config, training, options);
+  BaselineRun run(config, training, options);
   return run.train();
 }
 

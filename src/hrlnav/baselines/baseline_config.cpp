@@ -1,4 +1,4 @@
-#include "hrlnav/baselines/long_config.hpp"
+#include "hrlnav/baselines/baseline_config.hpp"
 
 #include <filesystem>
 #include <stdexcept>
@@ -10,7 +10,39 @@
 
 namespace hrlnav {
 
-LongTrainingConfig parse_long_config(const std::string& yaml_text, const std::string& source) {
+std::unique_ptr<BaselineMethod> BaselineTrainingConfig::make_method(const RobotConfig& robot) const {
+  if (method == "long") {
+    LongSettings s = long_settings;
+    s.encoding.robot = robot;
+    return std::make_unique<LongMethod>(s);
+  }
+  GringSettings s = gring_settings;
+  s.encoding.robot = robot;
+  return std::make_unique<GringMethod>(s);
+}
+
+namespace {
+
+/// Reads the keys of `node` into the doubles they name, each within [0, max].
+void read_weights(const YamlReader& r, const YAML::Node& node, const std::string& key,
+                  std::initializer_list<std::pair<const char*, double*>> fields, double max = 1e6) {
+  std::set<std::string> names;
+  for (const auto& [name, _] : fields) names.insert(name);
+  r.only_keys(node, key, names);
+  for (const auto& [name, value] : fields) {
+    if (!node[name]) continue;
+    const std::string path = key + "." + name;
+    const double v = r.number(node[name], path);
+    if (!(v >= 0.0 && v <= max)) r.fail(path, "must be in [0, " + std::to_string(max) + "]");
+    *value = v;
+  }
+}
+
+}  // namespace
+
+BaselineTrainingConfig parse_baseline_config(const std::string& method, const std::string& yaml_text,
+                                             const std::string& source) {
+  if (method != "long" && method != "gring") throw std::invalid_argument("unknown baseline '" + method + "'");
   const YamlReader r(source);
   YAML::Node root;
   try {
@@ -20,8 +52,9 @@ LongTrainingConfig parse_long_config(const std::string& yaml_text, const std::st
   }
   if (!root.IsMap()) r.fail("", "expected a mapping of settings");
   r.only_keys(root, "", {"ppo", "reward", "inputs", "schedule", "env", "eval", "threads"});
-  LongTrainingConfig c;
+  BaselineTrainingConfig c;
   c.source = source;
+  c.method = method;
   const auto positive = [&](const YAML::Node& n, const std::string& key) {
     const int v = r.integer(n, key);
     if (v < 1) r.fail(key, "must be at least 1");
@@ -62,19 +95,39 @@ LongTrainingConfig parse_long_config(const std::string& yaml_text, const std::st
     }
   }
   if (const YAML::Node n = root["reward"]) {
-    r.only_keys(n, "reward", {"arrival", "collision", "progress", "rotation", "rotation_threshold_share"});
-    LongReward& w = c.reward;
-    if (n["arrival"]) w.arrival = in_range(n["arrival"], "reward.arrival", 0.0, 1e6);
-    if (n["collision"]) w.collision = in_range(n["collision"], "reward.collision", 0.0, 1e6);
-    if (n["progress"]) w.progress = in_range(n["progress"], "reward.progress", 0.0, 1e6);
-    if (n["rotation"]) w.rotation = in_range(n["rotation"], "reward.rotation", 0.0, 1e6);
-    if (n["rotation_threshold_share"])
-      w.rotation_threshold_share = in_range(n["rotation_threshold_share"], "reward.rotation_threshold_share", 0.0, 1.0);
+    if (method == "long") {
+      LongReward& w = c.long_settings.reward;
+      read_weights(r, n, "reward",
+                   {{"arrival", &w.arrival},
+                    {"collision", &w.collision},
+                    {"progress", &w.progress},
+                    {"rotation", &w.rotation},
+                    {"rotation_threshold_share", &w.rotation_threshold_share}});
+      if (w.rotation_threshold_share > 1.0) r.fail("reward.rotation_threshold_share", "must be in [0, 1]");
+    } else {
+      GringReward& w = c.gring_settings.reward;
+      read_weights(r, n, "reward",
+                   {{"goal", &w.goal},
+                    {"approach", &w.approach},
+                    {"withdrawal", &w.withdrawal},
+                    {"obstacle_margin", &w.obstacle_margin},
+                    {"collision", &w.collision},
+                    {"pedestrian", &w.pedestrian},
+                    {"pedestrian_radius", &w.pedestrian_radius},
+                    {"still_forgiveness_s", &w.still_forgiveness_s},
+                    {"standing", &w.standing},
+                    {"turning_on_spot", &w.turning_on_spot}});
+    }
   }
   if (const YAML::Node n = root["inputs"]) {
-    r.only_keys(n, "inputs", {"frames"});
-    if (n["frames"]) c.frames = positive(n["frames"], "inputs.frames");
-    if (c.frames > 16) r.fail("inputs.frames", "must be at most 16");
+    if (method == "long") {
+      r.only_keys(n, "inputs", {"frames"});
+      if (n["frames"]) c.long_settings.frames = positive(n["frames"], "inputs.frames");
+      if (c.long_settings.frames > 16) r.fail("inputs.frames", "must be at most 16");
+    } else {
+      r.only_keys(n, "inputs", {"resolution"});
+      if (n["resolution"]) c.gring_settings.resolution = in_range(n["resolution"], "inputs.resolution", 1e-4, 1.0);
+    }
   }
   if (const YAML::Node n = root["schedule"]) {
     r.only_keys(n, "schedule", {"iterations", "steps_per_iteration"});
@@ -107,9 +160,9 @@ LongTrainingConfig parse_long_config(const std::string& yaml_text, const std::st
   return c;
 }
 
-LongTrainingConfig load_long_config(const std::string& name) {
-  const std::filesystem::path file = config_file("long", name);
-  return parse_long_config(read_file(file), file.string());
+BaselineTrainingConfig load_baseline_config(const std::string& method, const std::string& name) {
+  const std::filesystem::path file = config_file(method, name);
+  return parse_baseline_config(method, read_file(file), file.string());
 }
 
 }  // namespace hrlnav
