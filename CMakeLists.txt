@@ -61,6 +61,20 @@ if(HRLNAV_PYTHON AND NOT HRLNAV_SANITIZE)
   endif()
 endif()
 
+# Evaluation over MPI ranks (src/hrlnav/distributed): with Debian's OpenMPI, not in
+# sanitizer builds (OpenMPI's own allocations read as leaks there).
+option(HRLNAV_MPI "build the MPI parts (mpirun -n N hrlnav eval ...) when OpenMPI is found" ON)
+set(HRLNAV_HAVE_MPI OFF)
+if(HRLNAV_MPI AND NOT HRLNAV_SANITIZE)
+  set(MPI_CXX_SKIP_MPICXX ON)  # the C API; no deprecated C++ bindings
+  find_package(MPI COMPONENTS CXX)
+  if(MPI_CXX_FOUND)
+    set(HRLNAV_HAVE_MPI ON)
+  else()
+    message(STATUS "hrlnav: no MPI evaluation (needs libopenmpi-dev)")
+  endif()
+endif()
+
 # Reproducible floating point: the determinism test pins a trajectory hash, so the
 # compiler must not fuse multiply-adds differently between builds.
 add_compile_options(-ffp-contract=off)
@@ -83,6 +97,9 @@ add_subdirectory(src/hrlnav/render)
 add_subdirectory(src/hrlnav/report)
 add_subdirectory(src/hrlnav/skills)
 add_subdirectory(src/hrlnav/baselines)
+if(HRLNAV_HAVE_MPI)
+  add_subdirectory(src/hrlnav/distributed)
+endif()
 add_subdirectory(src/hrlnav/hierarchy)
 add_subdirectory(src/hrlnav/ros_bridge)
 add_subdirectory(bench)

@@ -90,6 +90,12 @@ add_test(NAME cli.sim_deploy_missing_file COMMAND hrlnav sim --scenario mall --a
 set_tests_properties(cli.sim_deploy_missing_file PROPERTIES PASS_REGULAR_EXPRESSION "/nonexistent/robot.yaml")
 hrlnav_test(deploy SOURCES deploy/deployment_profile_test.cpp DEPS hrlnav::deploy)
 hrlnav_test(ros_bridge SOURCES ros_bridge/controller_core_test.cpp DEPS hrlnav::ros_bridge)
+if(HRLNAV_HAVE_MPI)
+  # Two local ranks over loopback: the same files as one process; a killed rank fails the run.
+  add_test(NAME mpi.eval COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/distributed/mpi_eval.sh $<TARGET_FILE:hrlnav>
+    ${MPIEXEC_EXECUTABLE} ${CMAKE_CURRENT_BINARY_DIR}/mpi_eval)
+  set_tests_properties(mpi.eval PROPERTIES PASS_REGULAR_EXPRESSION "identical to one process" TIMEOUT 300)
+endif()
 hrlnav_test(learn SOURCES learn/runtime_test.cpp learn/tanh_gaussian_test.cpp learn/networks_test.cpp learn/replay_buffer_test.cpp
   learn/sac_test.cpp learn/ppo_test.cpp learn/policy_file_test.cpp DEPS hrlnav::learn)
 hrlnav_test(skills SOURCES skills/skill_vector_test.cpp skills/training_config_test.cpp skills/skill_trainer_test.cpp

@@ -1,13 +1,19 @@
 // hrlnav eval --agent SPEC --scenario NAME|FILE --episodes N --seed S --jobs J --out DIR [--json]
+// Under an MPI launcher (mpirun -n R hrlnav eval ...), the episodes are split over the
+// ranks and rank 0 writes and prints the merged result, the same as one process's.
 #include <fmt/core.h>
 
 #include <algorithm>
 #include <memory>
+#include <optional>
 #include <thread>
 
 #include "commands.hpp"
 #include "episode_options.hpp"
 #include "hrlnav/eval/evaluation.hpp"
+#ifdef HRLNAV_HAVE_MPI
+#include "hrlnav/distributed/distributed_eval.hpp"
+#endif
 
 namespace hrlnav::cli {
 
@@ -44,7 +50,17 @@ void add_eval_command(CLI::App& app) {
                  args->jobs > 0 ? args->jobs : static_cast<int>(std::max(1U, std::thread::hardware_concurrency())));
     options.progress = !args->quiet;
     options.route = profile.route;
-    const EvalRun run = evaluate(scenario, *agent, options);
+    std::optional<EvalRun> evaluated;
+#ifdef HRLNAV_HAVE_MPI
+    std::optional<MpiSession> mpi;
+    if (MpiSession::launched_with_ranks()) {
+      mpi.emplace();
+      evaluated = evaluate_distributed(scenario, *agent, options, *mpi);
+      if (!mpi->root()) return;  // the root writes and prints the merged run
+    }
+#endif
+    if (!evaluated) evaluated = evaluate(scenario, *agent, options);
+    const EvalRun& run = *evaluated;
     const EvalSummary s = summarize(run);
     if (!args->out.empty()) write_eval(run, s, args->out);
     if (args->json) {
@@ -52,7 +68,7 @@ void add_eval_command(CLI::App& app) {
       return;
     }
     fmt::print("{} / {}: {} episodes in {:.1f} s ({} jobs)\n", run.scenario, run.agent, s.episodes, run.wall_time_s,
-               options.jobs);
+               run.options.jobs);
     fmt::print("  success    {:5.1f} %  [{:.1f}, {:.1f}]\n", 100 * s.success.value, 100 * s.success.lo,
                100 * s.success.hi);
     fmt::print("  collision  {:5.1f} %  [{:.1f}, {:.1f}]", 100 * s.collision.value, 100 * s.collision.lo,

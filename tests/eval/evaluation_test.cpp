@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <memory>
@@ -11,6 +12,7 @@
 #include "hrlnav/agents/deployment_layers.hpp"
 #include "hrlnav/core/atomic_file.hpp"
 #include "hrlnav/core/file_reading.hpp"
+#include "hrlnav/eval/record_codec.hpp"
 
 namespace hrlnav {
 namespace {
@@ -128,6 +130,42 @@ TEST(Evaluate, SameFilesForOneOrTwoJobs) {
   const std::string csv = slurp(dirs[0] / "episodes.csv");
   EXPECT_NE(csv.find("collision"), std::string::npos);  // straight into the kiosk
   for (const auto& d : dirs) fs::remove_all(d);
+}
+
+TEST(Evaluate, ShardsRunTheirEpisodesAndTheirRecordsRoundTripExactly) {
+  const Scenario mall = resolve_scenario("mall");
+  const testing::ExplainingAgent agent;
+  EvalOptions o;
+  o.episodes = 5;
+  o.seed = 11;
+  o.progress = false;
+  const EvalRun whole = evaluate(mall, agent, o);
+  std::vector<EpisodeRecord> merged;
+  for (int shard = 0; shard < 2; ++shard) {
+    EvalOptions part = o;
+    part.shard_index = shard;
+    part.shard_count = 2;
+    const EvalRun run = evaluate(mall, agent, part);
+    ASSERT_EQ(run.episodes.size(), shard == 0 ? 3U : 2U);
+    for (const EpisodeRecord& r : run.episodes) EXPECT_EQ(r.episode % 2, shard);
+    // Through bytes and back, as between MPI ranks.
+    const std::vector<EpisodeRecord> decoded = decode_records(encode_records(run.episodes), "test");
+    merged.insert(merged.end(), decoded.begin(), decoded.end());
+  }
+  std::sort(merged.begin(), merged.end(), [](const auto& a, const auto& b) { return a.episode < b.episode; });
+  EvalRun rebuilt = whole;
+  rebuilt.episodes = merged;
+  EXPECT_EQ(summary_json(rebuilt, summarize(rebuilt)), summary_json(whole, summarize(whole)));
+  for (std::size_t k = 0; k < merged.size(); ++k) {
+    EXPECT_EQ(merged[k].trajectory, whole.episodes[k].trajectory) << k;
+    EXPECT_EQ(merged[k].explanations, whole.episodes[k].explanations) << k;
+    EXPECT_EQ(merged[k].result.path_length_m, whole.episodes[k].result.path_length_m) << k;
+  }
+  EXPECT_THROW((void)decode_records({0x01, 0x02}, "junk"), std::runtime_error);
+  EvalOptions bad = o;
+  bad.shard_index = 2;
+  bad.shard_count = 2;
+  EXPECT_THROW((void)evaluate(mall, agent, bad), std::invalid_argument);
 }
 
 /// One noise-free episode of `agent` (default: the explaining one) on `map` with one

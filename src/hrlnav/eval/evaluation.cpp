@@ -113,14 +113,19 @@ EvalRun evaluate(const Scenario& scenario, const Agent& agent, const EvalOptions
   run.scenario = scenario.name;
   run.scenario_source = scenario.source;
   run.options = options;
-  run.episodes.resize(static_cast<std::size_t>(options.episodes));
+  if (options.shard_count < 1 || options.shard_index < 0 || options.shard_index >= options.shard_count)
+    throw std::invalid_argument("evaluate: shard_index must be in [0, shard_count)");
+  std::vector<int> mine;
+  for (int k = options.shard_index; k < options.episodes; k += options.shard_count) mine.push_back(k);
+  run.episodes.resize(mine.size());
   const NavEnv prototype = scenario.make_env();
   const auto start = std::chrono::steady_clock::now();
-  ProgressLine progress("eval " + scenario.name + " " + agent.spec(), options.episodes, "episodes",
+  ProgressLine progress("eval " + scenario.name + " " + agent.spec(), static_cast<long>(mine.size()), "episodes",
                         options.progress ? stderr : nullptr);
   ThreadPool pool(std::max(1, options.jobs));
-  pool.parallel_for(options.episodes, [&](int k) {
-    run.episodes[static_cast<std::size_t>(k)] = run_recorded(prototype, agent, k, options);
+  pool.parallel_for(static_cast<int>(mine.size()), [&](int i) {
+    run.episodes[static_cast<std::size_t>(i)] =
+        run_recorded(prototype, agent, mine[static_cast<std::size_t>(i)], options);
     progress.advance();
   });
   progress.finish();

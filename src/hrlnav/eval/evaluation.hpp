@@ -51,6 +51,10 @@ struct EvalOptions {
   /// A global route on the scenario's map guides the agent (see RouteGuide); off:
   /// the paper's protocol, the agent sees only the goal.
   std::optional<RouteGuideConfig> route;
+  /// This process runs the episodes k with k % shard_count == shard_index (the others
+  /// run elsewhere, e.g. on other MPI ranks); 0 of 1: all of them.
+  int shard_index = 0;
+  int shard_count = 1;
 };
 
 struct EvalRun {
@@ -67,7 +71,8 @@ struct EvalRun {
   double wall_time_s = 0.0;
 };
 
-/// Runs the episodes; episode k uses derive_seed(options.seed, 0, k) (as `hrlnav sim`).
+/// Runs the episodes (of its shard); episode k uses derive_seed(options.seed, 0, k) (as
+/// `hrlnav sim`), so that where it runs changes nothing.
 EvalRun evaluate(const Scenario& scenario, const Agent& agent, const EvalOptions& options);
 
 /// A rate with its 95 % Wilson score interval.
