@@ -21,6 +21,7 @@
 #include "hrlnav/hierarchy/hrl_agent.hpp"
 #include "hrlnav/learn/ppo.hpp"
 #include "hrlnav/skills/skill_agent.hpp"
+#include "hrlnav/skills/training_config.hpp"
 #include "support/training_fixtures.hpp"
 
 namespace hrlnav {
@@ -206,6 +207,19 @@ TEST_F(LongFiles, AGringPolicyDrivesAndIsNotTakenForLong) {
   } catch (const InputError& e) {
     EXPECT_EQ(e.field(), "info.kind");
   }
+}
+
+TEST(BaselineConfig, EveryShippedBaselineConfigLoads) {
+  int loaded = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(configs_dir())) {
+    const std::string stem = entry.path().stem().string();
+    for (const std::string method : {"long", "gring"}) {
+      if (!stem.starts_with(method + "_")) continue;
+      EXPECT_NO_THROW((void)load_baseline_config(method, entry.path().string())) << entry.path();
+      ++loaded;
+    }
+  }
+  EXPECT_GE(loaded, 2);
 }
 
 TEST(BaselineConfig, GringsPresetHasItsReferenceSettings) {

@@ -118,6 +118,26 @@ TEST(SkillTrainer, ArrivalCreditIsPaidWhenConfigured) {
   EXPECT_NEAR(returns[1] - returns[0], success[0] * 15 * 0.2 * 0.5 / (1 - 0.99), 1e-3 * returns[1]);
 }
 
+TEST(SkillTrainer, ACrashPaysThePenaltiesItEscapesWhenConfigured) {
+  // Random driving with only a discomfort weight: the same episodes and crashes either
+  // way, and every crash preceded by discomfort now costs its rate / (1 - gamma) more.
+  double returns[2] = {0, 0}, crashes[2] = {0, 0};
+  for (int i = 0; i < 2; ++i) {
+    TrainingConfig c = testing::tiny_training(1);
+    c.steps_per_epoch = c.warmup_steps = 400;
+    c.skill_low = c.skill_high = {0, 0, 0, 0, 0.2};
+    c.crash_pays_penalties = i == 1;
+    const std::vector<double> row = first_epoch_of(c, small_room(), "crash_price", {4, 7});
+    returns[i] = row[0];
+    crashes[i] = row[1];
+  }
+  ASSERT_GT(crashes[0], 0.0) << "random driving in the room must crash for the test to mean anything";
+  EXPECT_DOUBLE_EQ(crashes[1], crashes[0]);
+  // At least one crash came out of the discomfort zone, where the rate is at least
+  // w_discomfort * a small depth; each such crash costs 15 * rate / 0.01.
+  EXPECT_LT(returns[1], returns[0] - 1.0);
+}
+
 TEST(SkillTrainer, WithoutEndingEpisodesAtACrashTheRobotIsPutBackAndDrivesOn) {
   // Uniform random actions in a cluttered room: with the reference's rule some episodes
   // end at a crash before their 40 steps; without it, all run their 40 steps and the
@@ -238,7 +258,8 @@ std::vector<std::string> learning_columns(const std::filesystem::path& csv) {
 
 TEST(SkillTrainer, ARunStoppedAnywhereAndResumedIsTheRunThatWasNotStopped) {
   TrainingConfig c = tiny(4);
-  c.steps_per_epoch = 400;  // episodes of up to 40 steps run across the stop
+  c.crash_pays_penalties = true;  // its per-episode state must survive the stops too
+  c.steps_per_epoch = 400;        // episodes of up to 40 steps run across the stop
   c.updates_per_epoch = 30;
   TrainOptions whole;
   whole.out = fresh_dir("exact_whole");

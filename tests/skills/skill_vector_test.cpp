@@ -57,6 +57,16 @@ TEST(SkillReward, WeighsEachTermAsTheReference) {
   EXPECT_NEAR(skill_reward(t, w, 10.0), -2.0, 1e-12);
 }
 
+TEST(SkillReward, ThePenaltyRateIsTheRotationAndDiscomfortTermsWeighted) {
+  RewardTerms t;
+  t.rotation = 0.25;
+  t.discomfort = 0.5;
+  t.forward = 0.5;
+  t.progress = 0.1;
+  EXPECT_DOUBLE_EQ(skill_penalty_rate(t, {0.2, 0.2, 0.2, 0.1, 0.2}), 0.1 * 0.25 + 0.2 * 0.5);
+  EXPECT_DOUBLE_EQ(skill_penalty_rate(t, {0.2, 0.2, 0.2, 0.0, 0.0}), 0.0);
+}
+
 TEST(SkillReward, ArrivalCreditIsPaidOnlyOnSuccessAndScalesWithTheForwardWeight) {
   RewardTerms t;
   t.forward = 0.5;

@@ -53,6 +53,8 @@ TEST(TrainingConfig, EveryDocumentedConfigLoads) {
   for (const auto& dir : {docs, root / "configs"}) {
     for (const auto& entry : std::filesystem::directory_iterator(dir)) {
       if (entry.path().extension() != ".yaml") continue;
+      const std::string stem = entry.path().stem().string();
+      if (stem.starts_with("long_") || stem.starts_with("gring_")) continue;  // the baselines' (baselines_test)
       const std::string phase = entry.path().stem().string().starts_with("high") ? "high" : "low";
       EXPECT_NO_THROW((void)load_training_config(phase, entry.path().string())) << entry.path();
       ++loaded;

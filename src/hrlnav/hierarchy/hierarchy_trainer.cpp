@@ -45,7 +45,7 @@ class HighLevelTask : public TrainingTask {
     return twists_from_actions(encoding_, low_->act(signal, low_features));  // no gradients, deterministic
   }
 
-  double reward(int, const StepResult& step) const override {
+  double reward(int, const StepResult& step) override {
     return step_reward(step.info.success, step.info.crash, crash_.cost);
   }
   bool terminal(const StepResult& step) const override { return step.info.success || (crash_.ends && step.info.crash); }

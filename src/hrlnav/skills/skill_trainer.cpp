@@ -19,7 +19,10 @@ namespace {
 class SkillTask : public TrainingTask {
  public:
   SkillTask(const TrainingConfig& config, const NavEnvConfig& env)
-      : config_(config), skills_(static_cast<std::size_t>(config.envs)), eval_skill_(parse_skill(config.eval_skill)) {
+      : config_(config),
+        skills_(static_cast<std::size_t>(config.envs)),
+        penalty_rates_(static_cast<std::size_t>(config.envs), 0.0),
+        eval_skill_(parse_skill(config.eval_skill)) {
     encoding_.robot = env.robot;
     rays_ = env.lidar.rays;
     arrival_credit_ = config.arrival_credit ? env.robot.v_max / (1.0 - config.sac.gamma) : 0.0;
@@ -36,12 +39,25 @@ class SkillTask : public TrainingTask {
 
   void begin_episode(int env, Rng& rng) override {
     skills_[static_cast<std::size_t>(env)] = random_skill(rng, config_.skill_low, config_.skill_high);
+    penalty_rates_[static_cast<std::size_t>(env)] = 0.0;
   }
 
-  nlohmann::json episode_state(int env) const override { return skills_[static_cast<std::size_t>(env)]; }
+  // The skill vector alone (as before the crash price), or with the penalty rate.
+  nlohmann::json episode_state(int env) const override {
+    const auto i = static_cast<std::size_t>(env);
+    if (!config_.crash_pays_penalties) return skills_[i];
+    return {{"skill", skills_[i]}, {"penalty_rate", penalty_rates_[i]}};
+  }
   void restore_episode_state(int env, const nlohmann::json& state, const std::string& source) override {
+    const auto i = static_cast<std::size_t>(env);
     try {
-      skills_[static_cast<std::size_t>(env)] = state.get<SkillVector>();
+      if (state.is_object()) {
+        skills_[i] = state.at("skill").get<SkillVector>();
+        penalty_rates_[i] = state.at("penalty_rate").get<double>();
+      } else {
+        skills_[i] = state.get<SkillVector>();
+        penalty_rates_[i] = 0.0;
+      }
     } catch (const nlohmann::json::exception&) {
       throw InputError(source, "state.envs.task", "expected the episode's skill vector (5 numbers)");
     }
@@ -57,8 +73,18 @@ class SkillTask : public TrainingTask {
     return twists_from_actions(encoding_, actions);
   }
 
-  double reward(int env, const StepResult& step) const override {
-    return skill_reward(step.terms, skills_[static_cast<std::size_t>(env)], config_.reward_scale, arrival_credit_);
+  double reward(int env, const StepResult& step) override {
+    const auto i = static_cast<std::size_t>(env);
+    double r = skill_reward(step.terms, skills_[i], config_.reward_scale, arrival_credit_);
+    if (!config_.crash_pays_penalties) return r;
+    // A crash step's own discomfort reads 0 (the scan is inside the footprint): the
+    // rate it escapes is the one of the step before.
+    if (step.terms.crash > 0.0 && step.terminated) {
+      r -= config_.reward_scale * penalty_rates_[i] / (1.0 - config_.sac.gamma);
+    } else {
+      penalty_rates_[i] = skill_penalty_rate(step.terms, skills_[i]);
+    }
+    return r;
   }
 
   const learn::GoalRelabelling* relabelling() const override { return relabelling_ ? &*relabelling_ : nullptr; }
@@ -77,6 +103,8 @@ class SkillTask : public TrainingTask {
   int rays_ = 0;
   double arrival_credit_ = 0.0;
   std::vector<SkillVector> skills_;
+  /// Per environment, the penalty rate of its last step that was no crash.
+  std::vector<double> penalty_rates_;
   SkillVector eval_skill_;
   std::optional<learn::GoalRelabelling> relabelling_;
 };

@@ -49,6 +49,10 @@ SkillVector parse_skill(const std::string& text) {
                               "': expected goal-oriented, socially-aware, safe, mild or w=a,b,c,d,e");
 }
 
+double skill_penalty_rate(const RewardTerms& t, const SkillVector& w) {
+  return w[3] * t.rotation + w[4] * t.discomfort;
+}
+
 double skill_reward(const RewardTerms& t, const SkillVector& w, double scale, double arrival_credit) {
   return scale * (t.success * (1.0 + w[2] * arrival_credit) - w[0] * t.crash + w[1] * t.progress + w[2] * t.forward -
                   w[3] * t.rotation - w[4] * t.discomfort);

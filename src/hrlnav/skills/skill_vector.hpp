@@ -34,4 +34,8 @@ SkillVector parse_skill(const std::string& text);
 double skill_reward(const RewardTerms& terms, const SkillVector& skill, double scale = 15.0,
                     double arrival_credit = 0.0);
 
+/// The per-step penalties of `terms` under `skill`, unscaled: w_rotation * w^2 +
+/// w_discomfort * p (what a crash that ends the episode stops paying).
+double skill_penalty_rate(const RewardTerms& terms, const SkillVector& skill);
+
 }  // namespace hrlnav

@@ -112,13 +112,15 @@ TrainingConfig parse_training_config(const std::string& yaml_text, const std::st
     if (n["save_with_checkpoint"]) c.save_replay = r.boolean(n["save_with_checkpoint"], "replay.save_with_checkpoint");
   }
   if (const YAML::Node n = root["env"]) {
-    r.only_keys(
-        n, "env",
-        {"envs", "scenario", "reward_scale", "arrival_credit", "crash_cost", "crash_ends_episode", "goal_curriculum"});
+    r.only_keys(n, "env",
+                {"envs", "scenario", "reward_scale", "arrival_credit", "crash_cost", "crash_ends_episode",
+                 "crash_pays_penalties", "goal_curriculum"});
     if (n["envs"]) c.envs = positive(n["envs"], "env.envs");
     if (n["scenario"]) c.scenario = r.text(n["scenario"], "env.scenario");
     if (n["reward_scale"]) c.reward_scale = in_range(n["reward_scale"], "env.reward_scale", 1e-6, 1e6);
     if (n["arrival_credit"]) c.arrival_credit = r.boolean(n["arrival_credit"], "env.arrival_credit");
+    if (n["crash_pays_penalties"])
+      c.crash_pays_penalties = r.boolean(n["crash_pays_penalties"], "env.crash_pays_penalties");
     if (n["crash_cost"]) c.crash_cost = in_range(n["crash_cost"], "env.crash_cost", 0.0, 1e6);
     if (n["crash_ends_episode"]) c.crash_ends_episode = r.boolean(n["crash_ends_episode"], "env.crash_ends_episode");
     if (const YAML::Node g = n["goal_curriculum"])

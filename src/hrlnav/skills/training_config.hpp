@@ -39,6 +39,12 @@ struct TrainingConfig {
   /// Phase 1: success also pays the forward term the episode forgoes by ending,
   /// w_forward * v_max / (1 - gamma) (skill_reward). Off in the reference.
   bool arrival_credit = false;
+  /// Phase 1: a crash that ends the episode also pays the per-step penalties it escapes,
+  /// scale * (w_rotation * w^2 + w_discomfort * p) / (1 - gamma) at the rate of the step
+  /// before it, so that crashing is never a cheaper way out than staying (our
+  /// extension; off in the reference, where a crash costs at most 15 * 0.2 and one step
+  /// in the discomfort zone as much; docs/TRAINING.md).
+  bool crash_pays_penalties = false;
   /// Phase 2: a crash step costs this much on top of its -1, so that the high level
   /// learns that a crash (forgiven in training, a failure in evaluation) is worse
   /// than a slow step. 0 in the reference, which prices a crash only by lost time.

@@ -44,7 +44,8 @@ class TrainingTask {
   /// Robot commands from the policy's actions [N, A] in [-1, 1], given the batch's inputs.
   virtual std::vector<Twist> commands(const torch::Tensor& actions, const torch::Tensor& signal,
                                       const torch::Tensor& features) = 0;
-  virtual double reward(int env, const StepResult& step) const = 0;
+  /// Called once per step, in order: a task may keep per-episode state for it.
+  virtual double reward(int env, const StepResult& step) = 0;
   /// Whether the step ends the task (no bootstrapping); truncation is never terminal.
   virtual bool terminal(const StepResult& step) const { return step.terminated; }
   virtual const learn::GoalRelabelling* relabelling() const { return nullptr; }
