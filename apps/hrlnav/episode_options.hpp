@@ -11,7 +11,6 @@
 #include <vector>
 
 #include "hrlnav/deploy/deployment_profile.hpp"
-#include "hrlnav/hierarchy/hrl_agent.hpp"
 #include "hrlnav/scenario/scenario.hpp"
 #include "option_checks.hpp"
 
@@ -34,15 +33,13 @@ struct EpisodeOptions {
   Scenario load_scenario(const DeploymentProfile& profile) const {
     Scenario s = resolve_scenario(scenario, map_path);
     if (!crowd.empty()) s.crowd_model = crowd;
-    if (profile.layers.back_up)
-      s.env.robot.reverse_max = std::max(s.env.robot.reverse_max, profile.layers.back_up->speed);
+    s.env.robot = deployed_robot(s.env.robot, profile);
     return s;
   }
 
   /// The agent, made for the scenario's robot and sensor, behind the profile's layers.
   std::unique_ptr<Agent> make_agent_for(const Scenario& s, const DeploymentProfile& profile) const {
-    const AgentContext context{s.env.robot, s.env.lidar};
-    return with_layers(make_navigation_agent(agent, context), profile.layers, context);
+    return make_deployed_agent(agent, {s.env.robot, s.env.lidar}, profile);
   }
 };
 
@@ -57,7 +54,8 @@ inline void add_episode_options(CLI::App* cmd, EpisodeOptions& o) {
       ->check(CLI::ExistingDirectory);
   cmd->add_option(
          "--agent", o.agent,
-         "agent spec: idle, random, straight, dwa[:key=value,...], skill:POLICY.pt:SKILL, hrl:HIGH.pt[:LOW.pt]")
+         "agent spec: idle, random, straight, dwa[:key=value,...], skill:POLICY.pt:SKILL, hrl:HIGH.pt[:LOW.pt], "
+         "long:POLICY.pt, gring:POLICY.pt")
       ->capture_default_str();
   cmd->add_option("--episodes", o.episodes, "number of episodes")
       ->check(CLI::Range(1, kMaxEpisodes))

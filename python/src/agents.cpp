@@ -7,7 +7,6 @@
 #include "conversions.hpp"
 #include "hrlnav/agents/deployment_layers.hpp"
 #include "hrlnav/deploy/deployment_profile.hpp"
-#include "hrlnav/hierarchy/hrl_agent.hpp"
 
 namespace hrlnav::python {
 
@@ -28,10 +27,9 @@ class PyAgent {
       const Scenario s = scenario_from(*scenario, map_path);
       context = {s.env.robot, s.env.lidar};
     }
-    if (profile.layers.back_up)
-      context.robot.reverse_max = std::max(context.robot.reverse_max, profile.layers.back_up->speed);
+    context.robot = deployed_robot(context.robot, profile);
     rays_ = context.lidar.rays;
-    agent_ = with_layers(make_navigation_agent(spec, context), profile.layers, context);
+    agent_ = make_deployed_agent(spec, context, profile);
   }
 
   std::string spec() const { return agent_->spec(); }

@@ -101,7 +101,7 @@ Scenario scenario_from(const std::string& name_or_file, const std::vector<std::s
                        const std::optional<std::string>& crowd) {
   Scenario s = resolve_scenario(name_or_file, MapSearchPath(map_path.begin(), map_path.end()));
   if (crowd) {
-    if (std::find(kCrowdModelNames.begin(), kCrowdModelNames.end(), *crowd) == kCrowdModelNames.end())
+    if (!is_crowd_model(*crowd))
       throw std::invalid_argument("crowd: unknown crowd model '" + *crowd + "' (orca, social-force)");
     s.crowd_model = *crowd;
   }

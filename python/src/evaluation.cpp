@@ -7,7 +7,6 @@
 #include "hrlnav/agents/deployment_layers.hpp"
 #include "hrlnav/deploy/deployment_profile.hpp"
 #include "hrlnav/eval/evaluation.hpp"
-#include "hrlnav/hierarchy/hrl_agent.hpp"
 
 namespace hrlnav::python {
 
@@ -55,10 +54,9 @@ py::dict evaluate_agent(const std::string& agent_spec, const std::string& scenar
   if (jobs < 1) throw std::invalid_argument("evaluate: jobs must be at least 1");
   const DeploymentProfile profile = load_deployment_profile(deploy, settings);
   Scenario scenario = scenario_from(scenario_name, map_path, crowd);
-  if (profile.layers.back_up)
-    scenario.env.robot.reverse_max = std::max(scenario.env.robot.reverse_max, profile.layers.back_up->speed);
-  const AgentContext context{scenario.env.robot, scenario.env.lidar};
-  const std::unique_ptr<Agent> agent = with_layers(make_navigation_agent(agent_spec, context), profile.layers, context);
+  scenario.env.robot = deployed_robot(scenario.env.robot, profile);
+  const std::unique_ptr<Agent> agent =
+      make_deployed_agent(agent_spec, {scenario.env.robot, scenario.env.lidar}, profile);
   EvalOptions options;
   options.episodes = episodes;
   options.seed = seed;

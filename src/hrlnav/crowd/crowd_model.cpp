@@ -1,5 +1,6 @@
 #include "hrlnav/crowd/crowd_model.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -46,6 +47,10 @@ std::vector<Vec2> OrcaCrowd::velocities(const std::vector<CrowdAgent>& agents, c
         orca_velocity(a.position, a.velocity, a.radius, a.preferred_velocity, a.max_speed, neighbours_, walls_, params);
   }
   return out;
+}
+
+bool is_crowd_model(const std::string& name) {
+  return std::find(kCrowdModelNames.begin(), kCrowdModelNames.end(), name) != kCrowdModelNames.end();
 }
 
 std::unique_ptr<CrowdModel> make_crowd_model(const std::string& name) {

@@ -60,6 +60,9 @@ class OrcaCrowd : public CrowdModel {
 /// The crowd models by name, for scenario files and the command line.
 inline const std::array<std::string, 2> kCrowdModelNames = {"orca", "social-force"};
 
+/// Whether `name` is one of kCrowdModelNames.
+bool is_crowd_model(const std::string& name);
+
 /// The model called `name` with its default parameters; std::invalid_argument naming
 /// the name and the choices otherwise.
 std::unique_ptr<CrowdModel> make_crowd_model(const std::string& name);

@@ -1,5 +1,9 @@
 #include "hrlnav/deploy/deployment_profile.hpp"
 
+#include <algorithm>
+
+#include "hrlnav/hierarchy/hrl_agent.hpp"
+
 #include <yaml-cpp/yaml.h>
 
 #include <set>
@@ -208,6 +212,16 @@ DeploymentProfile load_deployment_profile(const std::string& name, const std::ve
   }
   profile.source = name + " with " + applied;
   return profile;
+}
+
+RobotConfig deployed_robot(RobotConfig robot, const DeploymentProfile& profile) {
+  if (profile.layers.back_up) robot.reverse_max = std::max(robot.reverse_max, profile.layers.back_up->speed);
+  return robot;
+}
+
+std::unique_ptr<Agent> make_deployed_agent(const std::string& spec, const AgentContext& context,
+                                           const DeploymentProfile& profile) {
+  return with_layers(make_navigation_agent(spec, context), profile.layers, context);
 }
 
 }  // namespace hrlnav

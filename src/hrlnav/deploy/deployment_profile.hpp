@@ -12,6 +12,7 @@
 // A layer that is absent, or `false`, is off; `{}` or `true` is on with its defaults.
 // "none" is no layer (the paper's protocol); "full" is the stack behind our best
 // deployment results (docs/RESULTS.md).
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -40,5 +41,14 @@ DeploymentProfile parse_deployment_profile(const std::string& yaml_text, const s
 /// sets one value (turning the layer on if it was off), "LAYER=off" / "LAYER=on" turns
 /// a layer off / on with its defaults. Errors name the file or the setting.
 DeploymentProfile load_deployment_profile(const std::string& name, const std::vector<std::string>& settings = {});
+
+/// The robot as the profile drives it: a back-up layer needs the base to reverse at its
+/// speed (for the simulated robot and for what the agent is told alike).
+RobotConfig deployed_robot(RobotConfig robot, const DeploymentProfile& profile);
+
+/// The agent `spec` (any make_navigation_agent spec) behind the profile's layers, for a
+/// robot and sensor `context` (its robot already deployed_robot's).
+std::unique_ptr<Agent> make_deployed_agent(const std::string& spec, const AgentContext& context,
+                                           const DeploymentProfile& profile);
 
 }  // namespace hrlnav

@@ -7,7 +7,6 @@
 #include <stdexcept>
 
 #include "hrlnav/deploy/deployment_profile.hpp"
-#include "hrlnav/hierarchy/hrl_agent.hpp"
 #include "hrlnav/planning/route_guide.hpp"
 
 namespace hrlnav::ros_bridge {
@@ -97,11 +96,8 @@ ControllerCore::ControllerCore(const ControllerSettings& settings) : impl_(std::
     throw std::invalid_argument("controller: occupied_threshold must be in [1, 100]");
   }
   impl_->settings = settings;
-  const DeploymentLayers& layers = impl_->profile.layers;
-  if (layers.back_up) {
-    impl_->context.robot.reverse_max = std::max(impl_->context.robot.reverse_max, layers.back_up->speed);
-  }
-  impl_->agent = with_layers(make_navigation_agent(settings.agent, impl_->context), layers, impl_->context);
+  impl_->context.robot = deployed_robot(impl_->context.robot, impl_->profile);
+  impl_->agent = make_deployed_agent(settings.agent, impl_->context, impl_->profile);
   impl_->agent->reset(0);
 }
 

@@ -332,7 +332,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source,
     r.only_keys(crowd, "crowd", {"model"});
     if (!crowd["model"]) r.fail("crowd.model", "missing");
     s.crowd_model = r.text(crowd["model"], "crowd.model");
-    if (std::find(kCrowdModelNames.begin(), kCrowdModelNames.end(), s.crowd_model) == kCrowdModelNames.end()) {
+    if (!is_crowd_model(s.crowd_model)) {
       r.fail("crowd.model", "unknown crowd model '" + s.crowd_model + "' (orca, social-force)");
     }
   }
