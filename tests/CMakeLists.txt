@@ -52,7 +52,7 @@ add_test(NAME cli.sim_with_the_social_force_crowd COMMAND hrlnav sim --scenario 
   --episodes 1 --seed 1 --max-steps 20)
 set_tests_properties(cli.sim_with_the_social_force_crowd PROPERTIES PASS_REGULAR_EXPRESSION "mall: 1 episodes of 'straight'")
 add_test(NAME cli.unknown_crowd_model COMMAND hrlnav sim --scenario mall --crowd boids --agent straight)
-set_tests_properties(cli.unknown_crowd_model PROPERTIES PASS_REGULAR_EXPRESSION "--crowd: boids not in {orca,social-force}")
+set_tests_properties(cli.unknown_crowd_model PROPERTIES PASS_REGULAR_EXPRESSION "--crowd: unknown crowd model \\(orca, social-force, learned:")
 add_test(NAME cli.sim_corridor_random COMMAND hrlnav sim --scenario corridor --agent random --episodes 2 --seed 1
   --gif ${CMAKE_CURRENT_BINARY_DIR}/cli_corridor.gif --png ${CMAKE_CURRENT_BINARY_DIR}/cli_corridor.png)
 set_tests_properties(cli.sim_corridor_random PROPERTIES PASS_REGULAR_EXPRESSION "corridor: 2 episodes of 'random'")

@@ -64,9 +64,13 @@ inline void add_episode_options(CLI::App* cmd, EpisodeOptions& o) {
       ->check(seed_check())
       ->capture_default_str();
   cmd->add_option("--crowd", o.crowd,
-                  "how the pedestrians steer, instead of the scenario's (crowd.model): orca or "
-                  "social-force (docs/CROWD.md)")
-      ->check(CLI::IsMember(std::vector<std::string>(kCrowdModelNames.begin(), kCrowdModelNames.end())));
+                  "how the pedestrians steer, instead of the scenario's (crowd.model): orca, social-force or "
+                  "learned:POLICY.pt (a LONG policy; docs/CROWD.md)")
+      ->check(CLI::Validator(
+          [](std::string& name) {
+            return is_crowd_model(name) ? std::string() : "unknown crowd model (" + crowd_model_choices() + ")";
+          },
+          "MODEL"));
   cmd->add_option("--deploy", o.deploy,
                   "deployment profile: none (the paper's protocol: the agent alone), full (route guide, rotation "
                   "shim, safety shield, back-up recovery; docs/DEPLOYMENT.md) or a profile YAML")

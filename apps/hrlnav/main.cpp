@@ -6,9 +6,11 @@
 #include <new>
 
 #include "commands.hpp"
+#include "hrlnav/baselines/learned_crowd.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"hrlnav: adaptive and explainable navigation skills via hierarchical deep RL"};
+  hrlnav::register_learned_crowd();  // crowd model "learned:POLICY.pt"
   app.require_subcommand(1);
   app.set_version_flag("--version", "hrlnav 0.1.0");
   hrlnav::cli::add_map_command(app);

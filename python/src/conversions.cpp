@@ -102,7 +102,7 @@ Scenario scenario_from(const std::string& name_or_file, const std::vector<std::s
   Scenario s = resolve_scenario(name_or_file, MapSearchPath(map_path.begin(), map_path.end()));
   if (crowd) {
     if (!is_crowd_model(*crowd))
-      throw std::invalid_argument("crowd: unknown crowd model '" + *crowd + "' (orca, social-force)");
+      throw std::invalid_argument("crowd: unknown crowd model '" + *crowd + "' (" + crowd_model_choices() + ")");
     s.crowd_model = *crowd;
   }
   return s;

@@ -87,7 +87,7 @@ void bind_evaluation(py::module_& m) {
         py::arg("trajectories") = false, py::arg("crowd") = py::none(),
         R"(Evaluates an agent spec in a scenario as `hrlnav eval` does: {"summary": the summary.json
 dict, "episodes": one dict per episode with the episodes.csv columns (and its poses with
-trajectories=True)}; `crowd` steers the people with another model (orca, social-force). Episode k is seeded derive_seed(seed, 0, k), identical for any jobs.)");
+trajectories=True)}; `crowd` steers the people with another model (orca, social-force, learned:POLICY.pt). Episode k is seeded derive_seed(seed, 0, k), identical for any jobs.)");
 }
 
 }  // namespace hrlnav::python

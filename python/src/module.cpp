@@ -5,11 +5,13 @@
 #include <exception>
 
 #include "bindings.hpp"
+#include "hrlnav/baselines/learned_crowd.hpp"
 #include "hrlnav/core/error.hpp"
 #include "hrlnav/core/install_paths.hpp"
 
 PYBIND11_MODULE(_core, m) {
   m.doc() = "hrlnav's C++ core; use the hrlnav package, which wraps it gymnasium-style.";
+  hrlnav::register_learned_crowd();  // crowd="learned:POLICY.pt"
   pybind11::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);

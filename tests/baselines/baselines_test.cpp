@@ -14,14 +14,18 @@
 #include "hrlnav/baselines/baseline_agent.hpp"
 #include "hrlnav/baselines/baseline_config.hpp"
 #include "hrlnav/baselines/gring_baseline.hpp"
+#include "hrlnav/baselines/learned_crowd.hpp"
 #include "hrlnav/baselines/long_baseline.hpp"
 #include "hrlnav/baselines/ppo_trainer.hpp"
 #include "hrlnav/baselines/scan_history.hpp"
 #include "hrlnav/core/error.hpp"
+#include "hrlnav/core/install_paths.hpp"
 #include "hrlnav/hierarchy/hrl_agent.hpp"
 #include "hrlnav/learn/ppo.hpp"
+#include "hrlnav/scenario/scenario.hpp"
 #include "hrlnav/skills/skill_agent.hpp"
 #include "hrlnav/skills/training_config.hpp"
+#include "support/crowd_checks.hpp"
 #include "support/training_fixtures.hpp"
 
 namespace hrlnav {
@@ -230,6 +234,40 @@ TEST(BaselineConfig, GringsPresetHasItsReferenceSettings) {
   EXPECT_EQ(c.steps_per_iteration, 16 * 700);
   EXPECT_DOUBLE_EQ(c.gring_settings.reward.pedestrian_radius, 0.85);
   EXPECT_THROW((void)parse_baseline_config("gring", "inputs: {frames: 3}", "g.yaml"), InputError);
+}
+
+TEST_F(LongFiles, TheLearnedCrowdIsARegisteredCrowdModelThatRefusesOtherPolicies) {
+  register_learned_crowd();
+  const int rays = LidarConfig{}.rays;
+  const LongMethod method{LongSettings{}};
+  learn::Ppo(method.shape(rays), 2, small_ppo(), 1).save_policy(dir_ / "long.pt", method.policy_info());
+  const std::string name = "learned:" + (dir_ / "long.pt").string();
+  EXPECT_TRUE(is_crowd_model(name));
+  EXPECT_NE(crowd_model_choices().find("learned:"), std::string::npos);
+  // An untrained policy steers: the hard rules keep everyone out of walls and each other.
+  Scenario mall = resolve_scenario("mall");
+  mall.crowd_model = name;
+  NavEnv env = mall.make_env();
+  env.reset(3);
+  for (int s = 0; s < 50 && !env.episode_over(); ++s) (void)env.step({0.0, 0.0});
+  ASSERT_NE(env.population(), nullptr);
+  for (const Circle& body : env.population()->bodies()) EXPECT_TRUE(std::isfinite(body.center.x));
+
+  const GringMethod gring{GringSettings{}};
+  learn::Ppo(gring.shape(rays), 2, small_ppo(), 2).save_policy(dir_ / "gring.pt", gring.policy_info());
+  try {
+    (void)make_crowd_model("learned:" + (dir_ / "gring.pt").string());
+    FAIL() << "a GRING policy steered a crowd";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "info.kind");
+  }
+}
+
+TEST(LearnedCrowd, ADenseCrowdOnTheShippedLongPolicyKeepsClearAndWalks) {
+  const std::filesystem::path file = installed_or_given("models/long.pt");
+  if (!std::filesystem::exists(file)) GTEST_SKIP() << "models/long.pt is not shipped in this checkout";
+  testing::expect_dense_crowd_keeps_clear_and_walks(
+      std::make_unique<LearnedCrowd>(std::make_shared<const learn::Policy>(learn::Policy::load(file))));
 }
 
 BaselineTrainingConfig tiny_long(int iterations) {

@@ -49,14 +49,54 @@ std::vector<Vec2> OrcaCrowd::velocities(const std::vector<CrowdAgent>& agents, c
   return out;
 }
 
+namespace {
+
+std::vector<std::pair<std::string, CrowdModelFactory>>& registered() {
+  static std::vector<std::pair<std::string, CrowdModelFactory>> factories;
+  return factories;
+}
+
+const CrowdModelFactory* factory_of(const std::string& name, std::string& argument) {
+  for (auto it = registered().begin(); it != registered().end(); ++it) {
+    const std::string prefix = it->first + ":";
+    if (name.rfind(prefix, 0) == 0 && name.size() > prefix.size()) {
+      argument = name.substr(prefix.size());
+      return &it->second;
+    }
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+std::string crowd_model_choices() {
+  std::string list = "orca, social-force";
+  for (const auto& [prefix, _] : registered()) list += ", " + prefix + ":...";
+  return list;
+}
+
+void register_crowd_model(const std::string& prefix, CrowdModelFactory factory) {
+  for (auto& [known, f] : registered()) {
+    if (known == prefix) {
+      f = std::move(factory);
+      return;
+    }
+  }
+  registered().emplace_back(prefix, std::move(factory));
+}
+
 bool is_crowd_model(const std::string& name) {
-  return std::find(kCrowdModelNames.begin(), kCrowdModelNames.end(), name) != kCrowdModelNames.end();
+  std::string argument;
+  return std::find(kCrowdModelNames.begin(), kCrowdModelNames.end(), name) != kCrowdModelNames.end() ||
+         factory_of(name, argument) != nullptr;
 }
 
 std::unique_ptr<CrowdModel> make_crowd_model(const std::string& name) {
   if (name == "orca") return std::make_unique<OrcaCrowd>();
   if (name == "social-force") return std::make_unique<SocialForceCrowd>();
-  throw std::invalid_argument("unknown crowd model '" + name + "' (orca, social-force)");
+  std::string argument;
+  if (const CrowdModelFactory* factory = factory_of(name, argument)) return (*factory)(argument);
+  throw std::invalid_argument("unknown crowd model '" + name + "' (" + crowd_model_choices() + ")");
 }
 
 }  // namespace hrlnav

@@ -1,14 +1,18 @@
 #pragma once
-// How pedestrians choose their velocity each step: ORCA (the default) or the social
-// force model; a learned pedestrian policy (as in the paper) can implement the same
-// interface.
+// How pedestrians choose their velocity each step: ORCA (the default), the social
+// force model, or a model registered under a prefix (the learned crowd of the paper,
+// "learned:POLICY.pt", registered by the baselines library).
 #include <array>
+#include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "hrlnav/crowd/orca.hpp"
+#include "hrlnav/geometry/shapes.hpp"
 #include "hrlnav/map/cost_map.hpp"
+#include "hrlnav/sensor/grid_ray_caster.hpp"
 
 namespace hrlnav {
 
@@ -19,6 +23,8 @@ struct CrowdAgent {
   Vec2 preferred_velocity;  ///< towards the next waypoint at the preferred speed
   double radius = 0.0;
   double max_speed = 0.0;
+  double heading = 0.0;          ///< rad, the way the person faces
+  std::optional<Vec2> waypoint;  ///< the next point of its route; none once it is walked
 };
 
 /// What the crowd sees of the world: the static map, other moving things that do
@@ -27,6 +33,11 @@ struct CrowdContext {
   const CostMap* map = nullptr;
   std::vector<OrcaNeighbour> others;  ///< e.g. the robot, with responsibility 1
   double dt = 0.2;
+  /// For models that sense like a robot: the map's ray caster, every agent's body
+  /// (index-aligned with the agents) and the robot's.
+  const GridRayCaster* caster = nullptr;
+  std::vector<OrientedBox> bodies;
+  std::optional<OrientedBox> robot;
 };
 
 class CrowdModel {
@@ -35,6 +46,8 @@ class CrowdModel {
   /// New velocities, one per agent.
   virtual std::vector<Vec2> velocities(const std::vector<CrowdAgent>& agents, const CrowdContext& context) = 0;
   virtual std::unique_ptr<CrowdModel> clone() const = 0;
+  /// A new episode begins (a model with memory, e.g. of past scans, forgets it).
+  virtual void reset() {}
 };
 
 struct OrcaCrowdConfig {
@@ -60,11 +73,20 @@ class OrcaCrowd : public CrowdModel {
 /// The crowd models by name, for scenario files and the command line.
 inline const std::array<std::string, 2> kCrowdModelNames = {"orca", "social-force"};
 
-/// Whether `name` is one of kCrowdModelNames.
+/// Makes the model of a registered prefix from what follows "prefix:" (e.g. a file).
+using CrowdModelFactory = std::function<std::unique_ptr<CrowdModel>(const std::string& argument)>;
+/// Registers `factory` for names "prefix:ARGUMENT" (e.g. "learned"), replacing an earlier
+/// one of the same prefix. Not thread-safe: register at start-up.
+void register_crowd_model(const std::string& prefix, CrowdModelFactory factory);
+
+/// The names a user may give, for messages: "orca, social-force, learned:...".
+std::string crowd_model_choices();
+
+/// Whether `name` is one of kCrowdModelNames or "prefix:ARGUMENT" of a registered prefix.
 bool is_crowd_model(const std::string& name);
 
-/// The model called `name` with its default parameters; std::invalid_argument naming
-/// the name and the choices otherwise.
+/// The model called `name` (its defaults; a registered prefix's factory for
+/// "prefix:ARGUMENT"); std::invalid_argument naming the name and the choices otherwise.
 std::unique_ptr<CrowdModel> make_crowd_model(const std::string& name);
 
 }  // namespace hrlnav

@@ -107,6 +107,7 @@ Vec2 Pedestrians::slide_past_robot(const Pose2& robot, Vec2 at, Vec2 velocity) c
 
 void Pedestrians::reset(const World& world, const Pose2& robot_start, Rng& rng) {
   people_.clear();
+  model_->reset();
   last_robot_ = robot_start;
   const auto make_person = [&](Vec2 at, std::optional<double> speed) {
     Person p;
@@ -183,11 +184,16 @@ void Pedestrians::step(const World& world, const Pose2& robot, double dt, Rng& r
       const double a = rng.uniform(-std::numbers::pi, std::numbers::pi);
       preferred = preferred + Vec2{std::cos(a), std::sin(a)} * rng.uniform(0.0, config_.preferred_jitter);
     }
-    agents[i] = {p.position, p.velocity, preferred, r, p.speed};
+    agents[i] = {p.position, p.velocity, preferred, r, p.speed, p.heading, std::nullopt};
+    if (p.next_waypoint < p.waypoints.size()) agents[i].waypoint = p.waypoints[p.next_waypoint];
   }
   CrowdContext context;
   context.map = &world.cost_map;
   context.dt = dt;
+  context.caster = &world.caster;
+  for (const Person& p : people_)
+    context.bodies.push_back({{p.position.x, p.position.y, p.heading}, config_.footprint});
+  context.robot = OrientedBox{robot, config_.robot_body};
   const Circle disc = bounding_circle(OrientedBox{robot, config_.robot_body});  // what pedestrians avoid
   const Vec2 robot_velocity = last_robot_ ? (robot.position() - last_robot_->position()) * (1.0 / dt) : Vec2{};
   context.others.push_back({disc.center, robot_velocity, disc.radius + config_.robot_clearance, 1.0});

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "hrlnav/baselines/learned_crowd.hpp"
 #include "hrlnav/scenario/scenario.hpp"
 
 namespace hrlnav::ros_bridge {
@@ -18,6 +19,7 @@ struct SimCore::Impl {
 
 SimCore::SimCore(const SimSettings& settings) : impl_(std::make_unique<Impl>()) {
   impl_->settings = settings;
+  register_learned_crowd();  // a scenario may steer its people with "learned:POLICY.pt"
   impl_->scenario = resolve_scenario(settings.scenario);
   impl_->scenario.env.end_on_crash = settings.end_on_crash;
   if (!(settings.reverse_max >= 0.0) || !std::isfinite(settings.reverse_max)) {

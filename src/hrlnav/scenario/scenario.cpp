@@ -333,7 +333,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source,
     if (!crowd["model"]) r.fail("crowd.model", "missing");
     s.crowd_model = r.text(crowd["model"], "crowd.model");
     if (!is_crowd_model(s.crowd_model)) {
-      r.fail("crowd.model", "unknown crowd model '" + s.crowd_model + "' (orca, social-force)");
+      r.fail("crowd.model", "unknown crowd model '" + s.crowd_model + "' (" + crowd_model_choices() + ")");
     }
   }
   if (root["max_steps"]) {
