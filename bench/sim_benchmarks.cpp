@@ -3,9 +3,11 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <memory>
 #include <vector>
 
+#include "hrlnav/core/install_paths.hpp"
 #include "hrlnav/core/random.hpp"
 #include "hrlnav/crowd/pedestrians.hpp"
 #include "hrlnav/map/cost_map.hpp"
@@ -123,6 +125,14 @@ void register_sim_benchmarks() {
       ->ArgName("humans")
       ->Arg(15)
       ->Unit(benchmark::kMicrosecond);
+  // The paper's learned crowd, where the program registered it and a LONG policy is shipped.
+  static const std::string learned = "learned:" + installed_or_given("models/long.pt").string();
+  if (std::filesystem::exists(installed_or_given("models/long.pt")) && is_crowd_model(learned)) {
+    benchmark::RegisterBenchmark("step_learned", BM_Step, true, learned.c_str())
+        ->ArgName("humans")
+        ->Arg(15)
+        ->Unit(benchmark::kMicrosecond);
+  }
   benchmark::RegisterBenchmark("vecenv", BM_VecEnv)
       ->ArgName("threads")
       ->Arg(1)

@@ -78,23 +78,25 @@ void add_bench_command(CLI::App& app) {
     const auto& spi = reporter.seconds_per_iter;
     const double vec1 = ips.at("vecenv/threads:1/real_time");
     const double vec2 = ips.at("vecenv/threads:2/real_time");
-    print_figures(
-        {
-            {"scan_rays_per_s", ips.at("scan/indoor")},
-            {"reset_ms_indoor", spi.at("reset/indoor") * 1e3},
-            {"reset_ms_outdoor", spi.at("reset/outdoor") * 1e3},
-            {"reset_ms_rooms", spi.at("reset/rooms") * 1e3},
-            {"step_per_s", ips.at("step/humans:0")},
-            {"step_per_s_humans_5", ips.at("step/humans:5")},
-            {"step_per_s_humans_10", ips.at("step/humans:10")},
-            {"step_per_s_humans_15", ips.at("step/humans:15")},
-            {"step_per_s_humans_15_without_keep_out", ips.at("step_without_keep_out/humans:15")},
-            {"step_per_s_humans_15_social_force", ips.at("step_social_force/humans:15")},
-            {"vecenv_step_per_s_1thread", vec1},
-            {"vecenv_step_per_s_2threads", vec2},
-            {"vecenv_scaling_2threads", vec2 / vec1},
-        },
-        *json);
+    std::vector<std::pair<std::string, double>> figures{
+        {"scan_rays_per_s", ips.at("scan/indoor")},
+        {"reset_ms_indoor", spi.at("reset/indoor") * 1e3},
+        {"reset_ms_outdoor", spi.at("reset/outdoor") * 1e3},
+        {"reset_ms_rooms", spi.at("reset/rooms") * 1e3},
+        {"step_per_s", ips.at("step/humans:0")},
+        {"step_per_s_humans_5", ips.at("step/humans:5")},
+        {"step_per_s_humans_10", ips.at("step/humans:10")},
+        {"step_per_s_humans_15", ips.at("step/humans:15")},
+        {"step_per_s_humans_15_without_keep_out", ips.at("step_without_keep_out/humans:15")},
+        {"step_per_s_humans_15_social_force", ips.at("step_social_force/humans:15")},
+        {"vecenv_step_per_s_1thread", vec1},
+        {"vecenv_step_per_s_2threads", vec2},
+        {"vecenv_scaling_2threads", vec2 / vec1},
+    };
+    // The learned crowd, when a LONG policy is shipped (models/long.pt).
+    if (ips.count("step_learned/humans:15") > 0)
+      figures.emplace_back("step_per_s_humans_15_learned", ips.at("step_learned/humans:15"));
+    print_figures(figures, *json);
   });
   auto* learn = bench->add_subcommand(
       "learn",
