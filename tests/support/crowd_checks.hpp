@@ -35,8 +35,9 @@ inline std::shared_ptr<const World> indoor_world(std::uint64_t seed) {
 }
 
 /// 15 people in an indoor world for 200 s: nobody inside a wall or another person, and
-/// everyone covers a good part of what their speed allows.
-inline void expect_dense_crowd_keeps_clear_and_walks(std::unique_ptr<CrowdModel> model) {
+/// everyone covers at least `min_walked_share` of what their speed allows.
+inline void expect_dense_crowd_keeps_clear_and_walks(std::unique_ptr<CrowdModel> model,
+                                                     double min_walked_share = 0.4) {
   const auto world = indoor_world(3);
   PedestrianConfig pc;
   pc.min_count = pc.max_count = 15;
@@ -66,7 +67,7 @@ inline void expect_dense_crowd_keeps_clear_and_walks(std::unique_ptr<CrowdModel>
   // Not frozen: everyone covers a good part of what their speed allows.
   for (std::size_t i = 0; i < walked.size(); ++i) {
     const double possible = peds.people()[i].speed * 0.2 * steps;
-    EXPECT_GT(walked[i], 0.4 * possible) << "person " << i << " speed " << peds.people()[i].speed;
+    EXPECT_GT(walked[i], min_walked_share * possible) << "person " << i << " speed " << peds.people()[i].speed;
   }
 }
 
