@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <vector>
 
@@ -65,6 +66,9 @@ inline void expect_dense_crowd_keeps_clear_and_walks(std::unique_ptr<CrowdModel>
     }
   }
   // Not frozen: everyone covers a good part of what their speed allows.
+  double share_sum = 0;
+  for (std::size_t i = 0; i < walked.size(); ++i) share_sum += walked[i] / (peds.people()[i].speed * 0.2 * steps);
+  std::printf("mean walked share %.3f\n", share_sum / walked.size());
   for (std::size_t i = 0; i < walked.size(); ++i) {
     const double possible = peds.people()[i].speed * 0.2 * steps;
     EXPECT_GT(walked[i], min_walked_share * possible) << "person " << i << " speed " << peds.people()[i].speed;
