@@ -51,6 +51,12 @@ set_tests_properties(cli.installed_binary_finds_its_data PROPERTIES TIMEOUT 120
 add_test(NAME cli.sim_with_the_social_force_crowd COMMAND hrlnav sim --scenario mall --crowd social-force --agent straight
   --episodes 1 --seed 1 --max-steps 20)
 set_tests_properties(cli.sim_with_the_social_force_crowd PROPERTIES PASS_REGULAR_EXPRESSION "mall: 1 episodes of 'straight'")
+add_test(NAME cli.sim_with_the_learned_crowd COMMAND hrlnav sim --scenario mall --agent straight --episodes 1
+  --crowd learned:${PROJECT_SOURCE_DIR}/models/long.pt)
+set_tests_properties(cli.sim_with_the_learned_crowd PROPERTIES PASS_REGULAR_EXPRESSION "mall: 1 episodes of 'straight'")
+add_test(NAME cli.learned_crowd_of_the_wrong_kind COMMAND hrlnav sim --scenario mall --agent straight --episodes 1
+  --crowd learned:${PROJECT_SOURCE_DIR}/models/skills.pt)
+set_tests_properties(cli.learned_crowd_of_the_wrong_kind PROPERTIES PASS_REGULAR_EXPRESSION "models/skills.pt: info.kind")
 add_test(NAME cli.unknown_crowd_model COMMAND hrlnav sim --scenario mall --crowd boids --agent straight)
 set_tests_properties(cli.unknown_crowd_model PROPERTIES PASS_REGULAR_EXPRESSION "--crowd: unknown crowd model \\(orca, social-force, learned:")
 add_test(NAME cli.sim_corridor_random COMMAND hrlnav sim --scenario corridor --agent random --episodes 2 --seed 1

@@ -267,8 +267,8 @@ TEST(LearnedCrowd, ADenseCrowdOnTheShippedLongPolicyKeepsClearOfWallsAndEachOthe
   const std::filesystem::path file = installed_or_given("models/long.pt");
   if (!std::filesystem::exists(file)) GTEST_SKIP() << "models/long.pt is not shipped in this checkout";
   // The hard rules hold; how far people get is not asserted here: on the shipped policy,
-  // trained for the robot's 1 m body, they cover only 8-20 % of what their speed allows
-  // (ORCA's and the social force's >= 40 %; docs/CROWD.md, "The learned crowd").
+  // trained for the robot's 1 m body, they cover 29 % of what their speed allows on average
+  // (ORCA's 98 %, the social force's 92 %; docs/CROWD.md, "The learned crowd").
   testing::expect_dense_crowd_keeps_clear_and_walks(
       std::make_unique<LearnedCrowd>(std::make_shared<const learn::Policy>(learn::Policy::load(file))), 0.0);
 }
