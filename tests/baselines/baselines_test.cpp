@@ -19,7 +19,6 @@
 #include "hrlnav/baselines/ppo_trainer.hpp"
 #include "hrlnav/baselines/scan_history.hpp"
 #include "hrlnav/core/error.hpp"
-#include "hrlnav/core/install_paths.hpp"
 #include "hrlnav/hierarchy/hrl_agent.hpp"
 #include "hrlnav/learn/ppo.hpp"
 #include "hrlnav/scenario/scenario.hpp"
@@ -264,8 +263,9 @@ TEST_F(LongFiles, TheLearnedCrowdIsARegisteredCrowdModelThatRefusesOtherPolicies
 }
 
 TEST(LearnedCrowd, ADenseCrowdOnTheShippedLongPolicyKeepsClearOfWallsAndEachOther) {
-  const std::filesystem::path file = installed_or_given("models/long.pt");
-  if (!std::filesystem::exists(file)) GTEST_SKIP() << "models/long.pt is not shipped in this checkout";
+  const std::filesystem::path file =
+      std::filesystem::path(HRLNAV_TEST_DATA_DIR).parent_path().parent_path() / "models" / "long.pt";
+  if (!std::filesystem::exists(file)) GTEST_SKIP() << file << " is not shipped in this checkout";
   // The hard rules hold; how far people get is not asserted here: on the shipped policy,
   // trained for the robot's 1 m body, they cover 29 % of what their speed allows on average
   // (ORCA's 98 %, the social force's 92 %; docs/CROWD.md, "The learned crowd").
