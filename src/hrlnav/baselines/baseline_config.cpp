@@ -44,13 +44,7 @@ BaselineTrainingConfig parse_baseline_config(const std::string& method, const st
                                              const std::string& source) {
   if (method != "long" && method != "gring") throw std::invalid_argument("unknown baseline '" + method + "'");
   const YamlReader r(source);
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    r.fail("yaml", "cannot parse: " + std::string(e.what()));
-  }
-  if (!root.IsMap()) r.fail("", "expected a mapping of settings");
+  const YAML::Node root = load_config_mapping(r, yaml_text);
   r.only_keys(root, "", {"ppo", "reward", "inputs", "schedule", "env", "eval", "threads"});
   BaselineTrainingConfig c;
   c.source = source;

@@ -13,7 +13,6 @@
 #include "hrlnav/core/error.hpp"
 #include "hrlnav/core/progress.hpp"
 #include "hrlnav/eval/evaluation.hpp"
-#include "hrlnav/learn/runtime.hpp"
 #include "hrlnav/report/report.hpp"
 #include "hrlnav/sim/vec_env.hpp"
 #include "hrlnav/skills/run_checkpoints.hpp"
@@ -50,7 +49,7 @@ class BaselineRun {
       : config_(config),
         scenario_(scenario),
         options_(options),
-        device_(prepare(config, options)),
+        device_(prepare_training_runtime(config.threads, options)),
         checkpoints_(options.out),
         policy_file_(options.out / "policy.pt"),
         best_file_(options.out / "policy_best.pt"),
@@ -125,12 +124,6 @@ class BaselineRun {
   }
 
  private:
-  static torch::Device prepare(const BaselineTrainingConfig& config, const TrainOptions& options) {
-    learn::configure_runtime(config.threads);
-    std::filesystem::create_directories(options.out);
-    return learn::parse_device(options.device);
-  }
-
   void begin_episode(std::size_t i, const Observation& obs) {
     inputs_[i]->begin(obs);
     rewards_[i]->begin(obs);

@@ -20,6 +20,17 @@ double her_ratio_for(const TrainingConfig& config, const std::string& phase) {
   return config.her_ratio.value_or(phase == "high" ? 0.8 : 0.0);
 }
 
+YAML::Node load_config_mapping(const YamlReader& r, const std::string& yaml_text) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    r.fail("yaml", "cannot parse: " + std::string(e.what()));
+  }
+  if (!root.IsMap()) r.fail("", "expected a mapping of settings");
+  return root;
+}
+
 GoalCurriculum read_goal_curriculum(const YamlReader& r, const YAML::Node& node, const std::string& key,
                                     const std::string& length_key) {
   r.only_keys(node, key, {length_key, "start"});
@@ -37,13 +48,7 @@ GoalCurriculum read_goal_curriculum(const YamlReader& r, const YAML::Node& node,
 
 TrainingConfig parse_training_config(const std::string& yaml_text, const std::string& source) {
   const YamlReader r(source);
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    r.fail("yaml", "cannot parse: " + std::string(e.what()));
-  }
-  if (!root.IsMap()) r.fail("", "expected a mapping of settings");
+  const YAML::Node root = load_config_mapping(r, yaml_text);
   r.only_keys(root, "", {"sac", "schedule", "replay", "env", "skills", "eval", "her_ratio", "threads"});
   TrainingConfig c;
   c.source = source;

@@ -95,6 +95,8 @@ TrainingConfig load_training_config(const std::string& phase, const std::string&
 TrainingConfig parse_training_config(const std::string& yaml_text, const std::string& source);
 
 class YamlReader;
+/// `yaml_text` parsed as a config file's top-level mapping; the reader's InputError otherwise.
+YAML::Node load_config_mapping(const YamlReader& reader, const std::string& yaml_text);
 /// A goal curriculum's YAML mapping at `key`: {<length_key>: N, start: [min, max]}
 /// (the length counted in the trainer's unit: epochs, iterations).
 GoalCurriculum read_goal_curriculum(const YamlReader& reader, const YAML::Node& node, const std::string& key,

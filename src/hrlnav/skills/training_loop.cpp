@@ -135,14 +135,13 @@ std::vector<Twist> twists_from_actions(const ObservationEncoding& encoding, cons
   return twists;
 }
 
-namespace {
-
-/// The torch runtime set up and the output folder made, before anything else is built.
-torch::Device prepare_runtime(const TrainingConfig& config, const TrainOptions& options) {
-  learn::configure_runtime(config.threads);
+torch::Device prepare_training_runtime(int threads, const TrainOptions& options) {
+  learn::configure_runtime(threads);
   std::filesystem::create_directories(options.out);
   return learn::parse_device(options.device);
 }
+
+namespace {
 
 /// One training run of either phase: its state, restored or new, and the steps of an
 /// epoch (collect, update, evaluate, checkpoint).
@@ -153,7 +152,7 @@ class TrainingRun {
         config_(config),
         scenario_(scenario),
         options_(options),
-        device_(prepare_runtime(config, options)),
+        device_(prepare_training_runtime(config.threads, options)),
         checkpoints_(options.out),
         policy_file_(options.out / "policy.pt"),
         best_file_(options.out / "policy_best.pt"),

@@ -59,6 +59,10 @@ class TrainingTask {
 /// through `encoding` (what both phases' commands() end with).
 std::vector<Twist> twists_from_actions(const ObservationEncoding& encoding, const torch::Tensor& actions);
 
+/// The torch runtime set up (`threads` as a config's) and the output folder made, before
+/// a trainer builds anything else; the device options.device names.
+torch::Device prepare_training_runtime(int threads, const TrainOptions& options);
+
 /// Trains or resumes; `scenario.env` must already be configured for the phase.
 TrainSummary run_training(TrainingTask& task, const TrainingConfig& config, const Scenario& scenario,
                           const TrainOptions& options);
