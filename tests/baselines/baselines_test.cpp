@@ -193,6 +193,26 @@ TEST(GringInputs, TheScanInMetresAndTheGoalAsTheWaypointRoundedTo5cm) {
   EXPECT_NEAR(features[1], 2.0, 1e-6);
 }
 
+TEST(GringInputs, AGoalBeyondTheClipReadsAsAWaypointAtTheClipInItsDirection) {
+  GringSettings settings;
+  settings.encoding.goal_distance_clip = 20.0;
+  GringInputs inputs(settings);
+  Observation obs;
+  obs.scan = {1.0F};
+  obs.goal_distance = 57.0;
+  obs.goal_angle = std::atan2(3.0, 4.0);
+  inputs.begin(obs);
+  std::vector<float> signal(1), features(2);
+  inputs.write(signal, features);
+  EXPECT_NEAR(features[0], 16.0, 1e-5);
+  EXPECT_NEAR(features[1], 12.0, 1e-5);
+  settings.encoding.goal_distance_clip = 0.0;  // files without a clip read the goal as it is
+  GringInputs unclipped(settings);
+  unclipped.begin(obs);
+  unclipped.write(signal, features);
+  EXPECT_NEAR(features[0], 45.6, 1e-4);
+}
+
 TEST_F(LongFiles, AGringPolicyDrivesAndIsNotTakenForLong) {
   const int rays = LidarConfig{}.rays;
   const GringMethod method{GringSettings{}};

@@ -43,8 +43,11 @@ void GringInputs::write(std::span<float> signal, std::span<float> features) cons
   for (std::size_t i = 0; i < signal.size() && i < last_.scan.size(); ++i) {
     signal[i] = rounded(std::min(static_cast<double>(last_.scan[i]), clip), settings_.resolution);
   }
-  features[0] = rounded(last_.goal_distance * std::cos(last_.goal_angle), settings_.resolution);
-  features[1] = rounded(last_.goal_distance * std::sin(last_.goal_angle), settings_.resolution);
+  // A goal beyond the encoding's clip (the training worlds' farthest) reads as that far, in
+  // its direction: unclipped, the real maps' 36-73 m goals were inputs training never saw.
+  const double reach = std::min(last_.goal_distance, settings_.encoding.goal_distance_limit());
+  features[0] = rounded(reach * std::cos(last_.goal_angle), settings_.resolution);
+  features[1] = rounded(reach * std::sin(last_.goal_angle), settings_.resolution);
 }
 
 double GringRewardState::reward(const StepResult& step, const NavEnv* env) {

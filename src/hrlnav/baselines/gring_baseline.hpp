@@ -2,8 +2,8 @@
 // GRING (Guldenring et al. 2020, "Learning local planners for human-aware navigation in
 // indoor environments"; PAPER.md §6), as their reference code has it (the "raw data"
 // representation with continuous actions, reward function 2 of the dynamic setup):
-// the scan in metres and the next waypoint (x, y) in the robot frame, both rounded to
-// 5 cm; the Long et al. network over them; and a reward of
+// the scan in metres and the next waypoint (x, y) in the robot frame (its distance
+// clipped as the encoding's goal distance), both rounded to 5 cm; the Long et al. network over them; and a reward of
 //   +10 at the goal; 4.5 x the approach to the waypoint, 5.5 x any withdrawal from it
 //   (nothing while within 0.2 m of an obstacle); -15 for a collision with the map,
 //   -7 with a person or for a person within 0.85 m (forgiven once the robot has stood
