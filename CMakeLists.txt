@@ -80,6 +80,7 @@ endif()
 add_compile_options(-ffp-contract=off)
 
 include(cmake/HrlnavLibrary.cmake)
+include(cmake/TorchPch.cmake)
 
 add_subdirectory(src/hrlnav/core)
 add_subdirectory(src/hrlnav/geometry)

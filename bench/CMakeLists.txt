@@ -22,3 +22,4 @@ target_include_directories(hrlnav_bench_skills PUBLIC ${CMAKE_CURRENT_SOURCE_DIR
 target_link_libraries(hrlnav_bench_skills PUBLIC benchmark::benchmark PRIVATE hrlnav_bench_learn hrlnav::skills)
 hrlnav_warnings(hrlnav_bench_skills)
 target_link_libraries(hrlnav_benchmarks PRIVATE hrlnav_bench_skills)
+hrlnav_torch_pch(hrlnav_bench_learn hrlnav_bench_skills)

@@ -5,3 +5,4 @@ hrlnav_library(baselines SOURCES scan_history.cpp long_baseline.cpp gring_baseli
   baseline_config.cpp ppo_trainer.cpp learned_crowd.cpp
   DEPS hrlnav::skills
   PRIVATE_DEPS hrlnav::report fmt::fmt)
+hrlnav_torch_pch(hrlnav_baselines)

@@ -2,3 +2,4 @@
 # hierarchical agent, the trainer), and the factory for every agent spec.
 hrlnav_library(hierarchy SOURCES goal_relabelling.cpp hrl_agent.cpp hierarchy_trainer.cpp
   DEPS hrlnav::skills hrlnav::baselines)
+hrlnav_torch_pch(hrlnav_hierarchy)
