@@ -103,12 +103,13 @@ if(HRLNAV_HAVE_MPI)
   set_tests_properties(mpi.eval PROPERTIES PASS_REGULAR_EXPRESSION "identical to one process" TIMEOUT 300)
 endif()
 hrlnav_test(learn SOURCES learn/runtime_test.cpp learn/tanh_gaussian_test.cpp learn/networks_test.cpp learn/replay_buffer_test.cpp
-  learn/sac_test.cpp learn/ppo_test.cpp learn/policy_file_test.cpp DEPS hrlnav::learn)
+  learn/sac_test.cpp learn/ppo_test.cpp learn/policy_file_test.cpp learn/transition_log_test.cpp DEPS hrlnav::learn)
 hrlnav_test(skills SOURCES skills/skill_vector_test.cpp skills/training_config_test.cpp skills/skill_trainer_test.cpp
-  skills/skill_relabelling_test.cpp
+  skills/skill_relabelling_test.cpp skills/distributed_training_test.cpp
   DEPS hrlnav::skills)
 # SAC must learn to reach a near goal (about a minute on 2 cores; skipped under sanitizers).
 hrlnav_test(learning SERIAL SOURCES skills/learning_test.cpp DEPS hrlnav::skills)
+hrlnav_torch_pch(test_learn test_skills test_learning)
 
 # Phase-1 training and a trained skill driving, end to end.
 add_test(NAME cli.train_low_tiny COMMAND hrlnav train low --config ${CMAKE_CURRENT_SOURCE_DIR}/data/train_low_tiny.yaml
@@ -184,6 +185,7 @@ add_test(NAME cli.bench_learn_json COMMAND hrlnav bench learn --json --min-time 
 set_tests_properties(cli.bench_learn_json PROPERTIES PASS_REGULAR_EXPRESSION "\"sac_updates_per_s\"")
 hrlnav_test(hierarchy SOURCES hierarchy/hierarchy_test.cpp DEPS hrlnav::hierarchy)
 hrlnav_test(baselines SOURCES baselines/baselines_test.cpp DEPS hrlnav::hierarchy)
+hrlnav_torch_pch(test_hierarchy test_baselines)
 add_test(NAME cli.train_long_tiny COMMAND hrlnav train long --config ${CMAKE_CURRENT_SOURCE_DIR}/data/train_long_tiny.yaml
   --out ${CMAKE_CURRENT_BINARY_DIR}/cli_train_long --seed 4)
 set_tests_properties(cli.train_long_tiny PROPERTIES FIXTURES_SETUP tiny_long

@@ -1,6 +1,8 @@
 // hrlnav train low|high: phase-1 training of the skill family (PAPER.md §4) and
 // phase-2 training of the high-level policy on top of it (§5).
 // Ctrl-C or SIGTERM writes a checkpoint and exits with 130; --resume continues from it.
+// Under an MPI launcher (mpirun -n R hrlnav train low|high ...), rank 0 learns and
+// writes the run and every rank collects experience for it (docs/CLUSTER.md).
 #include <fmt/core.h>
 
 #include <atomic>
@@ -16,6 +18,9 @@
 #include "hrlnav/scenario/scenario.hpp"
 #include "hrlnav/skills/skill_trainer.hpp"
 #include "option_checks.hpp"
+#ifdef HRLNAV_HAVE_MPI
+#include "hrlnav/distributed/distributed_training.hpp"
+#endif
 
 namespace hrlnav::cli {
 
@@ -75,8 +80,19 @@ void run_with(Config config, const TrainArgs& a, const char* unit,
   const Scenario scenario = resolve_scenario(config.scenario);
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
-  const TrainSummary summary =
-      train(config, scenario, TrainOptions{a.out, a.resume, a.seed, a.device, true, &g_stop, a.init});
+  TrainOptions options{a.out, a.resume, a.seed, a.device, true, &g_stop, a.init};
+#ifdef HRLNAV_HAVE_MPI
+  std::optional<MpiSession> mpi;
+  std::optional<MpiCollectorLink> link;
+  if (MpiSession::launched_with_ranks()) {
+    mpi.emplace();
+    link.emplace(*mpi);
+    options.link = &*link;
+    options.progress = mpi->root();
+  }
+#endif
+  const TrainSummary summary = train(config, scenario, options);
+  if (options.link != nullptr && options.link->rank() > 0) return;  // a collector: the learner reports
   report(summary, a.out, unit);
   // 130, as shells report a SIGINT: scripts can tell a stopped run from a finished one.
   if (summary.interrupted) throw CLI::RuntimeError(130);
@@ -114,11 +130,12 @@ void add_train_command(CLI::App& app) {
   });
   const auto add_baseline = [train](const char* method, const char* description) {
     auto* cmd = train->add_subcommand(method, description);
-    auto args = std::make_shared<TrainArgs>();
-    args->config = "paper";
-    add_common(cmd, *args, false);
-    cmd->callback([args, method = std::string(method)] {
-      run_with<BaselineTrainingConfig>(load_baseline_config(method, args->config), *args, "iteration", train_baseline);
+    auto baseline_args = std::make_shared<TrainArgs>();
+    baseline_args->config = "paper";
+    add_common(cmd, *baseline_args, false);
+    cmd->callback([baseline_args, method = std::string(method)] {
+      run_with<BaselineTrainingConfig>(load_baseline_config(method, baseline_args->config), *baseline_args,
+                                       "iteration", train_baseline);
     });
   };
   add_baseline("long", "The LONG baseline (Long et al. 2018): PPO on stacked scans, deployed as long:OUT/policy.pt");

@@ -354,6 +354,9 @@ class BaselineRun {
 
 TrainSummary train_baseline(const BaselineTrainingConfig& config, const Scenario& scenario,
                             const TrainOptions& options) {
+  if (options.link != nullptr) {
+    throw std::runtime_error("the baselines train in one process: run train long|gring without an MPI launcher");
+  }
   Scenario training = scenario;
   training.env.end_on_crash = true;  // a collision ends the episode, as in evaluation
   training.env.restore_pose_on_crash = true;

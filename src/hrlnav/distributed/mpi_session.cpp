@@ -2,9 +2,13 @@
 
 #include <mpi.h>
 
+#include <chrono>
+#include <climits>
+#include <cstdio>
 #include <cstdlib>
 #include <numeric>
 #include <stdexcept>
+#include <thread>
 
 namespace hrlnav {
 
@@ -21,20 +25,40 @@ void check(int code, const char* what) {
   if (code != MPI_SUCCESS) throw std::runtime_error(std::string("MPI: ") + what + " failed");
 }
 
+/// Waits for a non-blocking collective without spinning: OpenMPI's blocking calls
+/// busy-poll, and a process waiting for the others (a collector between jobs, the
+/// root while ranks finish) would take a core from the work it waits for.
+void wait_politely(MPI_Request& request, const char* what) {
+  for (int done = 0;;) {
+    check(MPI_Test(&request, &done, MPI_STATUS_IGNORE), what);
+    if (done != 0) return;
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+  }
+}
+
+int message_length(std::size_t bytes) {
+  if (bytes > static_cast<std::size_t>(INT_MAX)) throw std::runtime_error("MPI: a message over 2 GB");
+  return static_cast<int>(bytes);
+}
+
 /// Gathers variable-length byte blocks onto rank 0 (MPI_Gatherv), in rank order.
 std::vector<std::vector<std::uint8_t>> gather_blocks(const std::vector<std::uint8_t>& mine, int rank, int size) {
-  const int length = static_cast<int>(mine.size());
+  const int length = message_length(mine.size());
   std::vector<int> lengths(static_cast<std::size_t>(rank == 0 ? size : 0));
-  check(MPI_Gather(&length, 1, MPI_INT, lengths.data(), 1, MPI_INT, 0, MPI_COMM_WORLD), "gather of lengths");
+  MPI_Request request = MPI_REQUEST_NULL;
+  check(MPI_Igather(&length, 1, MPI_INT, lengths.data(), 1, MPI_INT, 0, MPI_COMM_WORLD, &request), "gather of lengths");
+  wait_politely(request, "gather of lengths");
   std::vector<int> offsets(lengths.size());
   std::vector<std::uint8_t> all;
   if (rank == 0) {
     std::exclusive_scan(lengths.begin(), lengths.end(), offsets.begin(), 0);
     all.resize(static_cast<std::size_t>(std::accumulate(lengths.begin(), lengths.end(), 0LL)));
+    (void)message_length(all.size());
   }
-  check(MPI_Gatherv(mine.data(), length, MPI_BYTE, all.data(), lengths.data(), offsets.data(), MPI_BYTE, 0,
-                    MPI_COMM_WORLD),
+  check(MPI_Igatherv(mine.data(), length, MPI_BYTE, all.data(), lengths.data(), offsets.data(), MPI_BYTE, 0,
+                     MPI_COMM_WORLD, &request),
         "gather of results");
+  wait_politely(request, "gather of results");
   std::vector<std::vector<std::uint8_t>> blocks;
   for (std::size_t r = 0; r < lengths.size(); ++r) {
     blocks.emplace_back(all.begin() + offsets[r], all.begin() + offsets[r] + lengths[r]);
@@ -90,6 +114,24 @@ std::vector<std::string> MpiSession::failures(const std::string& mine) const {
     at += static_cast<std::size_t>(length);
   }
   return messages;
+}
+
+std::vector<std::uint8_t> MpiSession::broadcast(const std::vector<std::uint8_t>& from_root) const {
+  int length = root() ? message_length(from_root.size()) : 0;
+  MPI_Request request = MPI_REQUEST_NULL;
+  check(MPI_Ibcast(&length, 1, MPI_INT, 0, MPI_COMM_WORLD, &request), "broadcast of a length");
+  wait_politely(request, "broadcast of a length");
+  std::vector<std::uint8_t> bytes = root() ? from_root : std::vector<std::uint8_t>(static_cast<std::size_t>(length));
+  check(MPI_Ibcast(bytes.data(), length, MPI_BYTE, 0, MPI_COMM_WORLD, &request), "broadcast");
+  wait_politely(request, "broadcast");
+  return bytes;
+}
+
+void MpiSession::abort(const std::string& message) const {
+  std::fprintf(stderr, "error: %s\n", message.c_str());
+  std::fflush(stderr);
+  MPI_Abort(MPI_COMM_WORLD, 1);
+  std::abort();  // MPI_Abort does not return
 }
 
 long long MpiSession::sum(long long mine) const {

@@ -25,6 +25,10 @@ class MpiSession {
 
   /// Every rank's bytes, in rank order, on the root (empty elsewhere). Collective.
   std::vector<std::vector<std::uint8_t>> gather(const std::vector<std::uint8_t>& mine) const;
+  /// The root's bytes on every rank (the others pass anything). Collective.
+  std::vector<std::uint8_t> broadcast(const std::vector<std::uint8_t>& from_root) const;
+  /// Prints `message` and ends every rank of the job (MPI_Abort).
+  [[noreturn]] void abort(const std::string& message) const;
   /// Every rank's failure message ("" where it succeeded), on every rank. Collective.
   std::vector<std::string> failures(const std::string& mine) const;
   /// The sum of every rank's value, on every rank. Collective.

@@ -1,6 +1,6 @@
 # The learning core: LibTorch networks, SAC, replay with goal relabelling,
 # checkpoints. Knows nothing of navigation.
-hrlnav_library(learn SOURCES runtime.cpp tanh_gaussian.cpp networks.cpp replay_buffer.cpp archive_io.cpp adam.cpp sac.cpp ppo.cpp policy.cpp
+hrlnav_library(learn SOURCES runtime.cpp tanh_gaussian.cpp networks.cpp replay_buffer.cpp transition_log.cpp archive_io.cpp adam.cpp sac.cpp ppo.cpp policy.cpp
   DEPS hrlnav::core ${TORCH_LIBRARIES} nlohmann_json::nlohmann_json)
 # Debian's LibTorch links whatever libblas.so.3 the system selected; the reference
 # BLAS is ~100x slower and OpenBLAS's pthread build fights torch's OpenMP pool.
@@ -12,3 +12,4 @@ if(EXISTS "${HRLNAV_OPENBLAS_DIR}/libblas.so.3")
 else()
   message(WARNING "hrlnav: ${HRLNAV_OPENBLAS_DIR} not found; SAC updates may be slow (apt install libopenblas0-openmp)")
 endif()
+hrlnav_torch_pch(hrlnav_learn)

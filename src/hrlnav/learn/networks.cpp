@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 
@@ -139,6 +140,30 @@ void copy_parameters(torch::nn::Module& target, const torch::nn::Module& source)
   auto dst = target.parameters();
   if (src.size() != dst.size()) throw std::invalid_argument("copy_parameters: different architectures");
   for (std::size_t i = 0; i < src.size(); ++i) dst[i].copy_(src[i]);
+}
+
+std::vector<std::uint8_t> parameter_bytes(const torch::nn::Module& module) {
+  std::vector<std::uint8_t> out;
+  for (const torch::Tensor& p : module.parameters()) {
+    const torch::Tensor cpu = p.detach().to(torch::kCPU).contiguous();
+    const auto* bytes = static_cast<const std::uint8_t*>(cpu.data_ptr());
+    out.insert(out.end(), bytes, bytes + cpu.numel() * static_cast<std::int64_t>(cpu.element_size()));
+  }
+  return out;
+}
+
+void load_parameter_bytes(torch::nn::Module& module, std::span<const std::uint8_t> bytes) {
+  torch::NoGradGuard no_grad;
+  std::size_t at = 0;
+  for (torch::Tensor& p : module.parameters()) {
+    const auto n = static_cast<std::size_t>(p.numel()) * p.element_size();
+    if (bytes.size() - at < n) throw std::invalid_argument("load_parameter_bytes: fewer bytes than parameters");
+    torch::Tensor cpu = torch::empty(p.sizes(), p.options().device(torch::kCPU));
+    std::memcpy(cpu.data_ptr(), bytes.data() + at, n);
+    p.copy_(cpu);
+    at += n;
+  }
+  if (at != bytes.size()) throw std::invalid_argument("load_parameter_bytes: more bytes than parameters");
 }
 
 std::string fingerprint(const torch::nn::Module& module) {

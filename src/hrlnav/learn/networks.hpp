@@ -5,6 +5,7 @@
 //
 // Ensembles (the twin critics) are K members in one module, evaluated together.
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -97,6 +98,11 @@ TORCH_MODULE(EnsembleNet);
 
 /// Copies `source`'s parameters into `target` (same architecture).
 void copy_parameters(torch::nn::Module& target, const torch::nn::Module& source);
+/// The parameters' bytes, in order: weights sent to another process.
+std::vector<std::uint8_t> parameter_bytes(const torch::nn::Module& module);
+/// Sets the parameters from parameter_bytes() of a module of the same architecture;
+/// std::invalid_argument if the size differs.
+void load_parameter_bytes(torch::nn::Module& module, std::span<const std::uint8_t> bytes);
 /// FNV-1a over the parameters' float bytes, as 16 hex digits: identifies weights.
 std::string fingerprint(const torch::nn::Module& module);
 /// target <- (1 - tau) target + tau source, without gradients (Polyak averaging).

@@ -15,6 +15,7 @@
 #include <torch/types.h>
 
 #include "hrlnav/core/random.hpp"
+#include "hrlnav/learn/transition_sink.hpp"
 
 namespace hrlnav::learn {
 
@@ -63,19 +64,19 @@ struct GoalRelabelling {
   std::function<std::pair<torch::Tensor, torch::Tensor>(const RelabelledTransitions&)> reward;
 };
 
-class ReplayBuffer {
+class ReplayBuffer : public TransitionSink {
  public:
   /// `capacity` observations in all, split evenly over `streams`.
   ReplayBuffer(ReplayLayout layout, std::int64_t capacity, int streams);
 
   /// Starts an episode in `stream` with its first observation. An episode still
   /// open in that stream is closed (its last row keeps no transition).
-  void begin_episode(int stream, const ObservationView& first);
+  void begin_episode(int stream, const ObservationView& first) override;
   /// Records the step from the stream's latest observation: the action taken, the
   /// reward, whether the next state is terminal, and the next observation.
   /// `episode_over` closes the episode (terminal or truncated).
   void add_step(int stream, std::span<const float> action, float reward, bool terminal, const ObservationView& next,
-                bool episode_over);
+                bool episode_over) override;
 
   /// Uniform over stored transitions; with `her`, ratio of them get a goal
   /// achieved later in the same episode ("future" strategy), with features,

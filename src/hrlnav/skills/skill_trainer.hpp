@@ -17,6 +17,8 @@
 
 namespace hrlnav {
 
+class CollectorLink;
+
 struct TrainOptions {
   std::filesystem::path out;
   bool resume = false;
@@ -28,6 +30,9 @@ struct TrainOptions {
   /// Fine-tuning: a fresh run's actor starts from this policy (or checkpoint) of the
   /// same architecture and task; empty: from scratch. Ignored when resuming.
   std::filesystem::path init_policy;
+  /// A distributed run's processes (none: this process alone): rank 0 learns and
+  /// writes, the others collect for it (collector_link.hpp). Resume with as many.
+  const CollectorLink* link = nullptr;
 };
 
 struct TrainSummary {

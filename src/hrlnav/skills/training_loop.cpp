@@ -13,10 +13,14 @@
 #include "hrlnav/core/error.hpp"
 #include "hrlnav/core/progress.hpp"
 #include "hrlnav/eval/evaluation.hpp"
+#include "hrlnav/learn/networks.hpp"
 #include "hrlnav/learn/policy.hpp"
 #include "hrlnav/learn/runtime.hpp"
+#include "hrlnav/learn/transition_log.hpp"
 #include "hrlnav/report/report.hpp"
 #include "hrlnav/sim/vec_env.hpp"
+#include "hrlnav/skills/collector_link.hpp"
+#include "hrlnav/skills/experience_collection.hpp"
 #include "hrlnav/skills/observation_encoding.hpp"
 #include "hrlnav/skills/run_checkpoints.hpp"
 #include "hrlnav/skills/run_state.hpp"
@@ -29,13 +33,13 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-/// One environment's running episode as the trainer sees it.
-struct EpisodeTrack {
-  double return_ = 0;
-  int length = 0;
-  bool crashed = false;         ///< at any step (where a crash does not end the episode)
-  std::vector<Twist> commands;  ///< what the episode has done so far: replayed on an exact resume
-};
+/// Warm-up actions [rows, cols], uniform in [-1, 1].
+torch::Tensor uniform_actions(int rows, int cols, Rng& rng) {
+  torch::Tensor actions = torch::empty({rows, cols});
+  for (std::int64_t k = 0; k < actions.numel(); ++k)
+    actions.data_ptr<float>()[k] = static_cast<float>(rng.uniform(-1, 1));
+  return actions;
+}
 
 /// Where a run stands: in `epoch` (0-based), after `round` collection rounds and
 /// `update` updates of it. An epoch's start is {epoch, 0, 0}.
@@ -56,72 +60,6 @@ RunPosition position_from_json(const nlohmann::json& j, const std::string& sourc
     return p;
   } catch (const nlohmann::json::exception&) {
     throw InputError(source, "state.position", "missing or malformed");
-  }
-}
-
-nlohmann::json range_to_json(const std::optional<std::pair<double, double>>& r) {
-  return r ? nlohmann::json::array({r->first, r->second}) : nlohmann::json(nullptr);
-}
-
-std::optional<std::pair<double, double>> range_from_json(const nlohmann::json& j) {
-  if (j.is_null()) return std::nullopt;
-  return std::pair{j.at(0).get<double>(), j.at(1).get<double>()};
-}
-
-/// The environments and their open episodes: slot states, the episodes' commands so
-/// far, returns and lengths, and what the task drew for them.
-nlohmann::json envs_to_json(const VecEnv& envs, const TrainingTask& task, const std::vector<EpisodeTrack>& tracks) {
-  nlohmann::json slots = nlohmann::json::array();
-  const std::vector<VecEnvSlotState> states = envs.slot_states();
-  for (std::size_t i = 0; i < states.size(); ++i) {
-    nlohmann::json commands = nlohmann::json::array();
-    for (const Twist& c : tracks[i].commands) commands.push_back({c.v, c.w});
-    slots.push_back({{"episode", states[i].episode},
-                     {"active_range", range_to_json(states[i].active_range)},
-                     {"next_range", range_to_json(states[i].next_range)},
-                     {"commands", std::move(commands)},
-                     {"return", tracks[i].return_},
-                     {"length", tracks[i].length},
-                     {"crashed", tracks[i].crashed},
-                     {"task", task.episode_state(static_cast<int>(i))}});
-  }
-  return {{"seed", envs.seed()}, {"slots", std::move(slots)}};
-}
-
-/// Puts the environments, the tracks and the task back where envs_to_json found them;
-/// returns each environment's current observation.
-std::vector<Observation> restore_envs(VecEnv& envs, TrainingTask& task, std::vector<EpisodeTrack>& tracks,
-                                      const nlohmann::json& j, const std::string& source) {
-  std::vector<VecEnvSlotState> states;
-  std::vector<std::vector<Twist>> commands;
-  try {
-    const nlohmann::json& slots = j.at("slots");
-    if (slots.size() != tracks.size()) {
-      throw InputError(
-          source, "state.envs.slots",
-          "has " + std::to_string(slots.size()) + " environments, this run " + std::to_string(tracks.size()));
-    }
-    for (std::size_t i = 0; i < slots.size(); ++i) {
-      const nlohmann::json& s = slots[i];
-      states.push_back({s.at("episode").get<std::uint64_t>(), range_from_json(s.at("active_range")),
-                        range_from_json(s.at("next_range"))});
-      std::vector<Twist> taken;
-      for (const auto& c : s.at("commands")) taken.push_back({c.at(0).get<double>(), c.at(1).get<double>()});
-      commands.push_back(std::move(taken));
-      tracks[i].return_ = s.at("return").get<double>();
-      tracks[i].length = s.at("length").get<int>();
-      tracks[i].crashed = s.value("crashed", false);
-      task.restore_episode_state(static_cast<int>(i), s.at("task"), source);
-    }
-    const std::uint64_t seed = j.at("seed").get<std::uint64_t>();
-    std::vector<Observation> now = envs.restore(seed, states, commands);
-    for (std::size_t i = 0; i < tracks.size(); ++i) tracks[i].commands = std::move(commands[i]);
-    return now;
-  } catch (const nlohmann::json::exception&) {
-    throw InputError(source, "state.envs", "missing or malformed");
-  } catch (const std::runtime_error& e) {
-    if (dynamic_cast<const InputError*>(&e) != nullptr) throw;
-    throw InputError(source, "state.envs", e.what());
   }
 }
 
@@ -162,15 +100,13 @@ class TrainingRun {
         achieved_n_(task.achieved_dim()),
         actions_n_(task.action_dim()),
         sac_({rays_, features_n_}, actions_n_, config.sac, derive_seed(options.seed, 1), device_),
-        buffer_({rays_, features_n_, actions_n_, achieved_n_}, config.replay_capacity, config.envs),
+        ranks_(options.link != nullptr ? options.link->ranks() : 1),
+        // A stream per environment of every process: episodes stay contiguous.
+        buffer_({rays_, features_n_, actions_n_, achieved_n_}, config.replay_capacity, config.envs * ranks_),
         rng_(derive_seed(options.seed, 2)),
         metrics_(options.out / "metrics.csv"),
         threads_(std::max(1, torch::get_num_threads())),
-        envs_(prototype_, config.envs, {threads_, true}),
-        tracks_(static_cast<std::size_t>(config.envs)),
-        signal_(static_cast<std::size_t>(config.envs) * static_cast<std::size_t>(rays_)),
-        features_(static_cast<std::size_t>(config.envs) * static_cast<std::size_t>(features_n_)),
-        achieved_(static_cast<std::size_t>(config.envs) * static_cast<std::size_t>(achieved_n_)),
+        collection_(task, prototype_, config.envs, threads_),
         policy_info_(task.policy_info()) {
     checkpoints_.clean();  // what a killed run left half-written
     // `threads: 0` (all cores): the updates' thread count follows the machine's load.
@@ -245,6 +181,12 @@ class TrainingRun {
       throw InputError(resumed_from_, "state", "missing epochs_done or env_steps");
     }
     rng_ = rng_from_json(state.value("rng", nlohmann::json()), resumed_from_);
+    // The replay buffer has a stream per environment of every process.
+    if (const int saved_ranks = state.value("ranks", 1); saved_ranks != ranks_) {
+      throw InputError(resumed_from_, "state.ranks",
+                       fmt::format("the run was collected by {} process(es), this one has {}: resume it with as many",
+                                   saved_ranks, ranks_));
+    }
     init_policy_ = state.value("init_policy", "");
     if (state.value("replay_saved", false)) {
       if (!std::filesystem::exists(generation->replay)) {
@@ -307,42 +249,19 @@ class TrainingRun {
   void apply_goal_range(int epoch) {
     if (config_.goal_curriculum.epochs == 0) return;
     const auto [lo, hi] = goal_range(epoch);
-    envs_.set_goal_distance_range(lo, hi);
-  }
-
-  /// Environment i's slots in the batch buffers the actor reads.
-  std::span<float> signal_of(std::size_t i) { return {signal_.data() + i * rays_, static_cast<std::size_t>(rays_)}; }
-  std::span<float> features_of(std::size_t i) {
-    return {features_.data() + i * features_n_, static_cast<std::size_t>(features_n_)};
-  }
-  std::span<float> achieved_of(std::size_t i) {
-    return {achieved_.data() + i * achieved_n_, static_cast<std::size_t>(achieved_n_)};
-  }
-  learn::ObservationView view(std::size_t i) { return {signal_of(i), features_of(i), achieved_of(i)}; }
-
-  void encode(std::size_t i, const Observation& o, const Pose2& pose) {
-    task_.encoding().encode_scan(o, signal_of(i));
-    task_.encode(static_cast<int>(i), o, pose, features_of(i), achieved_of(i));
+    collection_.set_goal_distance_range(lo, hi);
   }
 
   /// Environments run on across epochs, as in the reference.
   void prepare_environments() {
     if (saved_envs_) {
       // The episodes under way when the checkpoint was written, replayed to where they stood.
-      const std::vector<Observation> now = restore_envs(envs_, task_, tracks_, *saved_envs_, resumed_from_);
-      for (std::size_t i = 0; i < tracks_.size(); ++i) encode(i, now[i], envs_.env(static_cast<int>(i)).pose());
+      collection_.restore(*saved_envs_, resumed_from_);
       return;
     }
     // A fresh run, or one resumed from a checkpoint without its environments: new
     // episodes from seeds of the resume point.
-    const std::vector<Observation> first =
-        envs_.reset(derive_seed(options_.seed, 3, static_cast<std::uint64_t>(position_.epoch)));
-    for (std::size_t i = 0; i < tracks_.size(); ++i) {
-      task_.begin_episode(static_cast<int>(i), rng_);
-      tracks_[i].commands.clear();
-      encode(i, first[i], envs_.env(static_cast<int>(i)).pose());
-      buffer_.begin_episode(static_cast<int>(i), view(i));
-    }
+    collection_.start(derive_seed(options_.seed, 3, static_cast<std::uint64_t>(position_.epoch)), rng_, buffer_);
   }
 
   void save_all(const RunPosition& at, const EpochStats& stats_at) {
@@ -360,7 +279,8 @@ class TrainingRun {
                             {"epoch_stats", stats_at.to_json()},
                             {"metrics_rows", metrics_.rows()},
                             {"best", best_to_json(best_)},
-                            {"envs", envs_to_json(envs_, task_, tracks_)}};
+                            {"envs", collection_.to_json()},
+                            {"ranks", ranks_}};
     checkpoints_.save([&](const RunCheckpoints::Generation& into) {
       if (config_.save_replay) buffer_.save(into.replay);
       sac_.save(into.state, state);
@@ -388,53 +308,69 @@ class TrainingRun {
   int collect(int round, int rounds) {
     if (act_tuner_) act_tuner_->reprobe();
     const auto collect_start = Clock::now();
-    const int first_round = round;
-    for (; round < rounds && !stop_requested(); ++round) collect_round();
+    const std::int64_t steps_before = summary_.env_steps;
+    if (ranks_ > 1) {
+      round = collect_with_collectors(round, rounds);
+    } else {
+      for (; round < rounds && !stop_requested(); ++round) {
+        collection_.step(round_actions(summary_.env_steps < config_.warmup_steps), rng_, buffer_, stats_);
+        summary_.env_steps += config_.envs;
+      }
+    }
     collect_seconds_ += seconds_since(collect_start);
-    steps_timed_ += static_cast<std::int64_t>(round - first_round) * config_.envs;
+    steps_timed_ += summary_.env_steps - steps_before;
     return round;
   }
 
-  void collect_round() {
-    const torch::Tensor s = torch::from_blob(signal_.data(), {config_.envs, rays_}, torch::kFloat);
-    const torch::Tensor f = torch::from_blob(features_.data(), {config_.envs, features_n_}, torch::kFloat);
-    torch::Tensor actions;
-    if (summary_.env_steps < config_.warmup_steps) {
-      actions = torch::empty({config_.envs, actions_n_});
-      for (std::int64_t k = 0; k < actions.numel(); ++k)
-        actions.data_ptr<float>()[k] = static_cast<float>(rng_.uniform(-1, 1));
-    } else {
-      const auto act = [&] { return sac_.act(s, f, false, rng_).contiguous(); };
-      actions = act_tuner_ ? act_tuner_->run(act) : act();
+  /// Uniform in [-1, 1] during warm-up, else the actor's draws for the current observations.
+  torch::Tensor round_actions(bool random) {
+    if (random) return uniform_actions(config_.envs, actions_n_, rng_);
+    const auto act = [&] { return sac_.act(collection_.signal(), collection_.features(), false, rng_).contiguous(); };
+    return act_tuner_ ? act_tuner_->run(act) : act();
+  }
+
+  /// The epoch's collection spread over every process: each steps its environments
+  /// for its share of the rounds with this actor, then the learner replays the others'
+  /// transitions into its buffer in rank order. Not stopped midway (the others'
+  /// steps would be lost): a stop takes effect in the updates that follow.
+  int collect_with_collectors(int round, int rounds) {
+    if (round >= rounds) return round;  // resumed after this epoch's collection
+    const int share = (rounds + ranks_ - 1) / ranks_;
+    const bool random = summary_.env_steps < config_.warmup_steps;
+    nlohmann::json job = {
+        {"op", "collect"}, {"rounds", share}, {"random", random}, {"epoch", position_.epoch}, {"goal_range", nullptr}};
+    if (config_.goal_curriculum.epochs > 0) {
+      const auto [lo, hi] = goal_range(position_.epoch);
+      job["goal_range"] = {lo, hi};
     }
-    const std::vector<Twist> commands = task_.commands(actions, s, f);
-    const std::vector<StepResult> results = envs_.step(commands);
-    for (std::size_t i = 0; i < results.size(); ++i) {
-      const StepResult& r = results[i];
-      EpisodeTrack& track = tracks_[i];
-      const double reward = task_.reward(static_cast<int>(i), r);
-      const bool over = r.terminated || r.truncated;
-      if (over) {
-        encode(i, envs_.final_observations()[i], envs_.final_poses()[i]);
-      } else {
-        encode(i, r.observation, envs_.env(static_cast<int>(i)).pose());
-      }
-      const std::span<const float> action(actions.data_ptr<float>() + static_cast<std::int64_t>(i) * actions_n_,
-                                          static_cast<std::size_t>(actions_n_));
-      buffer_.add_step(static_cast<int>(i), action, static_cast<float>(reward), task_.terminal(r), view(i), over);
-      track.return_ += reward;
-      ++track.length;
-      track.crashed = track.crashed || r.info.crash;
-      track.commands.push_back(commands[i]);
-      if (over) {
-        stats_.add_episode(track.return_, track.length, r.info.success, track.crashed);
-        track = EpisodeTrack{};
-        task_.begin_episode(static_cast<int>(i), rng_);
-        encode(i, r.observation, envs_.env(static_cast<int>(i)).pose());
-        buffer_.begin_episode(static_cast<int>(i), view(i));
-      }
+    collectors_waiting_ = false;
+    options_.link->broadcast(pack_message(job, learn::parameter_bytes(*sac_.actor())));
+    for (int k = 0; k < share; ++k) {
+      collection_.step(round_actions(random), rng_, buffer_, stats_);
+      summary_.env_steps += config_.envs;
     }
-    summary_.env_steps += config_.envs;
+    const std::vector<std::vector<std::uint8_t>> replies = options_.link->gather({});
+    collectors_waiting_ = true;
+    std::string failures;
+    for (std::size_t r = 1; r < replies.size(); ++r) {
+      const std::string source = "collector rank " + std::to_string(r);
+      const auto [head, payload] = unpack_message(replies[r], source);
+      if (!head.value("error", std::string()).empty()) {
+        failures += (failures.empty() ? "" : "; ") + source + ": " + head.at("error").get<std::string>();
+        continue;
+      }
+      const learn::TransitionLog log = learn::TransitionLog::from_bytes(payload, buffer_.layout(), source);
+      if (log.streams() > config_.envs) {
+        throw InputError(source, "env.envs",
+                         fmt::format("steps {} environments, the learner {}: every process must run the same config",
+                                     log.streams(), config_.envs));
+      }
+      log.replay_into(buffer_, static_cast<int>(r) * config_.envs);
+      stats_.merge(EpochStats::from_json(head.at("stats"), source));
+      summary_.env_steps += log.steps();
+    }
+    if (!failures.empty()) throw std::runtime_error(failures);
+    return rounds;
   }
 
   /// The epoch's gradient steps from `update` (none during warm-up); returns the update reached.
@@ -517,15 +453,12 @@ class TrainingRun {
   int achieved_n_;
   int actions_n_;
   learn::Sac sac_;
+  int ranks_;  ///< processes collecting for this run (1: this one alone)
   learn::ReplayBuffer buffer_;
   Rng rng_;
   TrainingMetrics metrics_;
   int threads_;
-  VecEnv envs_;
-  std::vector<EpisodeTrack> tracks_;
-  std::vector<float> signal_;
-  std::vector<float> features_;
-  std::vector<float> achieved_;
+  ExperienceCollection collection_;
   nlohmann::json policy_info_;
   std::optional<learn::ThreadTuner> tuner_, act_tuner_;
 
@@ -540,14 +473,101 @@ class TrainingRun {
   Clock::time_point start_;
   double update_seconds_ = 0, collect_seconds_ = 0;
   std::int64_t updates_timed_ = 0, steps_timed_ = 0;
+  bool collectors_waiting_ = true;  ///< the other processes wait for the next job (not mid-collection)
+
+ public:
+  /// After a failure: the other processes are told to stop where they wait for a job,
+  /// and ended at once where they are collecting.
+  void release_collectors(const std::string& failure) const {
+    if (ranks_ == 1) return;
+    if (!collectors_waiting_) options_.link->abort(failure);
+    options_.link->broadcast(pack_message({{"op", "stop"}}, {}));
+  }
+  /// The end of a run: the other processes stop.
+  void stop_collectors() const { release_collectors(""); }
 };
+
+/// A collector process of a distributed run (rank > 0): for every job the learner
+/// broadcasts, it steps its own environments with the job's actor and sends back the
+/// transitions and episode statistics, until the learner says stop. It writes nothing.
+void collect_for_learner(TrainingTask& task, const TrainingConfig& config, const Scenario& scenario,
+                         const TrainOptions& options, const CollectorLink& link) {
+  const std::uint64_t rank = static_cast<std::uint64_t>(link.rank());
+  std::optional<NavEnv> prototype;
+  std::optional<learn::Sac> sac;
+  std::optional<ExperienceCollection> collection;
+  try {
+    learn::configure_runtime(config.threads);
+    prototype.emplace(scenario.make_env());
+    const int rays = prototype->config().lidar.rays;
+    sac.emplace(learn::ObservationShape{rays, task.feature_dim()}, task.action_dim(), config.sac,
+                derive_seed(options.seed, 1), learn::parse_device(options.device));
+    collection.emplace(task, *prototype, config.envs, std::max(1, torch::get_num_threads()));
+  } catch (const std::exception& e) {
+    link.abort("collector rank " + std::to_string(rank) + ": " + e.what());  // the learner waits for its steps
+  }
+  Rng rng(derive_seed(options.seed, 2, rank));
+  learn::TransitionLog log(
+      {prototype->config().lidar.rays, task.feature_dim(), task.action_dim(), task.achieved_dim()});
+  bool started = false;
+  for (;;) {
+    const std::vector<std::uint8_t> message = link.broadcast({});
+    nlohmann::json reply;
+    try {
+      const auto [job, weights] = unpack_message(message, "the learner's job");
+      if (job.at("op") == "stop") return;
+      learn::load_parameter_bytes(*sac->actor(), weights);
+      if (!job.at("goal_range").is_null()) {
+        collection->set_goal_distance_range(job.at("goal_range").at(0).get<double>(),
+                                            job.at("goal_range").at(1).get<double>());
+      }
+      if (!started) {
+        collection->start(derive_seed(derive_seed(options.seed, 3, job.at("epoch").get<std::uint64_t>()), rank), rng,
+                          log);
+        started = true;
+      }
+      const bool random = job.at("random").get<bool>();
+      EpochStats stats;
+      for (int k = job.at("rounds").get<int>(); k > 0; --k) {
+        const torch::Tensor actions =
+            random ? uniform_actions(collection->size(), task.action_dim(), rng)
+                   : sac->act(collection->signal(), collection->features(), false, rng).contiguous();
+        collection->step(actions, rng, log, stats);
+      }
+      reply = {{"stats", stats.to_json()}};
+    } catch (const std::exception& e) {
+      reply = {{"error", e.what()}};
+      log.clear();
+    }
+    (void)link.gather(pack_message(reply, log.to_bytes()));
+    log.clear();
+  }
+}
 
 }  // namespace
 
 TrainSummary run_training(TrainingTask& task, const TrainingConfig& config, const Scenario& scenario,
                           const TrainOptions& options) {
-  TrainingRun run(task, config, scenario, options);
-  return run.train();
+  const CollectorLink* link = options.link;
+  if (link != nullptr && link->rank() > 0) {
+    collect_for_learner(task, config, scenario, options, *link);
+    return {};
+  }
+  std::optional<TrainingRun> run;
+  try {
+    run.emplace(task, config, scenario, options);
+  } catch (const std::exception& e) {
+    if (link != nullptr && link->ranks() > 1) link->abort(e.what());  // the others wait for a first job
+    throw;
+  }
+  try {
+    const TrainSummary summary = run->train();
+    run->stop_collectors();
+    return summary;
+  } catch (const std::exception& e) {
+    run->release_collectors(e.what());
+    throw;
+  }
 }
 
 }  // namespace hrlnav

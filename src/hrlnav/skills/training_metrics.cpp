@@ -33,6 +33,21 @@ void EpochStats::add_update(const learn::UpdateMetrics& m) {
   saturated_sum_ += m.saturated_share;
 }
 
+void EpochStats::merge(const EpochStats& o) {
+  episodes_ += o.episodes_;
+  successes_ += o.successes_;
+  crashes_ += o.crashes_;
+  updates_ += o.updates_;
+  return_sum_ += o.return_sum_;
+  length_sum_ += o.length_sum_;
+  critic_sum_ += o.critic_sum_;
+  actor_sum_ += o.actor_sum_;
+  q_sum_ += o.q_sum_;
+  log_prob_sum_ += o.log_prob_sum_;
+  pre_tanh_sum_ += o.pre_tanh_sum_;
+  saturated_sum_ += o.saturated_sum_;
+}
+
 double EpochStats::mean_return() const { return ratio(return_sum_, episodes_); }
 double EpochStats::mean_length() const { return ratio(length_sum_, episodes_); }
 double EpochStats::success_rate() const { return ratio(successes_, episodes_); }

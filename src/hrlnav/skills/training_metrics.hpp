@@ -17,6 +17,8 @@ class EpochStats {
  public:
   void add_episode(double episode_return, int length, bool success, bool crash);
   void add_update(const learn::UpdateMetrics& m);
+  /// Adds another process's statistics of the same epoch.
+  void merge(const EpochStats& other);
   int episodes() const noexcept { return episodes_; }
   double mean_return() const;
   double mean_length() const;
