@@ -110,6 +110,19 @@ hrlnav_test(skills SOURCES skills/skill_vector_test.cpp skills/training_config_t
 # SAC must learn to reach a near goal (about a minute on 2 cores; skipped under sanitizers).
 hrlnav_test(learning SERIAL SOURCES skills/learning_test.cpp DEPS hrlnav::skills)
 hrlnav_torch_pch(test_learn test_skills test_learning)
+if(HRLNAV_HAVE_MPI)
+  # The CI learning task on 2 local ranks: the success the single-process run must reach.
+  add_executable(test_mpi_learning distributed/mpi_learning_test.cpp)
+  target_link_libraries(test_mpi_learning PRIVATE hrlnav::distributed hrlnav::skills GTest::gtest)
+  target_include_directories(test_mpi_learning PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  add_test(NAME mpi.learning COMMAND ${MPIEXEC_EXECUTABLE} -n 2 --oversubscribe $<TARGET_FILE:test_mpi_learning>)
+  set_tests_properties(mpi.learning PROPERTIES LABELS learning RUN_SERIAL ON TIMEOUT 600
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+  # A killed rank ends a run; its checkpoint resumes on as many ranks.
+  add_test(NAME mpi.train COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/distributed/mpi_train.sh $<TARGET_FILE:hrlnav>
+    ${MPIEXEC_EXECUTABLE} ${CMAKE_CURRENT_BINARY_DIR}/mpi_train ${CMAKE_CURRENT_SOURCE_DIR}/data/train_low_ranks.yaml)
+  set_tests_properties(mpi.train PROPERTIES PASS_REGULAR_EXPRESSION "resumes on 2 ranks to the end" TIMEOUT 300)
+endif()
 
 # Phase-1 training and a trained skill driving, end to end.
 add_test(NAME cli.train_low_tiny COMMAND hrlnav train low --config ${CMAKE_CURRENT_SOURCE_DIR}/data/train_low_tiny.yaml

@@ -47,6 +47,10 @@ void report(const TrainSummary& s, const std::string& out, const char* unit) {
       "policy in {}/policy.pt\n",
       s.interrupted ? "interrupted" : "done", s.epochs_done, unit, s.env_steps, s.updates, s.wall_time_s,
       s.updates_per_s, s.env_steps_per_s, out);
+  if (s.collector_steps > 0) {
+    fmt::print("collectors sent {} steps in {:.1f} MB ({} bytes a step)\n", s.collector_steps,
+               static_cast<double>(s.collector_bytes) / 1e6, s.collector_bytes / s.collector_steps);
+  }
   if (s.best_eval_epoch > 0) {
     fmt::print("best evaluation: {} {}, success {:.0f} %; its policy in {}/policy_best.pt\n", unit, s.best_eval_epoch,
                100 * s.best_eval_success, out);

@@ -47,6 +47,9 @@ struct TrainSummary {
   double best_eval_success = -1;        ///< its evaluation's success rate
   std::int64_t replay_transitions = 0;  ///< in the replay buffer at the end (a resumed run's included)
   bool interrupted = false;
+  /// A distributed run's learner: the bytes its collectors sent, and the steps in them.
+  std::int64_t collector_bytes = 0;
+  std::int64_t collector_steps = 0;
 };
 
 /// Trains (or resumes) a skill family on `scenario` (usually the training

@@ -368,6 +368,8 @@ class TrainingRun {
       log.replay_into(buffer_, static_cast<int>(r) * config_.envs);
       stats_.merge(EpochStats::from_json(head.at("stats"), source));
       summary_.env_steps += log.steps();
+      summary_.collector_bytes += static_cast<std::int64_t>(replies[r].size());
+      summary_.collector_steps += log.steps();
     }
     if (!failures.empty()) throw std::runtime_error(failures);
     return rounds;
