@@ -34,6 +34,7 @@ class Reader {
   template <class T>
   void get(T* data, std::size_t n, const char* field) {
     if (n > (bytes_.size() - at_) / sizeof(T)) throw InputError(source_, field, "the transition log is truncated");
+    if (n == 0) return;  // an empty vector's data() may be null
     std::memcpy(data, bytes_.data() + at_, n * sizeof(T));
     at_ += n * sizeof(T);
   }
