@@ -9,6 +9,7 @@
 
 #include "hrlnav/learn/runtime.hpp"
 #include "hrlnav/learn/sac.hpp"
+#include "hrlnav/learn/transition_log.hpp"
 
 namespace hrlnav::bench {
 
@@ -123,6 +124,39 @@ void replay_sample_batch256(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 
+/// What a distributed run's learner does with a collector's epoch (5000 steps of 8
+/// environments, the paper's layout): the collector's bytes read back and replayed into
+/// the replay buffer. Items are steps; bytes_per_step is what each one costs the network.
+void transition_log_ingest(benchmark::State& state) {
+  const learn::ReplayLayout layout{kShape.signal_length, kShape.feature_dim, kActions, 0};
+  learn::TransitionLog log(layout);
+  Rng rng(6);
+  std::vector<float> signal(kShape.signal_length), features(kShape.feature_dim), action(kActions);
+  const auto draw = [&] {
+    for (float& v : signal) v = static_cast<float>(rng.uniform(0, 6));
+    for (float& v : features) v = static_cast<float>(rng.uniform(-0.5, 0.5));
+    return learn::ObservationView{signal, features, {}};
+  };
+  constexpr int kSteps = 5000, kEnvs = 8;
+  for (int s = 0; s < kEnvs; ++s) log.begin_episode(s, draw());
+  for (int t = 0; t < kSteps / kEnvs; ++t) {
+    for (int s = 0; s < kEnvs; ++s) {
+      for (float& v : action) v = static_cast<float>(rng.uniform(-1, 1));
+      const bool over = t % 200 == 199;
+      log.add_step(s, action, static_cast<float>(rng.uniform()), false, draw(), over);
+      if (over) log.begin_episode(s, draw());
+    }
+  }
+  const std::vector<std::uint8_t> bytes = log.to_bytes();
+  learn::ReplayBuffer buffer(layout, 100000, 2 * kEnvs);
+  for (auto _ : state) {
+    learn::TransitionLog::from_bytes(bytes, layout, "benchmark").replay_into(buffer, kEnvs);
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * log.steps());
+  state.counters["bytes_per_step"] = static_cast<double>(bytes.size()) / static_cast<double>(log.steps());
+}
+
 /// The update's dominant product: the encoder's dense layer (4096 -> 256) at batch
 /// 256, forward, as LibTorch runs it (OpenBLAS in float32, oneDNN in bfloat16). One
 /// update runs twelve products of this size (six forward: the actor on s and s', two
@@ -159,6 +193,9 @@ void register_learn_benchmarks() {
   benchmark::RegisterBenchmark("learn/sac_update_busy", sac_update_busy)->Unit(benchmark::kMillisecond)->UseRealTime();
   benchmark::RegisterBenchmark("learn/actor_forward_batch1", actor_forward_batch1)
       ->Unit(benchmark::kMicrosecond)
+      ->UseRealTime();
+  benchmark::RegisterBenchmark("learn/transition_log_ingest_5000", transition_log_ingest)
+      ->Unit(benchmark::kMillisecond)
       ->UseRealTime();
   benchmark::RegisterBenchmark("learn/replay_sample_batch256", replay_sample_batch256)
       ->Unit(benchmark::kMicrosecond)

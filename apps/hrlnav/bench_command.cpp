@@ -32,11 +32,14 @@ class CollectingReporter : public benchmark::BenchmarkReporter {
           run.GetAdjustedRealTime() / benchmark::GetTimeUnitMultiplier(run.time_unit);
       const auto t = run.counters.find("threads");
       if (t != run.counters.end()) threads[run.benchmark_name()] = t->second.value;
+      const auto b = run.counters.find("bytes_per_step");
+      if (b != run.counters.end()) bytes_per_step[run.benchmark_name()] = b->second.value;
     }
   }
   std::map<std::string, double> items_per_s;
   std::map<std::string, double> seconds_per_iter;
-  std::map<std::string, double> threads;  ///< the "threads" counter, by benchmark
+  std::map<std::string, double> threads;         ///< the "threads" counter, by benchmark
+  std::map<std::string, double> bytes_per_step;  ///< the "bytes_per_step" counter, by benchmark
 };
 
 /// Runs the registered benchmarks matching `filter` and returns their figures.
@@ -122,6 +125,8 @@ void add_bench_command(CLI::App& app) {
             {"actor_forward_us_batch1", spi.at("learn/actor_forward_batch1/real_time") * 1e6},
             {"replay_sample_us_batch256", spi.at("learn/replay_sample_batch256/real_time") * 1e6},
             {"replay_sample_her_us_batch256", spi.at("skills/replay_sample_her_batch256/real_time") * 1e6},
+            {"collected_steps_ingested_per_s", reporter.items_per_s.at("learn/transition_log_ingest_5000/real_time")},
+            {"collected_bytes_per_step", reporter.bytes_per_step.at("learn/transition_log_ingest_5000/real_time")},
             {"torch_threads", reporter.threads.at("learn/sac_update/real_time")},
             {"busy_threads", reporter.threads.at("learn/sac_update_busy/real_time")},
         },
