@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <future>
 
 #include <torch/torch.h>
 
@@ -10,6 +11,7 @@
 #include "hrlnav/learn/policy.hpp"
 #include "hrlnav/skills/skill_trainer.hpp"
 #include "support/expect_input_error.hpp"
+#include "support/thread_link.hpp"
 #include "support/training_fixtures.hpp"
 
 namespace hrlnav {
@@ -144,6 +146,29 @@ TEST(Hierarchy, TrainingNeverChangesTheLowLevel) {
     EXPECT_GE(w, 0.0);
     EXPECT_LE(w, 0.2);
   }
+}
+
+TEST(Hierarchy, TwoProcessesCollectTheHighLevelsStepsReproducibly) {
+  const std::filesystem::path low = train_low("ranks", 2);
+  const auto train_on_two_ranks = [&](const std::string& name) {
+    const testing::ThreadLinks links(2);
+    TrainOptions learner;
+    learner.out = std::filesystem::temp_directory_path() / ("hrlnav_hierarchy_test_" + name);
+    std::filesystem::remove_all(learner.out);
+    learner.progress = false;
+    learner.link = &links.rank(0);
+    TrainOptions collector = learner;
+    collector.out = learner.out.string() + "_collector";
+    collector.link = &links.rank(1);
+    auto collecting = std::async(std::launch::async, [&] { return train_hierarchy(tiny(2), room(), low, collector); });
+    const TrainSummary s = train_hierarchy(tiny(2), room(), low, learner);
+    (void)collecting.get();
+    EXPECT_EQ(s.env_steps, 2 * 60) << "each epoch's 60 steps, half on each process";
+    EXPECT_EQ(s.collector_steps, 60);
+    EXPECT_FALSE(std::filesystem::exists(collector.out));
+    return learn::Policy::load(learner.out / "policy.pt").fingerprint();
+  };
+  EXPECT_EQ(train_on_two_ranks("ranks_a"), train_on_two_ranks("ranks_b"));
 }
 
 TEST(Hierarchy, EndingEpisodesAtACrashNeedsACrashCost) {
