@@ -16,6 +16,7 @@
 #include "hrlnav/baselines/ppo_trainer.hpp"
 #include "hrlnav/hierarchy/hierarchy_trainer.hpp"
 #include "hrlnav/scenario/scenario.hpp"
+#include "hrlnav/skills/collector_link.hpp"
 #include "hrlnav/skills/skill_trainer.hpp"
 #include "option_checks.hpp"
 #ifdef HRLNAV_HAVE_MPI
