@@ -9,6 +9,7 @@
 #include <torch/torch.h>
 
 #include "support/expect_input_error.hpp"
+#include "support/replay_samples.hpp"
 
 namespace hrlnav::learn {
 namespace {
@@ -185,12 +186,7 @@ TEST(ReplayBuffer, SnapshotRoundTripsAndRejectsBadFiles) {
   buffer.save(file);
   ReplayBuffer copy(r.layout, 200, 2);
   copy.load(file);
-  EXPECT_EQ(copy.transitions(), buffer.transitions());
-  Rng a(9), b(9);
-  const TransitionBatch x = buffer.sample(64, a), y = copy.sample(64, b);
-  EXPECT_TRUE(torch::equal(x.signal, y.signal));
-  EXPECT_TRUE(torch::equal(x.next_features, y.next_features));
-  EXPECT_TRUE(torch::equal(x.reward, y.reward));
+  testing::expect_same_samples(buffer, copy);
 
   // Another layout, a truncated file, a foreign file: clear errors, buffer unchanged.
   ReplayBuffer other({4, 3, 1, 2}, 200, 2);

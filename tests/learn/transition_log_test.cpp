@@ -6,6 +6,7 @@
 
 #include "hrlnav/learn/networks.hpp"
 #include "support/expect_input_error.hpp"
+#include "support/replay_samples.hpp"
 
 namespace hrlnav::learn {
 namespace {
@@ -36,19 +37,6 @@ void write_steps(TransitionSink& sink, Rng& rng) {
   }
 }
 
-void expect_same_samples(const ReplayBuffer& a, const ReplayBuffer& b) {
-  ASSERT_EQ(a.transitions(), b.transitions());
-  Rng ra(9), rb(9);
-  const TransitionBatch x = a.sample(64, ra), y = b.sample(64, rb);
-  EXPECT_TRUE(torch::equal(x.signal, y.signal));
-  EXPECT_TRUE(torch::equal(x.next_signal, y.next_signal));
-  EXPECT_TRUE(torch::equal(x.features, y.features));
-  EXPECT_TRUE(torch::equal(x.next_features, y.next_features));
-  EXPECT_TRUE(torch::equal(x.action, y.action));
-  EXPECT_TRUE(torch::equal(x.reward, y.reward));
-  EXPECT_TRUE(torch::equal(x.terminal, y.terminal));
-}
-
 TEST(TransitionLog, ReplayedFromItsBytesLeavesTheBufferAsTheDirectWritesDo) {
   ReplayBuffer direct(kLayout, 400, 4), replayed(kLayout, 400, 4);
   Rng rng_direct(3), rng_log(3);
@@ -67,7 +55,7 @@ TEST(TransitionLog, ReplayedFromItsBytesLeavesTheBufferAsTheDirectWritesDo) {
   EXPECT_EQ(log.steps(), 2 * (4 + 5 + 6));
   const std::vector<std::uint8_t> bytes = log.to_bytes();
   TransitionLog::from_bytes(bytes, kLayout, "rank 1").replay_into(replayed, 2);
-  expect_same_samples(direct, replayed);
+  testing::expect_same_samples(direct, replayed);
   log.clear();
   EXPECT_EQ(log.steps(), 0);
   EXPECT_LT(log.to_bytes().size(), 64U);

@@ -49,37 +49,27 @@ BaselineTrainingConfig parse_baseline_config(const std::string& method, const st
   BaselineTrainingConfig c;
   c.source = source;
   c.method = method;
-  const auto positive = [&](const YAML::Node& n, const std::string& key) {
-    const int v = r.integer(n, key);
-    if (v < 1) r.fail(key, "must be at least 1");
-    return v;
-  };
-  const auto in_range = [&](const YAML::Node& n, const std::string& key, double lo, double hi) {
-    const double v = r.number(n, key);
-    if (!(v >= lo && v <= hi)) r.fail(key, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-    return v;
-  };
   if (const YAML::Node n = root["ppo"]) {
     r.only_keys(n, "ppo",
                 {"gamma", "gae_lambda", "policy_lr", "value_lr", "policy_epochs", "value_epochs", "minibatch_size",
                  "clip", "entropy_coef", "max_grad_norm", "normalise_advantages", "channels", "encoder_hidden",
                  "hidden", "encoder_precision"});
     learn::PpoConfig& p = c.ppo;
-    if (n["gamma"]) p.gamma = in_range(n["gamma"], "ppo.gamma", 0.0, 1.0);
-    if (n["gae_lambda"]) p.gae_lambda = in_range(n["gae_lambda"], "ppo.gae_lambda", 0.0, 1.0);
-    if (n["policy_lr"]) p.policy_lr = in_range(n["policy_lr"], "ppo.policy_lr", 1e-9, 1.0);
-    if (n["value_lr"]) p.value_lr = in_range(n["value_lr"], "ppo.value_lr", 1e-9, 1.0);
-    if (n["policy_epochs"]) p.policy_epochs = positive(n["policy_epochs"], "ppo.policy_epochs");
-    if (n["value_epochs"]) p.value_epochs = positive(n["value_epochs"], "ppo.value_epochs");
-    if (n["minibatch_size"]) p.minibatch_size = positive(n["minibatch_size"], "ppo.minibatch_size");
-    if (n["clip"]) p.clip = in_range(n["clip"], "ppo.clip", 1e-6, 0.999);
-    if (n["entropy_coef"]) p.entropy_coef = in_range(n["entropy_coef"], "ppo.entropy_coef", 0.0, 10.0);
-    if (n["max_grad_norm"]) p.max_grad_norm = in_range(n["max_grad_norm"], "ppo.max_grad_norm", 0.0, 1e6);
+    if (n["gamma"]) p.gamma = r.number_in(n["gamma"], "ppo.gamma", 0.0, 1.0);
+    if (n["gae_lambda"]) p.gae_lambda = r.number_in(n["gae_lambda"], "ppo.gae_lambda", 0.0, 1.0);
+    if (n["policy_lr"]) p.policy_lr = r.number_in(n["policy_lr"], "ppo.policy_lr", 1e-9, 1.0);
+    if (n["value_lr"]) p.value_lr = r.number_in(n["value_lr"], "ppo.value_lr", 1e-9, 1.0);
+    if (n["policy_epochs"]) p.policy_epochs = r.positive_integer(n["policy_epochs"], "ppo.policy_epochs");
+    if (n["value_epochs"]) p.value_epochs = r.positive_integer(n["value_epochs"], "ppo.value_epochs");
+    if (n["minibatch_size"]) p.minibatch_size = r.positive_integer(n["minibatch_size"], "ppo.minibatch_size");
+    if (n["clip"]) p.clip = r.number_in(n["clip"], "ppo.clip", 1e-6, 0.999);
+    if (n["entropy_coef"]) p.entropy_coef = r.number_in(n["entropy_coef"], "ppo.entropy_coef", 0.0, 10.0);
+    if (n["max_grad_norm"]) p.max_grad_norm = r.number_in(n["max_grad_norm"], "ppo.max_grad_norm", 0.0, 1e6);
     if (n["normalise_advantages"])
       p.normalise_advantages = r.boolean(n["normalise_advantages"], "ppo.normalise_advantages");
-    if (n["channels"]) p.network.channels = positive(n["channels"], "ppo.channels");
-    if (n["encoder_hidden"]) p.network.encoder_hidden = positive(n["encoder_hidden"], "ppo.encoder_hidden");
-    if (n["hidden"]) p.network.hidden = positive(n["hidden"], "ppo.hidden");
+    if (n["channels"]) p.network.channels = r.positive_integer(n["channels"], "ppo.channels");
+    if (n["encoder_hidden"]) p.network.encoder_hidden = r.positive_integer(n["encoder_hidden"], "ppo.encoder_hidden");
+    if (n["hidden"]) p.network.hidden = r.positive_integer(n["hidden"], "ppo.hidden");
     if (n["encoder_precision"]) {
       try {
         p.encoder_precision = learn::parse_precision(r.text(n["encoder_precision"], "ppo.encoder_precision"));
@@ -116,22 +106,22 @@ BaselineTrainingConfig parse_baseline_config(const std::string& method, const st
   if (const YAML::Node n = root["inputs"]) {
     if (method == "long") {
       r.only_keys(n, "inputs", {"frames"});
-      if (n["frames"]) c.long_settings.frames = positive(n["frames"], "inputs.frames");
+      if (n["frames"]) c.long_settings.frames = r.positive_integer(n["frames"], "inputs.frames");
       if (c.long_settings.frames > 16) r.fail("inputs.frames", "must be at most 16");
     } else {
       r.only_keys(n, "inputs", {"resolution"});
-      if (n["resolution"]) c.gring_settings.resolution = in_range(n["resolution"], "inputs.resolution", 1e-4, 1.0);
+      if (n["resolution"]) c.gring_settings.resolution = r.number_in(n["resolution"], "inputs.resolution", 1e-4, 1.0);
     }
   }
   if (const YAML::Node n = root["schedule"]) {
     r.only_keys(n, "schedule", {"iterations", "steps_per_iteration"});
-    if (n["iterations"]) c.iterations = positive(n["iterations"], "schedule.iterations");
+    if (n["iterations"]) c.iterations = r.positive_integer(n["iterations"], "schedule.iterations");
     if (n["steps_per_iteration"])
-      c.steps_per_iteration = positive(n["steps_per_iteration"], "schedule.steps_per_iteration");
+      c.steps_per_iteration = r.positive_integer(n["steps_per_iteration"], "schedule.steps_per_iteration");
   }
   if (const YAML::Node n = root["env"]) {
     r.only_keys(n, "env", {"envs", "scenario", "goal_curriculum"});
-    if (n["envs"]) c.envs = positive(n["envs"], "env.envs");
+    if (n["envs"]) c.envs = r.positive_integer(n["envs"], "env.envs");
     if (c.envs > 1024) r.fail("env.envs", "must be at most 1024");
     if (n["scenario"]) c.scenario = r.text(n["scenario"], "env.scenario");
     if (const YAML::Node g = n["goal_curriculum"])
@@ -141,7 +131,7 @@ BaselineTrainingConfig parse_baseline_config(const std::string& method, const st
     r.only_keys(n, "eval", {"every", "episodes"});
     if (n["every"]) c.eval_every = r.integer(n["every"], "eval.every");
     if (c.eval_every < 0) r.fail("eval.every", "must not be negative");
-    if (n["episodes"]) c.eval_episodes = positive(n["episodes"], "eval.episodes");
+    if (n["episodes"]) c.eval_episodes = r.positive_integer(n["episodes"], "eval.episodes");
   }
   if (root["threads"]) c.threads = r.integer(root["threads"], "threads");
   if (c.threads < 0 || c.threads > 1024) r.fail("threads", "must be 0 (all cores) to 1024");

@@ -58,6 +58,20 @@ class YamlReader {
     return static_cast<int>(v);
   }
 
+  /// A whole number of at least 1 (counts, sizes, epochs).
+  int positive_integer(const YAML::Node& node, const std::string& key) const {
+    const int v = integer(node, key);
+    if (v < 1) fail(key, "must be at least 1");
+    return v;
+  }
+
+  /// A number in [lo, hi].
+  double number_in(const YAML::Node& node, const std::string& key, double lo, double hi) const {
+    const double v = number(node, key);
+    if (v < lo || v > hi) fail(key, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    return v;
+  }
+
   bool boolean(const YAML::Node& node, const std::string& key) const {
     if (!node.IsScalar()) fail(key, "expected true or false");
     try {

@@ -52,37 +52,27 @@ TrainingConfig parse_training_config(const std::string& yaml_text, const std::st
   r.only_keys(root, "", {"sac", "schedule", "replay", "env", "skills", "eval", "her_ratio", "threads"});
   TrainingConfig c;
   c.source = source;
-  const auto positive = [&](const YAML::Node& n, const std::string& key) {
-    const int v = r.integer(n, key);
-    if (v < 1) r.fail(key, "must be at least 1");
-    return v;
-  };
-  const auto in_range = [&](const YAML::Node& n, const std::string& key, double lo, double hi) {
-    const double v = r.number(n, key);
-    if (v < lo || v > hi) r.fail(key, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-    return v;
-  };
   if (const YAML::Node n = root["sac"]) {
     r.only_keys(n, "sac",
                 {"actor_lr", "critic_lr", "alpha_lr", "tau", "gamma", "batch_size", "initial_alpha", "auto_entropy",
                  "target_entropy", "channels", "encoder_hidden", "hidden", "encoder_precision", "anchor_weight",
                  "anchor_decay_updates"});
     learn::SacConfig& s = c.sac;
-    if (n["actor_lr"]) s.actor_lr = in_range(n["actor_lr"], "sac.actor_lr", 1e-8, 1.0);
-    if (n["critic_lr"]) s.critic_lr = in_range(n["critic_lr"], "sac.critic_lr", 1e-8, 1.0);
-    if (n["alpha_lr"]) s.alpha_lr = in_range(n["alpha_lr"], "sac.alpha_lr", 1e-8, 1.0);
-    if (n["tau"]) s.tau = in_range(n["tau"], "sac.tau", 1e-8, 1.0);
-    if (n["gamma"]) s.gamma = in_range(n["gamma"], "sac.gamma", 0.0, 1.0);
-    if (n["batch_size"]) s.batch_size = positive(n["batch_size"], "sac.batch_size");
-    if (n["initial_alpha"]) s.initial_alpha = in_range(n["initial_alpha"], "sac.initial_alpha", 1e-8, 1e3);
+    if (n["actor_lr"]) s.actor_lr = r.number_in(n["actor_lr"], "sac.actor_lr", 1e-8, 1.0);
+    if (n["critic_lr"]) s.critic_lr = r.number_in(n["critic_lr"], "sac.critic_lr", 1e-8, 1.0);
+    if (n["alpha_lr"]) s.alpha_lr = r.number_in(n["alpha_lr"], "sac.alpha_lr", 1e-8, 1.0);
+    if (n["tau"]) s.tau = r.number_in(n["tau"], "sac.tau", 1e-8, 1.0);
+    if (n["gamma"]) s.gamma = r.number_in(n["gamma"], "sac.gamma", 0.0, 1.0);
+    if (n["batch_size"]) s.batch_size = r.positive_integer(n["batch_size"], "sac.batch_size");
+    if (n["initial_alpha"]) s.initial_alpha = r.number_in(n["initial_alpha"], "sac.initial_alpha", 1e-8, 1e3);
     if (n["auto_entropy"]) s.auto_entropy = r.boolean(n["auto_entropy"], "sac.auto_entropy");
     if (n["target_entropy"]) s.target_entropy = r.number(n["target_entropy"], "sac.target_entropy");
-    if (n["channels"]) s.network.channels = positive(n["channels"], "sac.channels");
-    if (n["encoder_hidden"]) s.network.encoder_hidden = positive(n["encoder_hidden"], "sac.encoder_hidden");
-    if (n["hidden"]) s.network.hidden = positive(n["hidden"], "sac.hidden");
-    if (n["anchor_weight"]) s.anchor_weight = in_range(n["anchor_weight"], "sac.anchor_weight", 0.0, 1e6);
+    if (n["channels"]) s.network.channels = r.positive_integer(n["channels"], "sac.channels");
+    if (n["encoder_hidden"]) s.network.encoder_hidden = r.positive_integer(n["encoder_hidden"], "sac.encoder_hidden");
+    if (n["hidden"]) s.network.hidden = r.positive_integer(n["hidden"], "sac.hidden");
+    if (n["anchor_weight"]) s.anchor_weight = r.number_in(n["anchor_weight"], "sac.anchor_weight", 0.0, 1e6);
     if (n["anchor_decay_updates"])
-      s.anchor_decay_updates = positive(n["anchor_decay_updates"], "sac.anchor_decay_updates");
+      s.anchor_decay_updates = r.positive_integer(n["anchor_decay_updates"], "sac.anchor_decay_updates");
     if (n["encoder_precision"]) {
       const std::string text = r.text(n["encoder_precision"], "sac.encoder_precision");
       try {
@@ -95,8 +85,8 @@ TrainingConfig parse_training_config(const std::string& yaml_text, const std::st
   if (const YAML::Node n = root["schedule"]) {
     r.only_keys(n, "schedule",
                 {"epochs", "steps_per_epoch", "updates_per_epoch", "warmup_steps", "critic_warmup_updates"});
-    if (n["epochs"]) c.epochs = positive(n["epochs"], "schedule.epochs");
-    if (n["steps_per_epoch"]) c.steps_per_epoch = positive(n["steps_per_epoch"], "schedule.steps_per_epoch");
+    if (n["epochs"]) c.epochs = r.positive_integer(n["epochs"], "schedule.epochs");
+    if (n["steps_per_epoch"]) c.steps_per_epoch = r.positive_integer(n["steps_per_epoch"], "schedule.steps_per_epoch");
     if (n["updates_per_epoch"]) c.updates_per_epoch = r.integer(n["updates_per_epoch"], "schedule.updates_per_epoch");
     if (c.updates_per_epoch < 0) r.fail("schedule.updates_per_epoch", "must not be negative");
     if (n["warmup_steps"]) c.warmup_steps = r.integer(n["warmup_steps"], "schedule.warmup_steps");
@@ -120,13 +110,13 @@ TrainingConfig parse_training_config(const std::string& yaml_text, const std::st
     r.only_keys(n, "env",
                 {"envs", "scenario", "reward_scale", "arrival_credit", "crash_cost", "crash_ends_episode",
                  "crash_pays_penalties", "goal_curriculum"});
-    if (n["envs"]) c.envs = positive(n["envs"], "env.envs");
+    if (n["envs"]) c.envs = r.positive_integer(n["envs"], "env.envs");
     if (n["scenario"]) c.scenario = r.text(n["scenario"], "env.scenario");
-    if (n["reward_scale"]) c.reward_scale = in_range(n["reward_scale"], "env.reward_scale", 1e-6, 1e6);
+    if (n["reward_scale"]) c.reward_scale = r.number_in(n["reward_scale"], "env.reward_scale", 1e-6, 1e6);
     if (n["arrival_credit"]) c.arrival_credit = r.boolean(n["arrival_credit"], "env.arrival_credit");
     if (n["crash_pays_penalties"])
       c.crash_pays_penalties = r.boolean(n["crash_pays_penalties"], "env.crash_pays_penalties");
-    if (n["crash_cost"]) c.crash_cost = in_range(n["crash_cost"], "env.crash_cost", 0.0, 1e6);
+    if (n["crash_cost"]) c.crash_cost = r.number_in(n["crash_cost"], "env.crash_cost", 0.0, 1e6);
     if (n["crash_ends_episode"]) c.crash_ends_episode = r.boolean(n["crash_ends_episode"], "env.crash_ends_episode");
     if (const YAML::Node g = n["goal_curriculum"])
       c.goal_curriculum = read_goal_curriculum(r, g, "env.goal_curriculum", "epochs");
@@ -149,10 +139,10 @@ TrainingConfig parse_training_config(const std::string& yaml_text, const std::st
     r.only_keys(n, "eval", {"every", "episodes", "skill"});
     if (n["every"]) c.eval_every = r.integer(n["every"], "eval.every");
     if (c.eval_every < 0) r.fail("eval.every", "must not be negative");
-    if (n["episodes"]) c.eval_episodes = positive(n["episodes"], "eval.episodes");
+    if (n["episodes"]) c.eval_episodes = r.positive_integer(n["episodes"], "eval.episodes");
     if (n["skill"]) c.eval_skill = r.text(n["skill"], "eval.skill");
   }
-  if (root["her_ratio"]) c.her_ratio = in_range(root["her_ratio"], "her_ratio", 0.0, 1.0);
+  if (root["her_ratio"]) c.her_ratio = r.number_in(root["her_ratio"], "her_ratio", 0.0, 1.0);
   if (root["threads"]) c.threads = r.integer(root["threads"], "threads");
   if (c.threads < 0 || c.threads > 1024) r.fail("threads", "must be 0 (all cores) to 1024");
   if (static_cast<std::int64_t>(c.envs) * 4 > c.replay_capacity) r.fail("replay.capacity", "too small for env.envs");
