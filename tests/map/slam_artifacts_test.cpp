@@ -82,6 +82,23 @@ TEST(SlamArtifacts, SpeckleStaysInItsBandAndClutterMatchesTheFreeArea) {
   }
 }
 
+TEST(SlamArtifacts, AShareOfTheWorldsGetsThemAndTheRestStayAsDrawn) {
+  SlamArtifactsConfig c;
+  c.ragged = 0.3;
+  c.probability = 0.4;
+  Rng rng(4);
+  int changed = 0;
+  const int worlds = 200;
+  for (int i = 0; i < worlds; ++i) {
+    OccupancyGrid g = room();
+    add_slam_artifacts(g, c, rng);
+    changed += g.cells() != room().cells() ? 1 : 0;
+  }
+  EXPECT_NEAR(static_cast<double>(changed) / worlds, 0.4, 0.1);
+  c.probability = 1.5;
+  EXPECT_THROW(c.validate(), std::invalid_argument);
+}
+
 TEST(SlamArtifacts, SameSeedSameMapAndBadValuesAreNamed) {
   SlamArtifactsConfig c;
   c.ragged = 0.2;

@@ -157,6 +157,8 @@ TEST(Scenario, GeneratedWorldsTakeSlamLikeClutter) {
   for (std::uint64_t seed = 1; seed <= 3; ++seed) EXPECT_NO_THROW(env.reset(seed)) << seed;
   expect_error("map: {generate: {type: indoor, slam: {speckle: 2}}}\n", "map.generate.slam.speckle");
   expect_error("map: {generate: {type: indoor, slam: {speckle_band: 0}}}\n", "map.generate.slam.speckle_band");
+  expect_error("map: {generate: {type: indoor, slam: {ragged: 0.2, probability: -0.1}}}\n",
+               "map.generate.slam.probability");
   expect_error("map: {generate: {type: indoor, slam: {dust: 1}}}\n", "map.generate.slam.dust");
 }
 

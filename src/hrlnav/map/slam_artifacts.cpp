@@ -28,6 +28,7 @@ bool touches_wall(const std::vector<std::int8_t>& cells, const GridGeometry& g, 
 }  // namespace
 
 void SlamArtifactsConfig::validate() const {
+  check(probability >= 0.0 && probability <= 1.0, "probability", "must be in [0, 1]");
   check(ragged >= 0.0 && ragged <= 1.0, "ragged", "must be in [0, 1]");
   check(ragged_passes >= 0 && ragged_passes <= 10, "ragged_passes", "must be in 0..10");
   check(speckle >= 0.0 && speckle <= 1.0, "speckle", "must be in [0, 1]");
@@ -41,6 +42,7 @@ void SlamArtifactsConfig::validate() const {
 void add_slam_artifacts(OccupancyGrid& grid, const SlamArtifactsConfig& config, Rng& rng) {
   if (!config.any()) return;
   config.validate();
+  if (config.probability < 1.0 && !rng.bernoulli(config.probability)) return;
   const GridGeometry& g = grid.geometry();
   const double res = g.resolution;
   auto& cells = grid.cells();

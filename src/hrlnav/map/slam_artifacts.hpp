@@ -9,6 +9,9 @@
 namespace hrlnav {
 
 struct SlamArtifactsConfig {
+  /// Share of the worlds that get the artifacts (drawn per world): below 1 a training
+  /// distribution mixes clean drawn worlds with SLAM-like ones.
+  double probability = 1.0;
   /// Probability that a free cell beside a wall becomes wall, per growth pass (the
   /// edge grows by a cell in places: a ragged line rather than a ruled one).
   double ragged = 0.0;
@@ -31,7 +34,8 @@ struct SlamArtifactsConfig {
   void validate() const;
 };
 
-/// Adds the artifacts to `grid` in place. Draws nothing when `config.any()` is false.
+/// Adds the artifacts to `grid` in place, to a share `config.probability` of the worlds.
+/// Draws nothing when `config.any()` is false, and no extra number when the share is 1.
 void add_slam_artifacts(OccupancyGrid& grid, const SlamArtifactsConfig& config, Rng& rng);
 
 }  // namespace hrlnav

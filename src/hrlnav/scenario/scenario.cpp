@@ -104,7 +104,7 @@ void parse_map(const YAML::Node& node, const YamlReader& r, const std::filesyste
       s.env.indoor.max_corridor_radius = static_cast<int>(hi);
     }
     if (const YAML::Node slam = gen["slam"]) {  // SLAM-like clutter, drawn per world
-      r.only_keys(slam, "map.generate.slam", {"ragged", "speckle", "speckle_band", "clutter_per_100m2"});
+      r.only_keys(slam, "map.generate.slam", {"probability", "ragged", "speckle", "speckle_band", "clutter_per_100m2"});
       SlamArtifactsConfig& c = s.env.slam;
       const auto value = [&](const char* key, double& out, double hi, const char* range) {
         if (!slam[key]) return;
@@ -112,6 +112,7 @@ void parse_map(const YAML::Node& node, const YamlReader& r, const std::filesyste
         out = r.number(slam[key], field);
         if (!(out >= 0.0 && out <= hi)) r.fail(field, std::string("must be in ") + range);
       };
+      value("probability", c.probability, 1.0, "[0, 1]");
       value("ragged", c.ragged, 1.0, "[0, 1]");
       value("speckle", c.speckle, 1.0, "[0, 1]");
       value("speckle_band", c.speckle_band_m, 10.0, "(0, 10] m");
