@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -61,6 +63,55 @@ TEST(ReplayBuffer, StoresEachObservationOnceAndPairsItWithTheNext) {
     EXPECT_NE(within, 10) << "the episode's last observation has no transition";
     EXPECT_EQ(b.terminal[i].item<float>(), within == 9 ? 1.0F : 0.0F);
   }
+}
+
+TEST(ReplayBuffer, MultiStepSamplesSumTheirEpisodesRewardsAndStopAtItsEnd) {
+  Recorder r;
+  ReplayBuffer buffer(r.layout, 1000, 2);
+  float id = 0;
+  fill(buffer, r, 0, 3, 10, id);  // stream 0: three episodes ending in a terminal step
+  // Stream 1: an episode cut off by the time limit after 5 steps, then one still running (4 steps).
+  const float first_truncated = id;
+  for (int e = 0; e < 2; ++e) {
+    buffer.begin_episode(1, r.obs(id++, 10.0F + static_cast<float>(e), 0));
+    const int length = e == 0 ? 5 : 4;
+    for (int t = 0; t < length; ++t) {
+      const float action[1] = {id - 1};
+      const float next = id++;
+      buffer.add_step(1, action, next - 1, false, r.obs(next, 10.0F + static_cast<float>(e), static_cast<float>(t + 1)),
+                      e == 0 && t == length - 1);
+    }
+  }
+  const double gamma = 0.5;
+  Rng one(4), three(4);
+  const TransitionBatch b1 = buffer.sample(600, one);
+  const TransitionBatch b = buffer.sample(600, three, nullptr, {3, gamma});
+  EXPECT_TRUE(torch::equal(b.features, b1.features)) << "the same transitions are drawn";
+  EXPECT_FALSE(b1.discount.defined());
+  ASSERT_TRUE(b.discount.defined());
+  for (int i = 0; i < 600; ++i) {
+    const float x = b.features[i][0].item<float>();
+    // Transitions left in the sample's episode, counting its own, and whether it ends terminal.
+    int left = 0;
+    bool ends_terminal = false;
+    if (x < first_truncated) {
+      left = 10 - static_cast<int>(x) % 11;
+      ends_terminal = true;
+    } else if (x < first_truncated + 6) {
+      left = 5 - static_cast<int>(x - first_truncated);  // the truncated episode: bootstraps at its end
+    } else {
+      left = 4 - static_cast<int>(x - first_truncated - 6);  // still running: as far as it has got
+    }
+    const int k = std::min(3, left);
+    double sum = 0.0;
+    for (int j = 0; j < k; ++j) sum += std::pow(gamma, j) * (x + static_cast<float>(j));
+    EXPECT_FLOAT_EQ(b.reward[i].item<float>(), static_cast<float>(sum)) << "obs " << x;
+    EXPECT_EQ(b.next_features[i][0].item<float>(), x + static_cast<float>(k)) << "obs " << x;
+    EXPECT_EQ(b.next_signal[i][0].item<float>(), x + static_cast<float>(k)) << "obs " << x;
+    EXPECT_EQ(b.terminal[i].item<float>(), ends_terminal && k == left ? 1.0F : 0.0F) << "obs " << x;
+    EXPECT_FLOAT_EQ(b.discount[i].item<float>(), static_cast<float>(std::pow(gamma, k))) << "obs " << x;
+  }
+  EXPECT_THROW(buffer.sample(1, one, nullptr, {0, gamma}), std::invalid_argument);
 }
 
 TEST(ReplayBuffer, AMillionPaperTransitionsFitInAboutAGigabyte) {
@@ -149,6 +200,17 @@ TEST(ReplayBuffer, HindsightGoalsComeFromLaterInTheSameEpisode) {
     EXPECT_EQ(b.terminal[i].item<float>(), reached ? 1.0F : 0.0F);
   }
   EXPECT_NEAR(relabelled / static_cast<double>(n), 0.8, 0.03);
+
+  // With multi-step targets the relabelled samples stay one-step: their rewards are the new goal's.
+  Rng again(4);
+  const TransitionBatch m = buffer.sample(n, again, &her, {4, 0.9});
+  EXPECT_TRUE(torch::equal(m.relabelled, b.relabelled));
+  for (int i = 0; i < n; ++i) {
+    if (!m.relabelled[i].item<bool>()) continue;
+    EXPECT_EQ(m.reward[i].item<float>(), b.reward[i].item<float>());
+    EXPECT_EQ(m.next_features[i][0].item<float>(), m.features[i][0].item<float>() + 1);
+    EXPECT_FLOAT_EQ(m.discount[i].item<float>(), 0.9F);
+  }
 }
 
 TEST(ReplayBuffer, HindsightUsesTheRunningEpisodeToo) {

@@ -119,6 +119,27 @@ TEST(Sac, TargetCriticFollowsByPolyakAveraging) {
   }
 }
 
+TEST(Sac, AMultiStepSamplesDiscountReplacesGamma) {
+  // A discount of 0 bootstraps nothing: the update is the one for a terminal sample;
+  // the learner's gamma with the discount undefined is the one-step update.
+  const ReplayBuffer buffer = random_buffer(7);
+  Rng draw(8);
+  const TransitionBatch base = buffer.sample(32, draw);
+  TransitionBatch terminal = base, no_discount = base, gamma = base;
+  terminal.terminal = torch::ones_like(base.terminal);
+  no_discount.discount = torch::zeros_like(base.reward);
+  gamma.discount = torch::full_like(base.reward, 0.99);
+  const auto critic_after = [](const TransitionBatch& b) {
+    Sac sac(kObs, 2, small_config(), 1);
+    Rng rng(9);
+    sac.update(b, rng);
+    return fingerprint(*sac.critic());
+  };
+  EXPECT_EQ(critic_after(no_discount), critic_after(terminal));
+  EXPECT_EQ(critic_after(gamma), critic_after(base));
+  EXPECT_NE(critic_after(base), critic_after(terminal));
+}
+
 TEST(Sac, LearnsQValuesOfAKnownProblem) {
   // One-step problem (every transition terminal), reward = first action: the
   // critic's Q(s, a) must approach a[0], and the actor must push a[0] towards 1.

@@ -38,8 +38,9 @@ void check_width(std::size_t got, int want, const char* what) {
 
 TransitionBatch TransitionBatch::to(torch::Device device) const {
   if (device == torch::kCPU) return *this;
-  return {signal.to(device),   features.to(device),    action.to(device),        reward.to(device),
-          terminal.to(device), next_signal.to(device), next_features.to(device), relabelled.to(device)};
+  return {signal.to(device),        features.to(device),   action.to(device),
+          reward.to(device),        terminal.to(device),   next_signal.to(device),
+          next_features.to(device), relabelled.to(device), discount.defined() ? discount.to(device) : discount};
 }
 
 ReplayBuffer::ReplayBuffer(ReplayLayout layout, std::int64_t capacity, int streams) : layout_(layout) {
@@ -135,7 +136,8 @@ void ReplayBuffer::gather(std::int64_t row, std::int64_t next_row, std::int64_t 
   out.terminal.data_ptr<float>()[b] = terminal_[static_cast<std::size_t>(row)];
 }
 
-TransitionBatch ReplayBuffer::sample(int batch_size, Rng& rng, const GoalRelabelling* her) const {
+TransitionBatch ReplayBuffer::sample(int batch_size, Rng& rng, const GoalRelabelling* her,
+                                     const MultiStep& multi_step) const {
   const std::int64_t total = transitions();
   if (total == 0) throw std::logic_error("replay buffer: sample from an empty buffer");
   if (her && (her->goal_dim < 1 || her->goal_dim > layout_.achieved_dim || !her->reward || !her->relabel_features)) {
@@ -152,7 +154,12 @@ TransitionBatch ReplayBuffer::sample(int batch_size, Rng& rng, const GoalRelabel
                       torch::empty({batch_size}, f32),
                       torch::empty({batch_size, l}, f16),
                       torch::empty({batch_size, d}, f32),
-                      torch::zeros({batch_size}, torch::kBool)};
+                      torch::zeros({batch_size}, torch::kBool),
+                      torch::Tensor()};
+  if (multi_step.steps < 1) throw std::invalid_argument("replay buffer: multi-step targets need steps >= 1");
+  std::vector<float> discounts;
+  if (multi_step.steps > 1)
+    discounts.assign(static_cast<std::size_t>(batch_size), static_cast<float>(multi_step.gamma));
   std::vector<std::int64_t> relabel_rows, relabel_next, relabel_goal_rows, relabel_slots;
   for (std::int64_t b = 0; b < batch_size; ++b) {
     // A stream in proportion to its transitions, then a uniform row of it
@@ -178,8 +185,31 @@ TransitionBatch ReplayBuffer::sample(int batch_size, Rng& rng, const GoalRelabel
       relabel_next.push_back(next_row);
       relabel_goal_rows.push_back(row_index(stream, future));
       relabel_slots.push_back(b);
+    } else if (multi_step.steps > 1) {
+      // Draws nothing: the batch is the one-step batch with longer rewards.
+      std::int64_t last = episode_last_[static_cast<std::size_t>(row)];
+      if (last < 0) last = s.written - 1;
+      double sum = reward_[static_cast<std::size_t>(row)], discount = multi_step.gamma;
+      bool done = terminal_[static_cast<std::size_t>(row)] != 0;
+      std::int64_t k = 1;
+      for (; k < multi_step.steps && !done && absolute + k < last; ++k) {
+        const auto row_k = static_cast<std::size_t>(row_index(stream, absolute + k));
+        sum += discount * reward_[row_k];
+        done = terminal_[row_k] != 0;
+        discount *= multi_step.gamma;
+      }
+      if (k > 1) {
+        const std::int64_t next_k = row_index(stream, absolute + k);
+        std::memcpy(out.next_signal.data_ptr<c10::Half>() + b * l, row_ptr(signal_, next_k, l),
+                    sizeof(std::uint16_t) * l);
+        std::memcpy(out.next_features.data_ptr<float>() + b * d, row_ptr(features_, next_k, d), sizeof(float) * d);
+        out.reward.data_ptr<float>()[b] = static_cast<float>(sum);
+        out.terminal.data_ptr<float>()[b] = done ? 1.0F : 0.0F;
+        discounts[static_cast<std::size_t>(b)] = static_cast<float>(discount);
+      }
     }
   }
+  if (!discounts.empty()) out.discount = torch::from_blob(discounts.data(), {batch_size}, f32).clone();
   out.signal = out.signal.to(torch::kFloat);
   out.next_signal = out.next_signal.to(torch::kFloat);
   if (!relabel_slots.empty()) {

@@ -40,7 +40,19 @@ struct ObservationView {
 struct TransitionBatch {
   torch::Tensor signal, features, action, reward, terminal, next_signal, next_features;
   torch::Tensor relabelled;  ///< [B] bool: the goal was replaced
+  /// [B] the discount of each sample's bootstrap (gamma^k for k steps); undefined for
+  /// one-step samples, whose discount is the learner's gamma.
+  torch::Tensor discount;
   TransitionBatch to(torch::Device device) const;
+};
+
+/// Multi-step targets: a sample's reward is the discounted sum of up to `steps`
+/// rewards of its episode (fewer where the episode ends first) and its next state
+/// the one after them. Goal-relabelled samples stay one-step (their rewards change
+/// with the new goal).
+struct MultiStep {
+  int steps = 1;
+  double gamma = 0.99;
 };
 
 /// n transitions whose goal is being replaced, as the task's reward hook sees them.
@@ -81,7 +93,8 @@ class ReplayBuffer : public TransitionSink {
   /// Uniform over stored transitions; with `her`, ratio of them get a goal
   /// achieved later in the same episode ("future" strategy), with features,
   /// reward and terminal recomputed by the task.
-  TransitionBatch sample(int batch_size, Rng& rng, const GoalRelabelling* her = nullptr) const;
+  TransitionBatch sample(int batch_size, Rng& rng, const GoalRelabelling* her = nullptr,
+                         const MultiStep& multi_step = {}) const;
 
   std::int64_t transitions() const noexcept;  ///< sampleable transitions stored
   std::int64_t capacity() const noexcept { return rows_per_stream_ * streams(); }

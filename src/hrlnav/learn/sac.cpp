@@ -37,6 +37,7 @@ Sac::Sac(ObservationShape obs, int action_dim, SacConfig config, std::uint64_t s
   require(config.initial_alpha > 0, "initial_alpha", "> 0");
   require(config.anchor_weight >= 0, "anchor_weight", ">= 0");
   require(config.anchor_decay_updates >= 0, "anchor_decay_updates", ">= 0");
+  require(config.n_step >= 1 && config.n_step <= 1000, "n_step", "in [1, 1000]");
   Rng rng(seed);
   actor_->initialise(rng);
   critic_->initialise(rng);
@@ -83,7 +84,10 @@ UpdateMetrics Sac::update(const TransitionBatch& host_batch, Rng& rng, bool trai
     const SquashedSample next = sample_tanh_gaussian(mean, log_std, noise(n, rng));
     const torch::Tensor q_next = std::get<0>(
         target_critic_->forward(b.next_signal, torch::cat({b.next_features, next.action}, 1)).squeeze(2).min(0));
-    target = b.reward + config_.gamma * (1.0 - b.terminal) * (q_next - alpha * next.log_prob);
+    // Multi-step samples carry their own discount (gamma^k); the entropy of the steps
+    // inside them is left out, as is usual for n-step SAC.
+    const torch::Tensor bootstrap = (1.0 - b.terminal) * (q_next - alpha * next.log_prob);
+    target = b.reward + (b.discount.defined() ? b.discount * bootstrap : config_.gamma * bootstrap);
   }
 
   // Critics: each encoder runs once; the policy loss reuses the encodings, detached.

@@ -25,6 +25,9 @@ struct SacConfig {
   double alpha_lr = 1e-4;
   double tau = 5e-4;    ///< target smoothing
   double gamma = 0.99;  ///< discount
+  /// Rewards summed over up to this many steps per target (the sampler builds them;
+  /// 1: the reference's one-step targets).
+  int n_step = 1;
   int batch_size = 256;
   double initial_alpha = 1.0;
   bool auto_entropy = true;

@@ -56,7 +56,7 @@ TrainingConfig parse_training_config(const std::string& yaml_text, const std::st
     r.only_keys(n, "sac",
                 {"actor_lr", "critic_lr", "alpha_lr", "tau", "gamma", "batch_size", "initial_alpha", "auto_entropy",
                  "target_entropy", "channels", "encoder_hidden", "hidden", "encoder_precision", "anchor_weight",
-                 "anchor_decay_updates"});
+                 "anchor_decay_updates", "n_step"});
     learn::SacConfig& s = c.sac;
     if (n["actor_lr"]) s.actor_lr = r.number_in(n["actor_lr"], "sac.actor_lr", 1e-8, 1.0);
     if (n["critic_lr"]) s.critic_lr = r.number_in(n["critic_lr"], "sac.critic_lr", 1e-8, 1.0);
@@ -71,6 +71,10 @@ TrainingConfig parse_training_config(const std::string& yaml_text, const std::st
     if (n["encoder_hidden"]) s.network.encoder_hidden = r.positive_integer(n["encoder_hidden"], "sac.encoder_hidden");
     if (n["hidden"]) s.network.hidden = r.positive_integer(n["hidden"], "sac.hidden");
     if (n["anchor_weight"]) s.anchor_weight = r.number_in(n["anchor_weight"], "sac.anchor_weight", 0.0, 1e6);
+    if (n["n_step"]) {
+      s.n_step = r.positive_integer(n["n_step"], "sac.n_step");
+      if (s.n_step > 1000) r.fail("sac.n_step", "must be at most 1000");
+    }
     if (n["anchor_decay_updates"])
       s.anchor_decay_updates = r.positive_integer(n["anchor_decay_updates"], "sac.anchor_decay_updates");
     if (n["encoder_precision"]) {

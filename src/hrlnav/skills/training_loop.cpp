@@ -383,7 +383,9 @@ class TrainingRun {
     for (; update < config_.updates_per_epoch && !stop_requested(); ++update) {
       const bool train_actor = init_policy_.empty() || sac_.updates() >= config_.critic_warmup_updates;
       const auto step = [&] {
-        return sac_.update(buffer_.sample(config_.sac.batch_size, rng_, task_.relabelling()), rng_, train_actor);
+        return sac_.update(
+            buffer_.sample(config_.sac.batch_size, rng_, task_.relabelling(), {config_.sac.n_step, config_.sac.gamma}),
+            rng_, train_actor);
       };
       stats_.add_update(tuner_ ? tuner_->run(step) : step());
       ++updates_timed_;
