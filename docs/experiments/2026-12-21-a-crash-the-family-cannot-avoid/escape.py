@@ -1,55 +1,24 @@
 """Could the goal-oriented skill have escaped its crashes? Each crash episode is replayed to k steps
 before the crash, then driven on another way: is there still a crash within the next k + 20 steps?"""
-import os, sys, math, numpy as np, torch
-sys.path.insert(0, 'build/python')  # run from the repository root
-import hrlnav
+import os, sys
+from collections import Counter
+import torch
+sys.path.insert(0, os.path.dirname(__file__))
+import replica as R
 torch.set_num_threads(1)
-CK = sys.argv[1]; EPISODES = int(sys.argv[2])
-P = {n: p.detach().float() for n, p in torch.jit.load(CK).named_parameters()}
-SK = [0, .2, .1, 0, 0]
-def actor(obs):
-    x = torch.tensor(np.minimum(obs[:512], 6.0) / 6.0 - .5, dtype=torch.float32)[None, None]
-    x = torch.relu(torch.nn.functional.conv1d(x, P['actor.m0_conv1_w'], P['actor.m0_conv1_b'], stride=2, padding=1))
-    x = torch.relu(torch.nn.functional.conv1d(x, P['actor.m0_conv2_w'], P['actor.m0_conv2_b'], stride=2, padding=1))
-    e = torch.relu(x.reshape(1, -1) @ P['actor.m0_enc_w'] + P['actor.m0_enc_b'])
-    v, w, d, a = obs[512:516]
-    f = torch.tensor([[min(d, 20) / 20 - .5, a, np.clip(v / .5, 0, 1) - .5, np.clip((w + .64) / 1.28, 0, 1) - .5]
-                      + [x / .2 - .5 for x in SK]], dtype=torch.float32)
-    h = torch.relu(torch.cat([e, f], 1) @ P['actor.m0_hid_w'] + P['actor.m0_hid_b']) @ P['actor.m0_out_w'] + P['actor.m0_out_b']
-    m = torch.tanh(h[0, :2]).numpy()
-    return float((m[0] + 1) / 2 * .5), float(m[1] * .64)
-def env_at(ep):
-    env = hrlnav.NavEnv(scenario='training-slam-wide', seed=77, skill='goal-oriented', map_path=[os.environ.get('HRLNAV_MAP_PATH', '.')])
-    obs, _ = env.reset(seed=77)
-    for _ in range(ep): obs, _ = env.reset()
-    return env, obs
-def run(ep, prefix, driver, horizon):
-    env, obs = env_at(ep)
-    for cmd in prefix:
-        obs, r, term, trunc, info = env.step(np.array(cmd, np.float32))
-        if term or trunc: return 'ended early'
-    for t in range(horizon):
-        obs, r, term, trunc, info = env.step(np.array(driver(obs, t), np.float32))
-        if info.get('crash'): return 'crash'
-        if info.get('success'): return 'arrive'
-        if term or trunc: return 'end'
-    return 'ok'
+P = R.load(sys.argv[1]); EPISODES = int(sys.argv[2]); SK = R.SKILLS['goal-oriented']
+actor = lambda obs: R.command(R.actor_output(P, obs, SK))
 def policy_capped(cap): return lambda obs, t: (min(actor(obs)[0], cap), actor(obs)[1])
 DRIVERS = {'policy': lambda o, t: actor(o), 'policy, v <= 0.25': policy_capped(.25), 'policy, v <= 0.1': policy_capped(.1),
            'stop': lambda o, t: (0.0, 0.0), 'turn in place left': lambda o, t: (0.0, .64), 'turn in place right': lambda o, t: (0.0, -.64)}
-from collections import Counter
 summary = {k: Counter() for k in (3, 6, 10, 15)}
 for ep in range(EPISODES):
-    env, obs = env_at(ep); cmds = []
-    for t in range(1000):
-        c = actor(obs); cmds.append(c)
-        obs, r, term, trunc, info = env.step(np.array(c, np.float32))
-        if term or trunc: break
+    cmds, info = R.drive(P, ep)
     if not info.get('crash'): continue
     line = [f'episode {ep} crash at step {len(cmds)}:']
     for k in summary:
         if len(cmds) <= k: continue
-        res = {n: run(ep, cmds[:-k], d, k + 20) for n, d in DRIVERS.items()}
+        res = {n: R.replay_then(ep, cmds[:-k], d, k + 20) for n, d in DRIVERS.items()}
         escaped = [n for n, x in res.items() if x != 'crash']
         summary[k]['crashes'] += 1
         for n in escaped: summary[k][n] += 1

@@ -1,6 +1,8 @@
-"""The phase-1 critics against the crash transitions of their own replay buffer; optionally trained on
+"""The phase-1 critics against the crash transitions of their own replay buffer; optionally trained
 on that fixed buffer with one thing changed (offline: the actor and alpha stay as saved)."""
-import argparse, math, time, numpy as np, torch
+import argparse, math, os, sys, time, numpy as np, torch
+sys.path.insert(0, os.path.dirname(__file__))
+import replica
 ap = argparse.ArgumentParser()
 ap.add_argument('checkpoint'); ap.add_argument('--updates', type=int, default=0)
 ap.add_argument('--crash-share', type=float, default=0.0, help='share of each batch drawn from crash transitions')
@@ -35,17 +37,10 @@ log_alpha = P['log_alpha']
 critic = {n: torch.nn.Parameter(p) for n, p in P.items() if n.startswith('critic.')}
 target = {n.replace('critic.', 'target_critic.'): P[n.replace('critic.', 'target_critic.')] for n in critic}
 
-def enc(W, pre, x):
-    x = torch.relu(torch.nn.functional.conv1d(x[:, None], W[pre + 'conv1_w'], W[pre + 'conv1_b'], stride=2, padding=1))
-    x = torch.relu(torch.nn.functional.conv1d(x, W[pre + 'conv2_w'], W[pre + 'conv2_b'], stride=2, padding=1))
-    return torch.relu(x.reshape(x.shape[0], -1) @ W[pre + 'enc_w'] + W[pre + 'enc_b'])
-def head(W, pre, e, extra):
-    return (torch.relu(torch.cat([e, extra], 1) @ W[pre + 'hid_w'] + W[pre + 'hid_b']) @ W[pre + 'out_w'] + W[pre + 'out_b']).squeeze(1)
 def q(W, name, s, f, ac):
-    return [head(W, f'{name}.m{k}_', enc(W, f'{name}.m{k}_', s), torch.cat([f, ac], 1)) for k in range(2)]
+    return [replica.head(W, f'{name}.m{k}_', replica.encode(W, f'{name}.m{k}_', s), torch.cat([f, ac], 1)).squeeze(1) for k in range(2)]
 def policy(s, f):
-    e = enc(P, 'actor.m0_', s)
-    h = torch.relu(torch.cat([e, f], 1) @ P['actor.m0_hid_w'] + P['actor.m0_hid_b']) @ P['actor.m0_out_w'] + P['actor.m0_out_b']
+    h = replica.head(P, 'actor.m0_', replica.encode(P, 'actor.m0_', s), f)
     mean, log_std = h[:, :2], h[:, 2:].clamp(-20, 2)
     u = mean + log_std.exp() * torch.randn_like(mean)
     a_ = torch.tanh(u)

@@ -1,27 +1,18 @@
+"""How fast does the goal-oriented skill want to go, by distance to the nearest return: the actor's
+pre-tanh speed mean and log-std over whole episodes of training-slam-wide."""
 import os, sys, numpy as np, torch
-sys.path.insert(0, 'build/python')
-import hrlnav
+sys.path.insert(0, os.path.dirname(__file__))
+import replica as R
 torch.set_num_threads(1)
-P = {n: p.detach().float() for n, p in torch.jit.load(sys.argv[1]).named_parameters()}
-SK = [0, .2, .1, 0, 0]
-def pre(obs):
-    x = torch.tensor(np.minimum(obs[:512], 6.0) / 6.0 - .5, dtype=torch.float32)[None, None]
-    x = torch.relu(torch.nn.functional.conv1d(x, P['actor.m0_conv1_w'], P['actor.m0_conv1_b'], stride=2, padding=1))
-    x = torch.relu(torch.nn.functional.conv1d(x, P['actor.m0_conv2_w'], P['actor.m0_conv2_b'], stride=2, padding=1))
-    e = torch.relu(x.reshape(1, -1) @ P['actor.m0_enc_w'] + P['actor.m0_enc_b'])
-    v, w, d, a = obs[512:516]
-    f = torch.tensor([[min(d, 20) / 20 - .5, a, np.clip(v / .5, 0, 1) - .5, np.clip((w + .64) / 1.28, 0, 1) - .5]
-                      + [x / .2 - .5 for x in SK]], dtype=torch.float32)
-    h = torch.relu(torch.cat([e, f], 1) @ P['actor.m0_hid_w'] + P['actor.m0_hid_b']) @ P['actor.m0_out_w'] + P['actor.m0_out_b']
-    return h[0].detach().numpy()
-env = hrlnav.NavEnv(scenario='training-slam-wide', seed=5, skill='goal-oriented')
+P = R.load(sys.argv[1]); SK = R.SKILLS['goal-oriented']
+env = R.env(5)
 rows = []
 obs, _ = env.reset(seed=5)
 for ep in range(int(sys.argv[2])):
     for t in range(1000):
-        h = pre(obs); m = np.tanh(h[:2])
+        h = R.actor_output(P, obs, SK).numpy()
         rows.append((h[0], h[2], obs[:512].min(), obs[514]))
-        obs, r, term, trunc, info = env.step(np.array([(m[0] + 1) / 4, m[1] * .64], np.float32))
+        obs, r, term, trunc, info = env.step(np.array(R.command(torch.from_numpy(h)), np.float32))
         if term or trunc: break
     obs, _ = env.reset()
 a = np.array(rows)
