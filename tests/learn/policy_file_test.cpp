@@ -130,5 +130,19 @@ TEST_F(PolicyFileTest, DevicesAndFoldersAreNotModels) {
   testing::expect_input_error([&] { (void)Policy::load(dir_); }, dir_.string(), "file", "a folder");
 }
 
+TEST_F(PolicyFileTest, ABfloat16EncoderActsAsTheFloat32OneToWithinItsRounding) {
+  const Policy exact = Policy::load(good_);
+  const Policy rounded = Policy::load(good_, torch::kCPU, Precision::bfloat16);
+  EXPECT_EQ(rounded.fingerprint(), fingerprint_);  // the weights as saved, not as rounded
+  torch::manual_seed(3);
+  const torch::Tensor signal = torch::rand({16, 32}), features = torch::rand({16, 3});
+  const torch::Tensor a = exact.act(signal, features), b = rounded.act(signal, features);
+  ASSERT_EQ(b.sizes(), a.sizes());
+  EXPECT_EQ(b.scalar_type(), torch::kFloat);
+  EXPECT_FALSE(torch::equal(a, b));  // it did run in bfloat16
+  // Relative, as the initial actions are small: a broken path is off by ~100 %.
+  EXPECT_LT((a - b).norm().item<double>() / a.norm().item<double>(), 5e-2);
+}
+
 }  // namespace
 }  // namespace hrlnav::learn

@@ -95,7 +95,9 @@ std::vector<Vec2> LearnedCrowd::velocities(const std::vector<CrowdAgent>& agents
 
 void register_learned_crowd() {
   register_crowd_model("learned", [](const std::string& file) -> std::unique_ptr<CrowdModel> {
-    auto policy = std::make_shared<const learn::Policy>(learn::Policy::load(installed_or_given(file)));
+    // People's actions need not be float32-exact: bfloat16 where the CPU runs it natively.
+    auto policy = std::make_shared<const learn::Policy>(
+        learn::Policy::load(installed_or_given(file), torch::kCPU, learn::native_precision()));
     return std::make_unique<LearnedCrowd>(std::move(policy));
   });
 }

@@ -122,6 +122,17 @@ torch::Tensor EnsembleNetImpl::encode(const torch::Tensor& signal) const {
   return bf16 ? out.to(torch::kFloat) : out;
 }
 
+void EnsembleNetImpl::freeze_encoder_in_bfloat16() {
+  torch::NoGradGuard no_grad;
+  for (Member& p : members_params_) {
+    for (torch::Tensor* t : {&p.conv1_w, &p.conv1_b, &p.conv2_w, &p.conv2_b, &p.enc_w, &p.enc_b}) {
+      t->set_requires_grad(false);
+      t->set_data(t->to(torch::kBFloat16));
+    }
+  }
+  precision_ = Precision::bfloat16;
+}
+
 torch::Tensor EnsembleNetImpl::head(const torch::Tensor& encoded, const torch::Tensor& extra, bool frozen) const {
   const auto p = [frozen](const torch::Tensor& t) { return frozen ? t.detach() : t; };
   std::vector<torch::Tensor> out;

@@ -74,6 +74,10 @@ class EnsembleNetImpl : public torch::nn::Module {
   void initialise(Rng& rng);
 
   void set_encoder_precision(Precision p) noexcept { precision_ = p; }
+  /// For a network that no longer learns (a deployed policy): stores the encoder's
+  /// weights in bfloat16 and runs it in bfloat16, so that a call reads half the bytes
+  /// and casts nothing. The weights cannot go back to float32.
+  void freeze_encoder_in_bfloat16();
   Precision encoder_precision() const noexcept { return precision_; }
 
   int members() const noexcept { return members_; }

@@ -38,7 +38,8 @@ Policy::Policy(EnsembleNet actor, int action_dim, double log_std_min, double log
       log_std_max_(log_std_max),
       info_(std::move(info)),
       source_(std::move(source)),
-      device_(device) {}
+      device_(device),
+      fingerprint_(learn::fingerprint(*actor_)) {}
 
 nlohmann::json actor_header(ObservationShape obs, int action_dim, NetworkShape shape, double log_std_min,
                             double log_std_max) {
@@ -57,7 +58,7 @@ nlohmann::json actor_header(ObservationShape obs, int action_dim, NetworkShape s
   return header;
 }
 
-Policy Policy::load(const std::filesystem::path& path, torch::Device device) {
+Policy Policy::load(const std::filesystem::path& path, torch::Device device, Precision encoder) {
   const std::string source = path.string();
   torch::serialize::InputArchive archive;
   open_archive(archive, path, device);
@@ -95,7 +96,9 @@ Policy Policy::load(const std::filesystem::path& path, torch::Device device) {
   load_module(*actor, archive, "actor", source);
   actor->eval();
   for (auto& p : actor->parameters()) p.set_requires_grad(false);
-  return Policy(std::move(actor), action_dim, log_std_min, log_std_max, std::move(info), source, device);
+  Policy policy(std::move(actor), action_dim, log_std_min, log_std_max, std::move(info), source, device);
+  if (encoder == Precision::bfloat16) policy.actor_->freeze_encoder_in_bfloat16();
+  return policy;
 }
 
 torch::Tensor Policy::act(const torch::Tensor& signal, const torch::Tensor& features) const {
@@ -103,7 +106,5 @@ torch::Tensor Policy::act(const torch::Tensor& signal, const torch::Tensor& feat
   const torch::Tensor out = actor_->forward(signal.to(device_), features.to(device_)).squeeze(0);
   return torch::tanh(split_actor_output(out, action_dim_, log_std_min_, log_std_max_).first).to(torch::kCPU);
 }
-
-std::string Policy::fingerprint() const { return learn::fingerprint(*actor_); }
 
 }  // namespace hrlnav::learn

@@ -19,8 +19,11 @@ nlohmann::json actor_header(ObservationShape obs, int action_dim, NetworkShape s
 class Policy {
  public:
   /// Throws InputError naming the file and field for a missing, corrupt or
-  /// mismatched file.
-  static Policy load(const std::filesystem::path& path, torch::Device device = torch::kCPU);
+  /// mismatched file. With `encoder` bfloat16 the encoder runs on bfloat16 weights
+  /// (EnsembleNetImpl::freeze_encoder_in_bfloat16): for many small calls where
+  /// float32's exact actions do not matter (the learned crowd's people).
+  static Policy load(const std::filesystem::path& path, torch::Device device = torch::kCPU,
+                     Precision encoder = Precision::float32);
 
   /// Deterministic actions in [-1, 1]^A (signal [B, L], features [B, D]), on the CPU.
   torch::Tensor act(const torch::Tensor& signal, const torch::Tensor& features) const;
@@ -30,9 +33,9 @@ class Policy {
   ObservationShape observation() const noexcept { return actor_->observation(); }
   int action_dim() const noexcept { return action_dim_; }
   const std::string& source() const noexcept { return source_; }
-  /// A fingerprint of the weights (FNV-1a over the parameters' bytes), so that a
-  /// policy trained on top of this one can check it gets the same weights.
-  std::string fingerprint() const;
+  /// A fingerprint of the weights as saved (FNV-1a over the parameters' float32 bytes), so
+  /// that a policy trained on top of this one can check it gets the same weights.
+  const std::string& fingerprint() const noexcept { return fingerprint_; }
 
  private:
   Policy(EnsembleNet actor, int action_dim, double log_std_min, double log_std_max, nlohmann::json info,
@@ -43,6 +46,7 @@ class Policy {
   nlohmann::json info_;
   std::string source_;
   torch::Device device_;
+  std::string fingerprint_;
 };
 
 }  // namespace hrlnav::learn
