@@ -160,6 +160,12 @@ TEST(Scenario, GeneratedWorldsTakeSlamLikeClutter) {
   expect_error("map: {generate: {type: indoor, slam: {ragged: 0.2, probability: -0.1}}}\n",
                "map.generate.slam.probability");
   expect_error("map: {generate: {type: indoor, slam: {dust: 1}}}\n", "map.generate.slam.dust");
+  try {  // bounds as they are written, not as "[0.000000, 1.000000]"
+    parse_scenario("map: {generate: {type: indoor, slam: {speckle: 2}}}\n", "test.yaml", kData);
+    ADD_FAILURE() << "speckle 2 accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("must be in [0, 1]"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Scenario, MapFileRelativeToTheScenario) {

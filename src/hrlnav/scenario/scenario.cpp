@@ -106,18 +106,15 @@ void parse_map(const YAML::Node& node, const YamlReader& r, const std::filesyste
     if (const YAML::Node slam = gen["slam"]) {  // SLAM-like clutter, drawn per world
       r.only_keys(slam, "map.generate.slam", {"probability", "ragged", "speckle", "speckle_band", "clutter_per_100m2"});
       SlamArtifactsConfig& c = s.env.slam;
-      const auto value = [&](const char* key, double& out, double hi, const char* range) {
-        if (!slam[key]) return;
-        const std::string field = std::string("map.generate.slam.") + key;
-        out = r.number(slam[key], field);
-        if (!(out >= 0.0 && out <= hi)) r.fail(field, std::string("must be in ") + range);
+      const auto value = [&](const char* key, double& out, double hi) {
+        if (slam[key]) out = r.number_in(slam[key], std::string("map.generate.slam.") + key, 0.0, hi);
       };
-      value("probability", c.probability, 1.0, "[0, 1]");
-      value("ragged", c.ragged, 1.0, "[0, 1]");
-      value("speckle", c.speckle, 1.0, "[0, 1]");
-      value("speckle_band", c.speckle_band_m, 10.0, "(0, 10] m");
+      value("probability", c.probability, 1.0);
+      value("ragged", c.ragged, 1.0);
+      value("speckle", c.speckle, 1.0);
+      value("speckle_band", c.speckle_band_m, 10.0);
       if (!(c.speckle_band_m > 0.0)) r.fail("map.generate.slam.speckle_band", "must be in (0, 10] m");
-      value("clutter_per_100m2", c.clutter_per_100m2, 100.0, "[0, 100]");
+      value("clutter_per_100m2", c.clutter_per_100m2, 100.0);
     }
     if (gen["seed"]) {  // one fixed world
       const auto seed = static_cast<std::uint64_t>(r.integer(gen["seed"], "map.generate.seed"));

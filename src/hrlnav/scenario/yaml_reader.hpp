@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <set>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -68,7 +69,7 @@ class YamlReader {
   /// A number in [lo, hi].
   double number_in(const YAML::Node& node, const std::string& key, double lo, double hi) const {
     const double v = number(node, key);
-    if (v < lo || v > hi) fail(key, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    if (!(v >= lo && v <= hi)) fail(key, "must be in [" + shortest(lo) + ", " + shortest(hi) + "]");
     return v;
   }
 
@@ -117,6 +118,13 @@ class YamlReader {
   const std::string& source() const { return source_; }
 
  private:
+  /// A bound as a person writes it: 1, 0.999, 1e-08.
+  static std::string shortest(double v) {
+    std::ostringstream out;
+    out << v;
+    return out.str();
+  }
+
   std::string source_;
 };
 
