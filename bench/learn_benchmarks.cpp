@@ -45,11 +45,12 @@ learn::ReplayBuffer random_replay_buffer(int achieved_dim) {
 
 namespace {
 
-void sac_update(benchmark::State& state, learn::Precision precision) {
+void sac_update(benchmark::State& state, learn::Precision precision, bool shared_encoder) {
   learn::configure_runtime();
   const learn::ReplayBuffer buffer = random_replay_buffer(0);
   learn::SacConfig config;
   config.encoder_precision = precision;
+  config.shared_encoder = shared_encoder;
   learn::Sac sac(kShape, kActions, config, 1);
   Rng rng(2);
   for (int i = 0; i < 3; ++i) sac.update(buffer.sample(256, rng), rng);  // warm-up: allocator, oneDNN kernels
@@ -184,10 +185,17 @@ void register_learn_benchmarks() {
   benchmark::RegisterBenchmark("learn/dense_256x4096x256_bf16", dense_product, torch::kBFloat16)
       ->Unit(benchmark::kMillisecond)
       ->UseRealTime();
-  benchmark::RegisterBenchmark("learn/sac_update", sac_update, learn::Precision::float32)
+  benchmark::RegisterBenchmark("learn/sac_update", sac_update, learn::Precision::float32, false)
       ->Unit(benchmark::kMillisecond)
       ->UseRealTime();
-  benchmark::RegisterBenchmark("learn/sac_update_bf16", sac_update, learn::Precision::bfloat16)
+  benchmark::RegisterBenchmark("learn/sac_update_bf16", sac_update, learn::Precision::bfloat16, false)
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime();
+  // sac.shared_encoder: one encoder for the critics, read detached by the actor.
+  benchmark::RegisterBenchmark("learn/sac_update_shared", sac_update, learn::Precision::float32, true)
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime();
+  benchmark::RegisterBenchmark("learn/sac_update_shared_bf16", sac_update, learn::Precision::bfloat16, true)
       ->Unit(benchmark::kMillisecond)
       ->UseRealTime();
   benchmark::RegisterBenchmark("learn/sac_update_busy", sac_update_busy)->Unit(benchmark::kMillisecond)->UseRealTime();

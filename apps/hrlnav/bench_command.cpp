@@ -119,6 +119,9 @@ void add_bench_command(CLI::App& app) {
             {"default_precision_bfloat16", bf16_default ? 1.0 : 0.0},
             {"sac_updates_per_s", reporter.items_per_s.at("learn/sac_update/real_time")},
             {"sac_updates_per_s_bf16", reporter.items_per_s.at("learn/sac_update_bf16/real_time")},
+            {"sac_updates_per_s_shared_encoder", reporter.items_per_s.at("learn/sac_update_shared/real_time")},
+            {"sac_updates_per_s_shared_encoder_bf16",
+             reporter.items_per_s.at("learn/sac_update_shared_bf16/real_time")},
             {"sac_updates_per_s_busy", reporter.items_per_s.at("learn/sac_update_busy/real_time")},
             {"busy_over_idle", reporter.items_per_s.at("learn/sac_update_busy/real_time") /
                                    reporter.items_per_s.at("learn/sac_update/real_time")},

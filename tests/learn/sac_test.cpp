@@ -354,6 +354,74 @@ TEST(Sac, UpdatesReportHowFarThePolicyHasRunIntoItsBounds) {
   EXPECT_GT(pinned.pre_tanh_abs_mean, 5.0);
 }
 
+SacConfig shared_config() {
+  SacConfig c = small_config();
+  c.shared_encoder = true;
+  return c;
+}
+
+TEST(Sac, ASharedEncoderServesBothCriticsAndTheActorReadsItDetached) {
+  const ReplayBuffer buffer = random_buffer(6);
+  Sac sac(kObs, 2, shared_config(), 1);
+  const auto weights = [](torch::nn::Module& m) {
+    std::int64_t n = 0;
+    for (const auto& p : m.parameters()) n += p.numel();
+    return n;
+  };
+  EXPECT_EQ(weights(*sac.critic()), parameter_count(2, kObs, kObs.feature_dim + 2, 1, shared_config().network, true));
+  EXPECT_LT(weights(*sac.critic()), parameter_count(2, kObs, kObs.feature_dim + 2, 1, shared_config().network));
+  const auto actor_encoder_is_the_critics = [&] {
+    auto actor = sac.actor()->named_parameters();
+    auto critic = sac.critic()->named_parameters();
+    for (const char* name : {"m0_conv1_w", "m0_conv1_b", "m0_conv2_w", "m0_conv2_b", "m0_enc_w", "m0_enc_b"}) {
+      if (!torch::equal(actor[name], critic[name])) return false;
+    }
+    return true;
+  };
+  EXPECT_TRUE(actor_encoder_is_the_critics());
+  // The same first update with and without the actor's step: the critics must learn
+  // the same, bit for bit (the actor's loss never reaches the shared encoder).
+  Sac critics_only(kObs, 2, shared_config(), 1);
+  const std::string critic_before = fingerprint(*sac.critic());
+  Rng r1(10), r2(10);
+  const TransitionBatch batch = buffer.sample(32, r1);
+  (void)buffer.sample(32, r2);
+  sac.update(batch, r1, true);
+  critics_only.update(batch, r2, false);
+  EXPECT_NE(fingerprint(*sac.critic()), critic_before);
+  EXPECT_EQ(fingerprint(*sac.critic()), fingerprint(*critics_only.critic()));
+  EXPECT_NE(fingerprint(*sac.actor()), fingerprint(*critics_only.actor()));  // the head did learn
+  // The actor's encoder follows the critics' through every update.
+  for (int i = 0; i < 3; ++i) {
+    sac.update(buffer.sample(32, r1), r1);
+    EXPECT_TRUE(actor_encoder_is_the_critics()) << "update " << i;
+  }
+}
+
+TEST(Sac, ASharedEncodersCheckpointResumesAndItsPolicyDeploysAsBefore) {
+  const auto dir = temp_dir("shared");
+  const ReplayBuffer buffer = random_buffer(3);
+  Sac sac(kObs, 2, shared_config(), 1);
+  Rng rng(4);
+  for (int i = 0; i < 5; ++i) sac.update(buffer.sample(32, rng), rng);
+  sac.save(dir / "ckpt.pt", {});
+  sac.save_policy(dir / "policy.pt", {});
+  Sac restored(kObs, 2, shared_config(), 9);
+  restored.load(dir / "ckpt.pt");
+  EXPECT_EQ(fingerprint(*restored.critic()), fingerprint(*sac.critic()));
+  EXPECT_EQ(fingerprint(*restored.actor()), fingerprint(*sac.actor()));
+  const torch::Tensor s = torch::rand({7, kObs.signal_length}) - 0.5, f = torch::rand({7, kObs.feature_dim}) - 0.5;
+  EXPECT_TRUE(torch::equal(Policy::load(dir / "policy.pt").act(s, f), sac.act(s, f, true, rng)));
+  // Critics of the other kind are refused by name, both ways.
+  const std::string g = (dir / "ckpt.pt").string();
+  Sac separate(kObs, 2, small_config(), 1);
+  testing::expect_input_error([&] { separate.load(dir / "ckpt.pt"); }, g, "shared_encoder", "into separate critics");
+  separate.save(dir / "separate.pt", {});
+  testing::expect_input_error([&] { restored.load(dir / "separate.pt"); }, (dir / "separate.pt").string(),
+                              "shared_encoder", "into shared critics");
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Sac, CorruptOrMismatchedCheckpointsAreClearErrors) {
   const auto dir = temp_dir("bad");
   Sac sac(kObs, 2, small_config(), 1);

@@ -11,8 +11,9 @@
 namespace hrlnav {
 namespace {
 
-void expect_learning_to_reach_a_near_goal(learn::Precision precision) {
-  const auto out = std::filesystem::temp_directory_path() / ("hrlnav_learning_test_" + learn::to_string(precision));
+void expect_learning_to_reach_a_near_goal(learn::Precision precision, bool shared_encoder = false) {
+  const auto out = std::filesystem::temp_directory_path() /
+                   ("hrlnav_learning_test_" + learn::to_string(precision) + (shared_encoder ? "_shared" : ""));
   std::filesystem::remove_all(out);
   const Scenario room = testing::near_goal_room();
   TrainOptions options;
@@ -21,6 +22,7 @@ void expect_learning_to_reach_a_near_goal(learn::Precision precision) {
   options.progress = false;
   TrainingConfig config = testing::learning_task();
   config.sac.encoder_precision = precision;
+  config.sac.shared_encoder = shared_encoder;
   const TrainSummary summary = train_skills(config, room, options);
   EXPECT_EQ(summary.epochs_done, 14);
   std::printf("trained in %.0f s: %.1f updates/s, %.0f env steps/s\n", summary.wall_time_s, summary.updates_per_s,
@@ -38,6 +40,12 @@ TEST(Learning, SacLearnsToReachANearGoal) { expect_learning_to_reach_a_near_goal
 // Trained with the bfloat16 encoder, evaluated in float32 as deployed.
 TEST(Learning, SacLearnsToReachANearGoalWithABfloat16Encoder) {
   expect_learning_to_reach_a_near_goal(learn::Precision::bfloat16);
+}
+
+// One encoder for the critics, read detached by the actor (sac.shared_encoder), at the
+// default precision.
+TEST(Learning, SacLearnsToReachANearGoalWithASharedEncoder) {
+  expect_learning_to_reach_a_near_goal(learn::native_precision(), true);
 }
 
 }  // namespace

@@ -81,7 +81,7 @@ TEST(TrainingConfig, RelabellingDefaultsDependOnThePhase) {
 TEST(TrainingConfig, ReadsEverySection) {
   const TrainingConfig c = parse_training_config(R"(
 sac: {actor_lr: 0.001, batch_size: 64, hidden: 32, auto_entropy: false, encoder_precision: bfloat16, anchor_weight: 2,
-      anchor_decay_updates: 500, n_step: 5}
+      anchor_decay_updates: 500, n_step: 5, shared_encoder: true}
 schedule: {epochs: 3, steps_per_epoch: 100, updates_per_epoch: 0, warmup_steps: 0, critic_warmup_updates: 40}
 replay: {capacity: 5000, save_with_checkpoint: true}
 env: {envs: 2, scenario: mall, reward_scale: 10, arrival_credit: true, crash_cost: 5, crash_ends_episode: true,
@@ -99,6 +99,7 @@ threads: 1
   EXPECT_DOUBLE_EQ(c.sac.anchor_weight, 2.0);
   EXPECT_EQ(c.sac.anchor_decay_updates, 500);
   EXPECT_EQ(c.sac.n_step, 5);
+  EXPECT_TRUE(c.sac.shared_encoder);
   EXPECT_EQ(c.updates_per_epoch, 0);
   EXPECT_EQ(c.critic_warmup_updates, 40);
   EXPECT_TRUE(c.save_replay);
@@ -135,6 +136,7 @@ TEST(TrainingConfig, BadValuesNameTheFileAndKey) {
       {"sac: {anchor_decay_updates: 0}", "sac.anchor_decay_updates"},
       {"sac: {n_step: 0}", "sac.n_step"},
       {"sac: {n_step: 5000}", "sac.n_step"},
+      {"sac: {shared_encoder: sometimes}", "sac.shared_encoder"},
       {"schedule: {epochs: -1}", "schedule.epochs"},
       {"schedule: {warmup_steps: many}", "schedule.warmup_steps"},
       {"schedule: {critic_warmup_updates: -5}", "schedule.critic_warmup_updates"},

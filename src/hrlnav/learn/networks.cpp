@@ -48,17 +48,19 @@ int encoder_output_size(int signal_length, int channels) {
   return channels * l2;
 }
 
-std::int64_t parameter_count(int members, ObservationShape obs, int extra_dim, int out_dim, NetworkShape shape) {
+std::int64_t parameter_count(int members, ObservationShape obs, int extra_dim, int out_dim, NetworkShape shape,
+                             bool shared_encoder) {
   const std::int64_t c = shape.channels, h = shape.encoder_hidden, hidden = shape.hidden;
   const auto conv = [](std::int64_t length, int kernel) { return (length + 2 - kernel) / 2 + 1; };  // stride 2, pad 1
   const std::int64_t flat = c * conv(conv(obs.signal_length, 5), 3);
-  const std::int64_t member = (c * obs.signal_channels * 5 + c) + (c * c * 3 + c) + (flat * h + h) +
-                              ((h + extra_dim) * hidden + hidden) + (hidden * out_dim + out_dim);
-  return members * member;
+  const std::int64_t encoder = (c * obs.signal_channels * 5 + c) + (c * c * 3 + c) + (flat * h + h);
+  const std::int64_t head = ((h + extra_dim) * hidden + hidden) + (hidden * out_dim + out_dim);
+  return (shared_encoder ? 1 : members) * encoder + members * head;
 }
 
-EnsembleNetImpl::EnsembleNetImpl(int members, ObservationShape obs, int extra_dim, int out_dim, NetworkShape shape)
-    : members_(members), obs_(obs), shape_(shape) {
+EnsembleNetImpl::EnsembleNetImpl(int members, ObservationShape obs, int extra_dim, int out_dim, NetworkShape shape,
+                                 bool shared_encoder)
+    : members_(members), shared_encoder_(shared_encoder), obs_(obs), shape_(shape) {
   if (members < 1 || extra_dim < 0 || out_dim < 1 || obs.signal_channels < 1 || shape.channels < 1 ||
       shape.encoder_hidden < 1 || shape.hidden < 1) {
     throw std::invalid_argument("invalid network dimensions");
@@ -68,12 +70,14 @@ EnsembleNetImpl::EnsembleNetImpl(int members, ObservationShape obs, int extra_di
   for (int k = 0; k < members; ++k) {
     const std::string m = "m" + std::to_string(k) + "_";
     Member p;
-    p.conv1_w = register_parameter(m + "conv1_w", torch::zeros({c, obs.signal_channels, 5}));
-    p.conv1_b = register_parameter(m + "conv1_b", torch::zeros({c}));
-    p.conv2_w = register_parameter(m + "conv2_w", torch::zeros({c, c, 3}));
-    p.conv2_b = register_parameter(m + "conv2_b", torch::zeros({c}));
-    p.enc_w = register_parameter(m + "enc_w", torch::zeros({flat, h}));
-    p.enc_b = register_parameter(m + "enc_b", torch::zeros({h}));
+    if (k == 0 || !shared_encoder) {
+      p.conv1_w = register_parameter(m + "conv1_w", torch::zeros({c, obs.signal_channels, 5}));
+      p.conv1_b = register_parameter(m + "conv1_b", torch::zeros({c}));
+      p.conv2_w = register_parameter(m + "conv2_w", torch::zeros({c, c, 3}));
+      p.conv2_b = register_parameter(m + "conv2_b", torch::zeros({c}));
+      p.enc_w = register_parameter(m + "enc_w", torch::zeros({flat, h}));
+      p.enc_b = register_parameter(m + "enc_b", torch::zeros({h}));
+    }
     p.hid_w = register_parameter(m + "hid_w", torch::zeros({h + extra_dim, shape.hidden}));
     p.hid_b = register_parameter(m + "hid_b", torch::zeros({shape.hidden}));
     p.out_w = register_parameter(m + "out_w", torch::zeros({shape.hidden, out_dim}));
@@ -87,12 +91,14 @@ EnsembleNetImpl::EnsembleNetImpl(int members, ObservationShape obs, int extra_di
 void EnsembleNetImpl::initialise(Rng& rng) {
   const auto bound = [](std::int64_t fan_in) { return 1.0 / std::sqrt(static_cast<double>(fan_in)); };
   for (Member& p : members_params_) {
-    fill_uniform(p.conv1_w, bound(5L * obs_.signal_channels), rng);
-    fill_uniform(p.conv1_b, bound(5L * obs_.signal_channels), rng);
-    fill_uniform(p.conv2_w, bound(3L * shape_.channels), rng);
-    fill_uniform(p.conv2_b, bound(3L * shape_.channels), rng);
-    fill_uniform(p.enc_w, bound(p.enc_w.size(0)), rng);
-    fill_uniform(p.enc_b, bound(p.enc_w.size(0)), rng);
+    if (p.conv1_w.defined()) {
+      fill_uniform(p.conv1_w, bound(5L * obs_.signal_channels), rng);
+      fill_uniform(p.conv1_b, bound(5L * obs_.signal_channels), rng);
+      fill_uniform(p.conv2_w, bound(3L * shape_.channels), rng);
+      fill_uniform(p.conv2_b, bound(3L * shape_.channels), rng);
+      fill_uniform(p.enc_w, bound(p.enc_w.size(0)), rng);
+      fill_uniform(p.enc_b, bound(p.enc_w.size(0)), rng);
+    }
     fill_uniform(p.hid_w, bound(p.hid_w.size(0)), rng);
     fill_uniform(p.hid_b, bound(p.hid_w.size(0)), rng);
     fill_uniform(p.out_w, 3e-3, rng);
@@ -114,17 +120,45 @@ torch::Tensor EnsembleNetImpl::encode(const torch::Tensor& signal) const {
   const torch::Tensor input = in(signal.view({batch, obs_.signal_channels, -1}));
   std::vector<torch::Tensor> encoded;
   for (const Member& p : members_params_) {
+    if (!p.conv1_w.defined()) break;  // a shared encoder: member 0's serves all
     const torch::Tensor x1 = F::conv1d(input, in(p.conv1_w), options(in(p.conv1_b))).relu_();
     const torch::Tensor x2 = F::conv1d(x1, in(p.conv2_w), options(in(p.conv2_b))).relu_();
     encoded.push_back(torch::addmm(in(p.enc_b), x2.reshape({batch, -1}), in(p.enc_w)).relu_());
   }
-  const torch::Tensor out = torch::stack(encoded);
-  return bf16 ? out.to(torch::kFloat) : out;
+  torch::Tensor out = torch::stack(encoded);
+  if (bf16) out = out.to(torch::kFloat);
+  return shared_encoder_ ? out.expand({members_, batch, out.size(2)}) : out;
+}
+
+void EnsembleNetImpl::copy_encoder_from(const EnsembleNetImpl& source, int member) {
+  if (source.obs_.signal_length != obs_.signal_length || source.obs_.signal_channels != obs_.signal_channels ||
+      source.shape_.channels != shape_.channels || source.shape_.encoder_hidden != shape_.encoder_hidden ||
+      member < 0 || member >= source.members_) {
+    throw std::invalid_argument("copy_encoder_from: different encoders");
+  }
+  torch::NoGradGuard no_grad;
+  const Member& from = source.members_params_[static_cast<std::size_t>(source.shared_encoder_ ? 0 : member)];
+  for (Member& p : members_params_) {
+    if (!p.conv1_w.defined()) break;
+    p.conv1_w.copy_(from.conv1_w);
+    p.conv1_b.copy_(from.conv1_b);
+    p.conv2_w.copy_(from.conv2_w);
+    p.conv2_b.copy_(from.conv2_b);
+    p.enc_w.copy_(from.enc_w);
+    p.enc_b.copy_(from.enc_b);
+  }
+}
+
+std::vector<torch::Tensor> EnsembleNetImpl::head_parameters() const {
+  std::vector<torch::Tensor> out;
+  for (const Member& p : members_params_) out.insert(out.end(), {p.hid_w, p.hid_b, p.out_w, p.out_b});
+  return out;
 }
 
 void EnsembleNetImpl::freeze_encoder_in_bfloat16() {
   torch::NoGradGuard no_grad;
   for (Member& p : members_params_) {
+    if (!p.conv1_w.defined()) break;
     for (torch::Tensor* t : {&p.conv1_w, &p.conv1_b, &p.conv2_w, &p.conv2_b, &p.enc_w, &p.enc_b}) {
       t->set_requires_grad(false);
       t->set_data(t->to(torch::kBFloat16));

@@ -51,13 +51,16 @@ int encoder_output_size(int signal_length, int channels);
 
 /// Parameters an EnsembleNet of these dimensions holds, in 64 bits, so that a file's
 /// declared dimensions can be checked against its size before anything is allocated.
-std::int64_t parameter_count(int members, ObservationShape obs, int extra_dim, int out_dim, NetworkShape shape);
+std::int64_t parameter_count(int members, ObservationShape obs, int extra_dim, int out_dim, NetworkShape shape,
+                             bool shared_encoder = false);
 
-/// K encoders + K MLP heads. forward() gives [K, B, out].
+/// K encoders + K MLP heads (or one encoder that the K heads share). forward() gives [K, B, out].
 class EnsembleNetImpl : public torch::nn::Module {
  public:
   /// `extra_dim`: inputs joined after the encoder; `out_dim`: outputs per member.
-  EnsembleNetImpl(int members, ObservationShape obs, int extra_dim, int out_dim, NetworkShape shape);
+  /// `shared_encoder`: one encoder for all members (its parameters are member 0's).
+  EnsembleNetImpl(int members, ObservationShape obs, int extra_dim, int out_dim, NetworkShape shape,
+                  bool shared_encoder = false);
 
   /// signal [B, channels * L] -> [K, B, encoder_hidden].
   torch::Tensor encode(const torch::Tensor& signal) const;
@@ -80,16 +83,25 @@ class EnsembleNetImpl : public torch::nn::Module {
   void freeze_encoder_in_bfloat16();
   Precision encoder_precision() const noexcept { return precision_; }
 
+  /// Copies member `member`'s encoder of `source` (same observation and shape) into every
+  /// encoder of this network, without gradients.
+  void copy_encoder_from(const EnsembleNetImpl& source, int member = 0);
+  /// The parameters after the encoders (the MLP heads).
+  std::vector<torch::Tensor> head_parameters() const;
+
   int members() const noexcept { return members_; }
+  bool shared_encoder() const noexcept { return shared_encoder_; }
   ObservationShape observation() const noexcept { return obs_; }
   NetworkShape shape() const noexcept { return shape_; }
 
  private:
   int members_;
+  bool shared_encoder_;
   ObservationShape obs_;
   NetworkShape shape_;
   Precision precision_ = Precision::float32;
   struct Member {
+    // Encoder (undefined for members after the first with a shared encoder).
     torch::Tensor conv1_w, conv1_b;  // [C, signal channels, 5]
     torch::Tensor conv2_w, conv2_b;  // [C, C, 3]
     torch::Tensor enc_w, enc_b;      // [flat, H]

@@ -26,8 +26,8 @@ Sac::Sac(ObservationShape obs, int action_dim, SacConfig config, std::uint64_t s
       target_entropy_(config.target_entropy.value_or(-static_cast<double>(action_dim))),
       device_(device),
       actor_(1, obs, obs.feature_dim, 2 * action_dim, config.network),
-      critic_(2, obs, obs.feature_dim + action_dim, 1, config.network),
-      target_critic_(2, obs, obs.feature_dim + action_dim, 1, config.network) {
+      critic_(2, obs, obs.feature_dim + action_dim, 1, config.network, config.shared_encoder),
+      target_critic_(2, obs, obs.feature_dim + action_dim, 1, config.network, config.shared_encoder) {
   const auto require = [](bool ok, const char* field, const char* rule) {
     if (!ok) throw std::invalid_argument(std::string("SAC: ") + field + " must be " + rule);
   };
@@ -47,14 +47,21 @@ Sac::Sac(ObservationShape obs, int action_dim, SacConfig config, std::uint64_t s
   }
   copy_parameters(*target_critic_, *critic_);
   for (auto& p : target_critic_->parameters()) p.set_requires_grad(false);
+  sync_actor_encoder();
   log_alpha_ =
       torch::full({1}, std::log(config.initial_alpha), torch::TensorOptions().device(device)).set_requires_grad(true);
-  actor_optim_ = std::make_unique<torch::optim::Adam>(make_adam(actor_->parameters(), config.actor_lr));
+  // With a shared encoder the actor learns only its head; its encoder follows the critics'.
+  actor_optim_ = std::make_unique<torch::optim::Adam>(
+      make_adam(config.shared_encoder ? actor_->head_parameters() : actor_->parameters(), config.actor_lr));
   critic_optim_ = std::make_unique<torch::optim::Adam>(make_adam(critic_->parameters(), config.critic_lr));
   alpha_optim_ = std::make_unique<torch::optim::Adam>(make_adam({log_alpha_}, config.alpha_lr));
 }
 
 double Sac::alpha() const { return std::exp(log_alpha_.item<double>()); }
+
+void Sac::sync_actor_encoder() {
+  if (config_.shared_encoder) actor_->copy_encoder_from(*critic_);
+}
 
 torch::Tensor Sac::noise(std::int64_t rows, Rng& rng) const {
   std::vector<float> values(static_cast<std::size_t>(rows * action_dim_));
@@ -101,14 +108,18 @@ UpdateMetrics Sac::update(const TransitionBatch& host_batch, Rng& rng, bool trai
     critic_loss.backward();
     critic_optim_->step();
     polyak_update(*target_critic_, *critic_, config_.tau);
+    sync_actor_encoder();
     ++updates_;
     m.critic_loss = critic_loss.item<double>();
     m.q_mean = q.mean().item<double>();
     return m;
   }
 
-  // Policy: gradients reach the actor only (frozen critic head, detached encoding).
-  const torch::Tensor out = actor_->forward(b.signal, b.features).squeeze(0);
+  // Policy: gradients reach the actor only (frozen critic head, detached encoding). A
+  // shared encoder's output serves the actor's head too (its own encoder is a copy).
+  const torch::Tensor out = (config_.shared_encoder ? actor_->head(encoded.detach().narrow(0, 0, 1), b.features)
+                                                    : actor_->forward(b.signal, b.features))
+                                .squeeze(0);
   auto [mean, log_std] = split_actor_output(out, action_dim_, config_.log_std_min, config_.log_std_max);
   const SquashedSample pi = sample_tanh_gaussian(mean, log_std, noise(n, rng));
   const torch::Tensor q_pi =
@@ -138,6 +149,7 @@ UpdateMetrics Sac::update(const TransitionBatch& host_batch, Rng& rng, bool trai
   actor_optim_->step();
   if (config_.auto_entropy) alpha_optim_->step();
   polyak_update(*target_critic_, *critic_, config_.tau);
+  sync_actor_encoder();
   ++updates_;
   ++actor_updates_;
 
@@ -157,8 +169,15 @@ nlohmann::json Sac::header() const {
   return actor_header(obs_, action_dim_, config_.network, config_.log_std_min, config_.log_std_max);
 }
 
+nlohmann::json Sac::checkpoint_header() const {
+  nlohmann::json head = header();
+  // Written only where it is set, so that checkpoints of the paper's networks stay as they were.
+  if (config_.shared_encoder) head["shared_encoder"] = true;
+  return head;
+}
+
 void Sac::save(const std::filesystem::path& path, const nlohmann::json& state) const {
-  torch::serialize::OutputArchive archive = begin_archive(header(), "training", state);
+  torch::serialize::OutputArchive archive = begin_archive(checkpoint_header(), "training", state);
   write_sub(archive, "actor", *actor_);
   write_sub(archive, "critic", *critic_);
   write_sub(archive, "target_critic", *target_critic_);
@@ -172,12 +191,11 @@ void Sac::save(const std::filesystem::path& path, const nlohmann::json& state) c
   save_archive_atomically(archive, path);
 }
 
-nlohmann::json Sac::open_same_architecture(torch::serialize::InputArchive& archive,
-                                           const std::filesystem::path& path) const {
+nlohmann::json Sac::open_same_architecture(torch::serialize::InputArchive& archive, const std::filesystem::path& path,
+                                           const nlohmann::json& expected) const {
   const std::string source = path.string();
   open_archive(archive, path, device_);
   nlohmann::json head = read_json(archive, "header", source);
-  const nlohmann::json expected = header();
   for (const auto& [field, value] : expected.items()) expect_header(head, field, value, source);
   return head;
 }
@@ -185,8 +203,11 @@ nlohmann::json Sac::open_same_architecture(torch::serialize::InputArchive& archi
 nlohmann::json Sac::load(const std::filesystem::path& path) {
   const std::string source = path.string();
   torch::serialize::InputArchive archive;
-  const nlohmann::json head = open_same_architecture(archive, path);
+  const nlohmann::json head = open_same_architecture(archive, path, checkpoint_header());
   expect_header(head, "kind", "training", source);
+  if (!config_.shared_encoder && head.contains("shared_encoder")) {
+    throw InputError(source, "shared_encoder", "the checkpoint's critics share an encoder; this run's do not");
+  }
   nlohmann::json state = read_json(archive, "state", source);
   load_module(*actor_, archive, "actor", source);
   load_module(*critic_, archive, "critic", source);
@@ -216,6 +237,7 @@ nlohmann::json Sac::load(const std::filesystem::path& path) {
     torch::NoGradGuard no_grad;
     log_alpha_.copy_(log_alpha.reshape({1}));
   }
+  sync_actor_encoder();
   updates_ = updates.toInt();
   // Checkpoints from before the count was kept had trained the actor in every update.
   actor_updates_ = has_actor_updates ? actor_updates.toInt() : updates_;
@@ -225,9 +247,13 @@ nlohmann::json Sac::load(const std::filesystem::path& path) {
 nlohmann::json Sac::load_actor(const std::filesystem::path& path) {
   const std::string source = path.string();
   torch::serialize::InputArchive archive;
-  const nlohmann::json head = open_same_architecture(archive, path);
+  const nlohmann::json head = open_same_architecture(archive, path, header());
   nlohmann::json info = read_policy_info(archive, head, source);
   load_module(*actor_, archive, "actor", source);
+  if (config_.shared_encoder) {  // the critics start from the policy's encoder, the one its head reads
+    critic_->copy_encoder_from(*actor_);
+    target_critic_->copy_encoder_from(*actor_);
+  }
   if (config_.anchor_weight > 0.0) {
     make_anchor();
     copy_parameters(*anchor_, *actor_);

@@ -36,6 +36,11 @@ struct SacConfig {
   double log_std_max = 2.0;
   NetworkShape network;
   Precision encoder_precision = native_precision();  ///< of all networks in updates and actions
+  /// One encoder for both critics (and one for both targets), which the actor reads
+  /// detached, as in SAC-AE and DrQ: an update runs 3 encoder passes and 1 backward
+  /// instead of 6 and 3. The actor's own encoder is kept a copy of the critics', so
+  /// its files deploy as before. false: the paper's separate networks.
+  bool shared_encoder = false;
   /// Fine-tuning: after load_actor(), the policy loss adds this times mean |Q| times
   /// the squared distance between the actor's mean action and the loaded actor's
   /// (a frozen copy, the anchor), so that fresh critics cannot drag the actor far
@@ -102,16 +107,20 @@ class Sac {
   EnsembleNet& actor() noexcept { return actor_; }
   EnsembleNet& critic() noexcept { return critic_; }
   EnsembleNet& target_critic() noexcept { return target_critic_; }
-  /// The header written into checkpoints (architecture), checked on load.
+  /// The actor's header (architecture), written into policy files and checkpoints.
   nlohmann::json header() const;
+  /// header() and how the critics are built, written into checkpoints, checked on load.
+  nlohmann::json checkpoint_header() const;
 
  private:
   torch::Tensor noise(std::int64_t rows, Rng& rng) const;
   /// A fresh, frozen network of the actor's shape for anchor_.
   void make_anchor();
   /// Opens `path` and checks that its header describes this architecture; returns the header.
-  nlohmann::json open_same_architecture(torch::serialize::InputArchive& archive,
-                                        const std::filesystem::path& path) const;
+  nlohmann::json open_same_architecture(torch::serialize::InputArchive& archive, const std::filesystem::path& path,
+                                        const nlohmann::json& expected) const;
+  /// With a shared encoder: the actor's encoder <- the critics' (after every update).
+  void sync_actor_encoder();
 
   ObservationShape obs_;
   int action_dim_;

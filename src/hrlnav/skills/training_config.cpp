@@ -56,7 +56,7 @@ TrainingConfig parse_training_config(const std::string& yaml_text, const std::st
     r.only_keys(n, "sac",
                 {"actor_lr", "critic_lr", "alpha_lr", "tau", "gamma", "batch_size", "initial_alpha", "auto_entropy",
                  "target_entropy", "channels", "encoder_hidden", "hidden", "encoder_precision", "anchor_weight",
-                 "anchor_decay_updates", "n_step"});
+                 "anchor_decay_updates", "n_step", "shared_encoder"});
     learn::SacConfig& s = c.sac;
     if (n["actor_lr"]) s.actor_lr = r.number_in(n["actor_lr"], "sac.actor_lr", 1e-8, 1.0);
     if (n["critic_lr"]) s.critic_lr = r.number_in(n["critic_lr"], "sac.critic_lr", 1e-8, 1.0);
@@ -66,6 +66,7 @@ TrainingConfig parse_training_config(const std::string& yaml_text, const std::st
     if (n["batch_size"]) s.batch_size = r.positive_integer(n["batch_size"], "sac.batch_size");
     if (n["initial_alpha"]) s.initial_alpha = r.number_in(n["initial_alpha"], "sac.initial_alpha", 1e-8, 1e3);
     if (n["auto_entropy"]) s.auto_entropy = r.boolean(n["auto_entropy"], "sac.auto_entropy");
+    if (n["shared_encoder"]) s.shared_encoder = r.boolean(n["shared_encoder"], "sac.shared_encoder");
     if (n["target_entropy"]) s.target_entropy = r.number(n["target_entropy"], "sac.target_entropy");
     if (n["channels"]) s.network.channels = r.positive_integer(n["channels"], "sac.channels");
     if (n["encoder_hidden"]) s.network.encoder_hidden = r.positive_integer(n["encoder_hidden"], "sac.encoder_hidden");
