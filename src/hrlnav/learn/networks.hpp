@@ -90,7 +90,6 @@ class EnsembleNetImpl : public torch::nn::Module {
   std::vector<torch::Tensor> head_parameters() const;
 
   int members() const noexcept { return members_; }
-  bool shared_encoder() const noexcept { return shared_encoder_; }
   ObservationShape observation() const noexcept { return obs_; }
   NetworkShape shape() const noexcept { return shape_; }
 
