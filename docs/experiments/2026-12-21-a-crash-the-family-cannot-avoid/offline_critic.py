@@ -3,6 +3,7 @@ on that fixed buffer with one thing changed (offline: the actor and alpha stay a
 import argparse, math, os, sys, time, numpy as np, torch
 sys.path.insert(0, os.path.dirname(__file__))
 import replica
+import replay_file
 ap = argparse.ArgumentParser()
 ap.add_argument('checkpoint'); ap.add_argument('--updates', type=int, default=0)
 ap.add_argument('--crash-share', type=float, default=0.0, help='share of each batch drawn from crash transitions')
@@ -11,17 +12,9 @@ ap.add_argument('--tau', type=float, default=5e-3); ap.add_argument('--every', t
 ap.add_argument('--seed', type=int, default=0)
 a = ap.parse_args()
 torch.set_num_threads(2); torch.manual_seed(a.seed); rng = np.random.default_rng(a.seed)
-raw = np.memmap(a.checkpoint + '/replay.bin', dtype=np.uint8, mode='r')
-hdr = np.frombuffer(raw[8:64], dtype=np.int64)
-version, L, D, A, G, R, S = [int(x) for x in hdr]
-off = 64 + S * 32
-def take(n, dtype):
-    global off
-    size = n * np.dtype(dtype).itemsize; arr = np.frombuffer(raw[off:off + size], dtype=dtype); off += size; return arr
-rows = R * S
-sig = take(rows * L, np.float16).reshape(rows, L); feat = take(rows * D, np.float32).reshape(rows, D)
-ach = take(rows * G, np.float32).reshape(rows, G); act = take(rows * A, np.float32).reshape(rows, A)
-rew = take(rows, np.float32); term = take(rows, np.uint8); has = take(rows, np.uint8); last = take(rows, np.int64)
+buf = replay_file.read(a.checkpoint)
+sig, feat, ach, act, rew, term, has, last, R = (buf.sig, buf.feat, buf.ach, buf.act, buf.rew, buf.term, buf.has,
+                                                buf.last, buf.R)
 idx = np.nonzero(has)[0]
 nxt = (idx // R) * R + (idx % R + 1) % R
 success = (term[idx] == 1) & (ach[nxt, 3] < 0.5)

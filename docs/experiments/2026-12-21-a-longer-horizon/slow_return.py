@@ -4,17 +4,13 @@ ended within the buffer's data.
 
     /usr/bin/python3 slow_return.py runs/low_slam_wide/checkpoint/000126
 """
-import sys, numpy as np
-raw = np.memmap(sys.argv[1] + '/replay.bin', dtype=np.uint8, mode='r')
-version, L, D, A, G, R, S = [int(x) for x in np.frombuffer(raw[8:64], dtype=np.int64)]
-off = 64 + S * 32
-def take(n, dtype):
-    global off
-    size = n * np.dtype(dtype).itemsize; arr = np.frombuffer(raw[off:off + size], dtype=dtype); off += size; return arr
-rows = R * S
-sig = take(rows * L, np.float16).reshape(rows, L); feat = take(rows * D, np.float32).reshape(rows, D)
-ach = take(rows * G, np.float32).reshape(rows, G); act = take(rows * A, np.float32).reshape(rows, A)
-rew = np.array(take(rows, np.float32)); term = np.array(take(rows, np.uint8)); has = np.array(take(rows, np.uint8))
+import os, sys, numpy as np
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), '..', '2026-12-21-a-crash-the-family-cannot-avoid'))
+import replay_file  # noqa: E402
+buf = replay_file.read(sys.argv[1])
+sig, feat, ach, act, R = buf.sig, buf.feat, buf.ach, buf.act, buf.R
+rew, term, has = np.array(buf.rew), np.array(buf.term), np.array(buf.has)
+rows = len(has)
 nxt_all = (np.arange(rows) // R) * R + (np.arange(rows) % R + 1) % R
 arrive = (term == 1) & (ach[nxt_all, 3] < 0.5) & (has == 1)
 w_fwd_all = (feat[:, 6] + 0.5) * 0.2

@@ -4,24 +4,18 @@ and 30 steps along their episode (steps whose episode runs off the buffer's data
 
     /usr/bin/python3 slow_value.py runs/low_slam_wide/checkpoint/000126
 """
-import sys, numpy as np
-raw = np.memmap(sys.argv[1] + '/replay.bin', dtype=np.uint8, mode='r')
-version, L, D, A, G, R, S = [int(x) for x in np.frombuffer(raw[8:64], dtype=np.int64)]
-off = 64 + S * 32
-def take(n, dtype):
-    global off
-    size = n * np.dtype(dtype).itemsize; arr = np.frombuffer(raw[off:off + size], dtype=dtype); off += size; return arr
-rows = R * S
-sig = take(rows * L, np.float16).reshape(rows, L); feat = take(rows * D, np.float32).reshape(rows, D)
-ach = take(rows * G, np.float32).reshape(rows, G); act = take(rows * A, np.float32).reshape(rows, A)
-rew = take(rows, np.float32); term = take(rows, np.uint8); has = take(rows, np.uint8); last = take(rows, np.int64)
+import os, sys, numpy as np
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), '..', '2026-12-21-a-crash-the-family-cannot-avoid'))
+import replay_file  # noqa: E402
+buf = replay_file.read(sys.argv[1])
+sig, ach, act, term, has, R = buf.sig, buf.ach, buf.act, buf.term, buf.has, buf.R
+rows = len(has)
 nxt_all = (np.arange(rows) // R) * R + (np.arange(rows) % R + 1) % R
 crash_row = (term == 1) & (ach[nxt_all, 3] >= 0.5) & (has == 1)
 idx = np.nonzero(has)[0]
 rng = np.random.default_rng(0); idx = rng.choice(idx, size=min(len(idx), 300000), replace=False)
 minr = (sig[idx].astype(np.float32).min(axis=1) + 0.5) * 6
 v = (act[idx, 0] + 1) / 2 * 0.5
-skill = (feat[idx, 4:9] + 0.5) * 0.2  # crash, progress, forward, rotation, discomfort
 K = 30
 cur = idx.copy(); alive = np.ones(len(idx), bool); known = np.ones(len(idx), bool)
 crashed_by = np.full(len(idx), 10**9)

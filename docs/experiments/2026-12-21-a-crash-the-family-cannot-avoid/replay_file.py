@@ -1,0 +1,29 @@
+"""A saved phase-1 replay buffer (`checkpoint/NNNNNN/replay.bin`) as memory-mapped NumPy arrays,
+for the scripts here and in docs/experiments/2026-12-21-a-longer-horizon/. Layout: magic (8 bytes),
+7 int64 (version, signal length L, features D, actions A, achieved G, rows per stream R, streams S),
+S x 4 int64 stream states, then per row: signal float16 [L], features float32 [D], achieved float32
+[G], action float32 [A], reward float32, terminal uint8, has_transition uint8, episode_last int64."""
+from types import SimpleNamespace
+
+import numpy as np
+
+
+def read(checkpoint_dir):
+    """Fields sig, feat, ach, act, rew, term, has, last (one row per buffer row) and R (rows per stream)."""
+    raw = np.memmap(checkpoint_dir + '/replay.bin', dtype=np.uint8, mode='r')
+    version, L, D, A, G, R, S = [int(x) for x in np.frombuffer(raw[8:64], dtype=np.int64)]
+    rows, off = R * S, 64 + S * 32
+
+    def take(n, dtype):
+        nonlocal off
+        size = n * np.dtype(dtype).itemsize
+        arr = np.frombuffer(raw[off:off + size], dtype=dtype)
+        off += size
+        return arr
+
+    sig = take(rows * L, np.float16).reshape(rows, L)
+    feat = take(rows * D, np.float32).reshape(rows, D)
+    ach = take(rows * G, np.float32).reshape(rows, G)
+    act = take(rows * A, np.float32).reshape(rows, A)
+    rew, term, has, last = take(rows, np.float32), take(rows, np.uint8), take(rows, np.uint8), take(rows, np.int64)
+    return SimpleNamespace(sig=sig, feat=feat, ach=ach, act=act, rew=rew, term=term, has=has, last=last, R=R)
