@@ -30,8 +30,8 @@ void expect_learning_to_reach_a_near_goal(learn::Precision precision, bool share
               summary.env_steps_per_s);
 
   const EvalSummary result = testing::evaluate_learning_task(out / "policy.pt");
-  EXPECT_GE(result.success.value, min_success) << "collisions " << result.collision.value << ", timeouts "
-                                       << result.timeout.value;
+  EXPECT_GE(result.success.value, min_success)
+      << "collisions " << result.collision.value << ", timeouts " << result.timeout.value;
   std::printf("evaluation: success %.2f, collisions %.2f\n", result.success.value, result.collision.value);
   std::filesystem::remove_all(out);
 }
