@@ -125,16 +125,41 @@ TEST(SkillRelabelling, NewGoalsGetTheRewardTheEnvironmentWouldGive) {
         return std::hypot(p[row] - goal[i][0].item<double>(), p[row + 1] - goal[i][1].item<double>());
       };
       terms.progress = at(rec.achieved) - at(rec.next_achieved);
-      terms.success = at(rec.next_achieved) < 0.5 ? 1.0 : 0.0;
+      terms.success = at(rec.next_achieved) < 0.5 && terms.crash == 0 ? 1.0 : 0.0;
       arrivals += static_cast<int>(terms.success);
       EXPECT_NEAR(reward[i].item<double>(), skill_reward(terms, kSkill, kScale, kCredit), 2e-3) << "step " << i;
       EXPECT_EQ(terminal[i].item<float>(), terms.success > 0 || terms.crash > 0 ? 1.0F : 0.0F) << "step " << i;
     }
     if (arrive)
-      EXPECT_EQ(arrivals, rec.n);
+      EXPECT_EQ(arrivals, rec.n - 1);  // all but the crash
     else
       EXPECT_GT(arrivals, 0);
   }
+}
+
+TEST(SkillRelabelling, ACrashRelabelledToWhereItHappenedIsNoArrival) {
+  // A crash step's only "future" goal is the pose it crashed at: relabelled there it
+  // gets the crash term and the progress towards that pose, no arrival, and stays terminal.
+  const Recorded rec = record();
+  int crash = -1;
+  for (int i = 0; i < rec.n; ++i) {
+    if (rec.terms[static_cast<std::size_t>(i)].crash > 0) crash = i;
+  }
+  ASSERT_GE(crash, 0);
+  const learn::RelabelledTransitions all = rec.with_goal(torch::zeros({rec.n, 2}));
+  const auto row = [&](const torch::Tensor& t) { return t.narrow(0, crash, 1); };
+  const torch::Tensor before = row(all.achieved), after = row(all.next_achieved);
+  const torch::Tensor goal = after.slice(1, 0, 2).clone();
+  const auto [reward, terminal] = relabelled_skill_reward(
+      {row(all.features), row(all.next_features), before, after, row(all.reward), row(all.terminal), goal},
+      {kScale, kCredit, 0.5});
+  RewardTerms terms = rec.terms[static_cast<std::size_t>(crash)];
+  terms.progress = std::hypot(before[0][0].item<double>() - goal[0][0].item<double>(),
+                              before[0][1].item<double>() - goal[0][1].item<double>());
+  terms.success = 0.0;
+  EXPECT_NEAR(reward.item<double>(), skill_reward(terms, kSkill, kScale, kCredit), 2e-3);
+  EXPECT_LT(reward.item<double>(), 5.0) << "no arrival: 15 * (1 + 0.1 * 50) = 90 more";
+  EXPECT_EQ(terminal.item<float>(), 1.0F);
 }
 
 TEST(SkillRelabelling, FeaturesMatchWhatTheEnvironmentReports) {

@@ -54,7 +54,9 @@ std::pair<torch::Tensor, torch::Tensor> relabelled_skill_reward(const learn::Rel
   const torch::Tensor crashed = (t.terminal > 0.5).logical_and(old_success.logical_not());
   // The same terms towards the new goal, from the poses.
   const torch::Tensor new_after = goal_distance(t.next_achieved, t.goal);
-  const torch::Tensor new_success = new_after < terms.goal_tolerance;
+  // A crash is never an arrival: a crash step's "future" goal is the very pose it crashed
+  // at, so without this every relabelled crash would be paid as an arrival.
+  const torch::Tensor new_success = (new_after < terms.goal_tolerance).logical_and(crashed.logical_not());
   const torch::Tensor new_progress = goal_distance(t.achieved, t.goal) - new_after;
 
   const torch::Tensor delta = w_progress * (new_progress - (old_before - old_after)) +

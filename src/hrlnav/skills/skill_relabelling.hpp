@@ -40,7 +40,8 @@ struct SkillRewardTerms {
 
 /// (reward, terminal) [n] of phase-1 transitions under new goals: the stored
 /// reward minus its progress and arrival terms plus those towards the new goal;
-/// terminal where the new goal is reached or the stored step crashed. The skill
+/// terminal where the new goal is reached or the stored step crashed (a step that
+/// crashed is never an arrival, wherever the new goal lies). The skill
 /// is read back from the features, the original goal distance from the achieved
 /// vectors [n, 4] (encode_achieved_pose_and_goal_distance).
 std::pair<torch::Tensor, torch::Tensor> relabelled_skill_reward(const learn::RelabelledTransitions& t,
