@@ -44,9 +44,9 @@ TEST(Learning, SacLearnsToReachANearGoalWithABfloat16Encoder) {
 }
 
 // One encoder for the critics, read detached by the actor (sac.shared_encoder), at the
-// default precision. It learns this task a little worse than separate networks (seeds 3-6:
-// success 0.84-0.98 in bfloat16 and float32, against 0.96-1.0), so its floor is lower; a
-// broken update stays far below either.
+// default precision. It learns this task a little worse than separate networks (success
+// 0.84-1.0 over seeds 3-6 in bfloat16 and float32, against 0.96-1.0 over seeds 4-6), so its
+// floor is lower; a broken update stays far below either.
 TEST(Learning, SacLearnsToReachANearGoalWithASharedEncoder) {
   expect_learning_to_reach_a_near_goal(learn::native_precision(), true, 0.8);
 }
