@@ -146,20 +146,16 @@ TEST(SkillRelabelling, ACrashRelabelledToWhereItHappenedIsNoArrival) {
     if (rec.terms[static_cast<std::size_t>(i)].crash > 0) crash = i;
   }
   ASSERT_GE(crash, 0);
-  const learn::RelabelledTransitions all = rec.with_goal(torch::zeros({rec.n, 2}));
-  const auto row = [&](const torch::Tensor& t) { return t.narrow(0, crash, 1); };
-  const torch::Tensor before = row(all.achieved), after = row(all.next_achieved);
-  const torch::Tensor goal = after.slice(1, 0, 2).clone();
-  const auto [reward, terminal] = relabelled_skill_reward(
-      {row(all.features), row(all.next_features), before, after, row(all.reward), row(all.terminal), goal},
-      {kScale, kCredit, 0.5});
+  const torch::Tensor before = torch::tensor(rec.achieved).reshape({rec.n, kSkillAchievedDim})[crash];
+  const torch::Tensor goal = torch::tensor(rec.next_achieved).reshape({rec.n, kSkillAchievedDim}).slice(1, 0, 2);
+  const auto [reward, terminal] = relabelled_skill_reward(rec.with_goal(goal), {kScale, kCredit, 0.5});
   RewardTerms terms = rec.terms[static_cast<std::size_t>(crash)];
-  terms.progress = std::hypot(before[0][0].item<double>() - goal[0][0].item<double>(),
-                              before[0][1].item<double>() - goal[0][1].item<double>());
+  terms.progress = std::hypot(before[0].item<double>() - goal[crash][0].item<double>(),
+                              before[1].item<double>() - goal[crash][1].item<double>());
   terms.success = 0.0;
-  EXPECT_NEAR(reward.item<double>(), skill_reward(terms, kSkill, kScale, kCredit), 2e-3);
-  EXPECT_LT(reward.item<double>(), 5.0) << "no arrival: 15 * (1 + 0.1 * 50) = 90 more";
-  EXPECT_EQ(terminal.item<float>(), 1.0F);
+  EXPECT_NEAR(reward[crash].item<double>(), skill_reward(terms, kSkill, kScale, kCredit), 2e-3);
+  EXPECT_LT(reward[crash].item<double>(), 5.0) << "no arrival: 15 * (1 + 0.1 * 50) = 90 more";
+  EXPECT_EQ(terminal[crash].item<float>(), 1.0F);
 }
 
 TEST(SkillRelabelling, FeaturesMatchWhatTheEnvironmentReports) {
