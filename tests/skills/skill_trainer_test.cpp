@@ -8,6 +8,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <thread>
 #include <vector>
@@ -300,6 +301,27 @@ TEST(SkillTrainer, ARunStoppedAnywhereAndResumedIsTheRunThatWasNotStopped) {
   EXPECT_EQ(learn::Policy::load(o.out / "policy.pt").fingerprint(), policy);
   std::filesystem::remove_all(o.out);
   std::filesystem::remove_all(whole.out);
+}
+
+TEST(SkillTrainer, RelabellingFromALaterEpochLearnsAsWithoutItUntilThen) {
+  // The same seeded run three ways: without relabelling, with it from the first epoch,
+  // and with it only from an epoch after the last.
+  const auto policy_of = [](std::optional<double> ratio, int from_epoch, const std::string& name) {
+    TrainingConfig c = tiny(3);
+    c.eval_every = 0;
+    c.her_ratio = ratio;
+    c.her_from_epoch = from_epoch;
+    TrainOptions o;
+    o.out = fresh_dir(name);
+    o.progress = false;
+    (void)train_skills(c, small_room(), o);
+    std::string fingerprint = learn::Policy::load(o.out / "policy.pt").fingerprint();
+    std::filesystem::remove_all(o.out);
+    return fingerprint;
+  };
+  const std::string without = policy_of(std::nullopt, 1, "her_never");
+  EXPECT_EQ(policy_of(0.5, 4, "her_after_the_run"), without) << "no update may relabel before its epoch";
+  EXPECT_NE(policy_of(0.5, 1, "her_from_the_start"), without) << "relabelling changes what is learned";
 }
 
 TEST(SkillTrainer, AKilledSaveLeavesTheLastCompleteGenerationAndIsCleanedUp) {

@@ -76,6 +76,8 @@ TEST(TrainingConfig, RelabellingDefaultsDependOnThePhase) {
   const TrainingConfig set = parse_training_config("her_ratio: 0.5", "x");
   EXPECT_EQ(her_ratio_for(set, "low"), 0.5);
   EXPECT_EQ(her_ratio_for(set, "high"), 0.5);
+  EXPECT_EQ(unset.her_from_epoch, 1) << "relabelling from the first epoch unless told otherwise";
+  EXPECT_EQ(parse_training_config("{her_ratio: 0.5, her_from_epoch: 61}", "x").her_from_epoch, 61);
 }
 
 TEST(TrainingConfig, ReadsEverySection) {
@@ -154,6 +156,7 @@ TEST(TrainingConfig, BadValuesNameTheFileAndKey) {
       {"skills: {high: [0.5, 0, 0, 0, 0]}", "skills.high"},
       {"skills: {low: [0.2, 0, 0, 0, 0], high: [0.1, 0.2, 0.2, 0.2, 0.2]}", "skills"},
       {"her_ratio: 2", "her_ratio"},
+      {"her_from_epoch: 0", "her_from_epoch"},
       {"epochs: 3", "epochs"},
       {"sac: [1, 2]", "sac"},
       {"[1, 2", "yaml"},

@@ -49,7 +49,8 @@ GoalCurriculum read_goal_curriculum(const YamlReader& r, const YAML::Node& node,
 TrainingConfig parse_training_config(const std::string& yaml_text, const std::string& source) {
   const YamlReader r(source);
   const YAML::Node root = load_config_mapping(r, yaml_text);
-  r.only_keys(root, "", {"sac", "schedule", "replay", "env", "skills", "eval", "her_ratio", "threads"});
+  r.only_keys(root, "",
+              {"sac", "schedule", "replay", "env", "skills", "eval", "her_ratio", "her_from_epoch", "threads"});
   TrainingConfig c;
   c.source = source;
   if (const YAML::Node n = root["sac"]) {
@@ -148,6 +149,7 @@ TrainingConfig parse_training_config(const std::string& yaml_text, const std::st
     if (n["skill"]) c.eval_skill = r.text(n["skill"], "eval.skill");
   }
   if (root["her_ratio"]) c.her_ratio = r.number_in(root["her_ratio"], "her_ratio", 0.0, 1.0);
+  if (root["her_from_epoch"]) c.her_from_epoch = r.positive_integer(root["her_from_epoch"], "her_from_epoch");
   if (root["threads"]) c.threads = r.integer(root["threads"], "threads");
   if (c.threads < 0 || c.threads > 1024) r.fail("threads", "must be 0 (all cores) to 1024");
   if (static_cast<std::int64_t>(c.envs) * 4 > c.replay_capacity) r.fail("replay.capacity", "too small for env.envs");

@@ -68,6 +68,11 @@ struct TrainingConfig {
   /// Unset: 0.8 in phase 2 (the paper), none in phase 1 (the paper relabels no
   /// low-level goals); her_ratio_for() applies the default.
   std::optional<double> her_ratio;
+  /// The first epoch (counted from 1, as the logs count) whose updates relabel goals;
+  /// the achieved goals are stored from the start, so the buffer serves it. Later than
+  /// 1: the family first learns from its own goals alone, as models/skills_long.pt did
+  /// for 67 epochs (docs/TRAINING.md).
+  int her_from_epoch = 1;
   /// Torch and environment threads. 0: all cores, with the updates' thread count
   /// chosen by measurement each epoch (fewer on a busy machine; learn::ThreadTuner);
   /// N: fixed, for bit-reproducible runs.

@@ -142,7 +142,7 @@ class TrainingRun {
       check_disk_space();
       const int rounds = (config_.steps_per_epoch + config_.envs - 1) / config_.envs;
       const int round = collect(midway ? position_.round : 0, rounds);
-      const int update = round == rounds ? train_critics_and_actor(midway ? position_.update : 0) : 0;
+      const int update = round == rounds ? train_critics_and_actor(epoch, midway ? position_.update : 0) : 0;
       summary_.updates = sac_.updates();
       summary_.replay_transitions = buffer_.transitions();
       summary_.wall_time_s = wall_before_ + seconds_since(start_);
@@ -375,17 +375,18 @@ class TrainingRun {
     return rounds;
   }
 
-  /// The epoch's gradient steps from `update` (none during warm-up); returns the update reached.
-  int train_critics_and_actor(int update) {
+  /// The gradient steps of `epoch` (0-based) from `update` (none during warm-up); returns the update reached.
+  int train_critics_and_actor(int epoch, int update) {
     if (summary_.env_steps < config_.warmup_steps) return update;
+    const learn::GoalRelabelling* relabelling = epoch + 1 >= config_.her_from_epoch ? task_.relabelling() : nullptr;
     const auto update_start = Clock::now();
     if (tuner_) tuner_->reprobe();  // each epoch: the machine's load may have changed
     for (; update < config_.updates_per_epoch && !stop_requested(); ++update) {
       const bool train_actor = init_policy_.empty() || sac_.updates() >= config_.critic_warmup_updates;
       const auto step = [&] {
         return sac_.update(
-            buffer_.sample(config_.sac.batch_size, rng_, task_.relabelling(), {config_.sac.n_step, config_.sac.gamma}),
-            rng_, train_actor);
+            buffer_.sample(config_.sac.batch_size, rng_, relabelling, {config_.sac.n_step, config_.sac.gamma}), rng_,
+            train_actor);
       };
       stats_.add_update(tuner_ ? tuner_->run(step) : step());
       ++updates_timed_;
