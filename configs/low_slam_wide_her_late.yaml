@@ -1,9 +1,8 @@
 # configs/low_slam_wide.yaml with hindsight relabelling only from epoch 61, after 60
 # epochs on the family's own goals: the schedule models/skills_long.pt had (67 epochs
-# without relabelling, then with it). Relabelling from the first epoch keeps the SLAM-wide
-# families at 85-92 % training crashes through epoch 40; without it they fall to 46 %
-# by epochs 31-33, as the paper-worlds run behind skills_long did
-# (docs/experiments/2026-12-21-phase-1-without-relabelling.md).
+# without relabelling, then with it). With relabelling from the first epoch the SLAM-wide
+# families crash 5-10x more per metre driven than without it, which in turn hardly goes
+# to its goals (docs/experiments/2026-12-21-phase-1-without-relabelling.md).
 #   hrlnav train low --config configs/low_slam_wide_her_late.yaml --out runs/low_slam_wide_her_late --seed 1
 sac: {actor_lr: 3.0e-4, critic_lr: 3.0e-4, alpha_lr: 3.0e-4, tau: 5.0e-3, gamma: 0.99, batch_size: 256, initial_alpha: 0.2, encoder_precision: bfloat16}
 schedule: {epochs: 121, steps_per_epoch: 5000, updates_per_epoch: 1000, warmup_steps: 5000}
