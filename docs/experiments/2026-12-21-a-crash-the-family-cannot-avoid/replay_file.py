@@ -9,9 +9,11 @@ import numpy as np
 
 
 def read(checkpoint_dir):
-    """Fields sig, feat, ach, act, rew, term, has, last (one row per buffer row) and R (rows per stream)."""
+    """Fields sig, feat, ach, act, rew, term, has, last (one row per buffer row), R (rows per stream),
+    S (streams) and streams [S, 4] (head, written, episode_start, transitions of each)."""
     raw = np.memmap(checkpoint_dir + '/replay.bin', dtype=np.uint8, mode='r')
     version, L, D, A, G, R, S = [int(x) for x in np.frombuffer(raw[8:64], dtype=np.int64)]
+    streams = np.frombuffer(raw[64:64 + S * 32], dtype=np.int64).reshape(S, 4)
     rows, off = R * S, 64 + S * 32
 
     def take(n, dtype):
@@ -26,4 +28,5 @@ def read(checkpoint_dir):
     ach = take(rows * G, np.float32).reshape(rows, G)
     act = take(rows * A, np.float32).reshape(rows, A)
     rew, term, has, last = take(rows, np.float32), take(rows, np.uint8), take(rows, np.uint8), take(rows, np.int64)
-    return SimpleNamespace(sig=sig, feat=feat, ach=ach, act=act, rew=rew, term=term, has=has, last=last, R=R)
+    return SimpleNamespace(sig=sig, feat=feat, ach=ach, act=act, rew=rew, term=term, has=has, last=last, R=R, S=S,
+                           streams=streams)

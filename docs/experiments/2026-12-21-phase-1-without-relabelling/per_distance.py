@@ -6,7 +6,7 @@ rows carry the achieved pose (any run with her_ratio set). 625 transitions a str
 import sys, numpy as np
 sys.path.insert(0, 'docs/experiments/2026-12-21-a-crash-the-family-cannot-avoid')
 import replay_file
-b = replay_file.read(sys.argv[1]); R = b.R; S = len(b.has) // R
+b = replay_file.read(sys.argv[1]); R, S = b.R, b.S
 per_epoch = 625
 out = {}
 for s in range(S):

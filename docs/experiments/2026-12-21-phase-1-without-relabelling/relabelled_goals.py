@@ -10,14 +10,11 @@ sys.path.insert(0, 'docs/experiments/2026-12-21-a-crash-the-family-cannot-avoid'
 import replay_file
 b = replay_file.read(sys.argv[1])
 R = b.R
-raw = np.memmap(sys.argv[1] + '/replay.bin', dtype=np.uint8, mode='r')
-S = int(np.frombuffer(raw[8:64], dtype=np.int64)[6])
-st = np.frombuffer(raw[64:64 + S * 32], dtype=np.int64).reshape(S, 4)
 rng = np.random.default_rng(0)
 has = np.flatnonzero(b.has)
 idx = rng.choice(has, 300000, replace=False)
 stream, absol = idx // R, idx % R   # no wrap: capacity not reached
-assert (st[:, 1] < R).all(), st
+assert (b.streams[:, 1] < R).all(), b.streams
 last = b.last[idx]
 ok = last > absol
 idx, stream, absol, last = idx[ok], stream[ok], absol[ok], last[ok]
@@ -42,7 +39,5 @@ for name, m in [('goal in a crashed episode', crashed_ep), ('goal within 10 step
                 ('goal clearance < 0.5 m', clear < 0.5), ('goal clearance < 0.75 m', clear < 0.75), ('goal clearance < 1.0 m', clear < 1.0)]:
     print('%-34s of arrivals %.3f   of all relabels %.3f' % (name, (arrive & m).sum() / arrive.sum(), m.mean()))
 print('speed at relabelled arrivals: median action[0]', np.median(b.act[idx[arrive], 0]))
-# real goals' clearance: the episode's own goal is not stored as a pose, so compare with start poses' clearance
-starts = np.flatnonzero(b.has & (np.r_[1, b.has[:-1]] == 0))
 print('clearance quantiles at relabelled goals', np.quantile(clear, [0.05, 0.25, 0.5]))
 print('clearance quantiles at all poses', np.quantile((b.sig[idx].astype(np.float32).min(axis=1) + 0.5) * 6, [0.05, 0.25, 0.5]))
