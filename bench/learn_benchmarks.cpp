@@ -43,20 +43,24 @@ learn::ReplayBuffer random_replay_buffer(int achieved_dim) {
   return buffer;
 }
 
+void time_sac_updates(benchmark::State& state, const learn::ReplayBuffer& buffer, const learn::SacConfig& config,
+                      const learn::GoalRelabelling* her) {
+  learn::configure_runtime();
+  learn::Sac sac(kShape, kActions, config, 1);
+  Rng rng(2);
+  for (int i = 0; i < 3; ++i) sac.update(buffer.sample(256, rng, her), rng);  // warm-up: allocator, oneDNN kernels
+  for (auto _ : state) benchmark::DoNotOptimize(sac.update(buffer.sample(256, rng, her), rng));
+  state.SetItemsProcessed(state.iterations());
+  state.counters["threads"] = torch::get_num_threads();
+}
+
 namespace {
 
 void sac_update(benchmark::State& state, learn::Precision precision, bool shared_encoder) {
-  learn::configure_runtime();
-  const learn::ReplayBuffer buffer = random_replay_buffer(0);
   learn::SacConfig config;
   config.encoder_precision = precision;
   config.shared_encoder = shared_encoder;
-  learn::Sac sac(kShape, kActions, config, 1);
-  Rng rng(2);
-  for (int i = 0; i < 3; ++i) sac.update(buffer.sample(256, rng), rng);  // warm-up: allocator, oneDNN kernels
-  for (auto _ : state) benchmark::DoNotOptimize(sac.update(buffer.sample(256, rng), rng));
-  state.SetItemsProcessed(state.iterations());
-  state.counters["threads"] = torch::get_num_threads();
+  time_sac_updates(state, random_replay_buffer(0), config);
 }
 
 /// A process that keeps one core busy for as long as it lives (another user of the

@@ -2,10 +2,6 @@
 
 #include <benchmark/benchmark.h>
 
-#include <torch/torch.h>
-
-#include "hrlnav/learn/runtime.hpp"
-#include "hrlnav/learn/sac.hpp"
 #include "hrlnav/skills/skill_relabelling.hpp"
 #include "learn_benchmarks.hpp"
 
@@ -25,17 +21,10 @@ void replay_sample_her_batch256(benchmark::State& state) {
 /// sampled and relabelled, then the bfloat16-encoder update; beside
 /// learn/sac_update_bf16 it prices what relabelling adds to an update.
 void sac_update_her_bf16(benchmark::State& state) {
-  learn::configure_runtime();
-  const learn::ReplayBuffer buffer = random_replay_buffer(kSkillAchievedDim);
   const learn::GoalRelabelling her = skill_relabelling(0.5, ObservationEncoding{}, {15.0, 50.0, 0.5});
   learn::SacConfig config;
   config.encoder_precision = learn::Precision::bfloat16;
-  learn::Sac sac({512, 9}, 2, config, 1);
-  Rng rng(2);
-  for (int i = 0; i < 3; ++i) sac.update(buffer.sample(256, rng, &her), rng);
-  for (auto _ : state) benchmark::DoNotOptimize(sac.update(buffer.sample(256, rng, &her), rng));
-  state.SetItemsProcessed(state.iterations());
-  state.counters["threads"] = torch::get_num_threads();
+  time_sac_updates(state, random_replay_buffer(kSkillAchievedDim), config, &her);
 }
 
 }  // namespace
