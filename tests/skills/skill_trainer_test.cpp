@@ -397,6 +397,22 @@ TEST(SkillTrainer, FineTuningStartsFromAPolicyAndTrainsItsCriticsFirst) {
   bad.init_policy = source.out / "other.pt";
   testing::expect_input_error([&] { (void)train_skills(c, small_room(), bad); }, bad.init_policy.string(), "info",
                               "another task");
+  // A family saved before the goal-distance clip (its info has none) fine-tunes where the
+  // run's goals never exceed the clip, and is refused where farther goals would read differently.
+  nlohmann::json pre_clip = trained.info();
+  ASSERT_EQ(pre_clip.erase("goal_distance_clip"), 1U);
+  other.save_policy(source.out / "pre_clip.pt", pre_clip);
+  TrainOptions pre = bad;
+  pre.init_policy = source.out / "pre_clip.pt";
+  pre.out = fresh_dir("init_pre_clip");
+  EXPECT_EQ(train_skills(c, small_room(), pre).updates, 10);
+  EXPECT_TRUE(learn::Policy::load(pre.out / "policy.pt").info().contains("goal_distance_clip"));
+  Scenario far = small_room();
+  far.env.max_goal_distance = 30.0;
+  std::filesystem::remove_all(pre.out);
+  testing::expect_input_error([&] { (void)train_skills(c, far, pre); }, pre.init_policy.string(), "info",
+                              "a pre-clip family where goals exceed the clip");
+  std::filesystem::remove_all(pre.out);
   TrainingConfig wider = c;
   wider.sac.network.hidden = 32;
   bad.init_policy = policy_file;
