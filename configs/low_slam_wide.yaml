@@ -4,7 +4,7 @@
 # family learned to crash out of the discomfort zone
 # (docs/experiments/2026-12-20-the-crash-weight-is-no-lever.md).
 #   hrlnav train low --config configs/low_slam_wide.yaml --out runs/low_slam_wide --seed 1
-sac: {actor_lr: 3.0e-4, critic_lr: 3.0e-4, alpha_lr: 3.0e-4, tau: 5.0e-3, gamma: 0.99, batch_size: 256, initial_alpha: 0.2, encoder_precision: bfloat16}
+sac: {actor_lr: 3.0e-4, critic_lr: 3.0e-4, alpha_lr: 3.0e-4, tau: 5.0e-3, gamma: 0.99, batch_size: 256, initial_alpha: 0.2, encoder_precision: auto}
 schedule: {epochs: 121, steps_per_epoch: 5000, updates_per_epoch: 1000, warmup_steps: 5000}
 replay: {capacity: 1000000, save_with_checkpoint: true}
 env: {envs: 8, scenario: training-slam-wide, reward_scale: 15, arrival_credit: true, goal_curriculum: {epochs: 30, start: [2, 6]}}

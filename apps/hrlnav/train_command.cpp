@@ -4,6 +4,7 @@
 // Under an MPI launcher (mpirun -n R hrlnav train low|high ...), rank 0 learns and
 // writes the run and every rank collects experience for it (docs/CLUSTER.md).
 #include <fmt/core.h>
+#include <spdlog/spdlog.h>
 
 #include <atomic>
 #include <csignal>
@@ -15,6 +16,7 @@
 #include "commands.hpp"
 #include "hrlnav/baselines/ppo_trainer.hpp"
 #include "hrlnav/hierarchy/hierarchy_trainer.hpp"
+#include "hrlnav/learn/networks.hpp"
 #include "hrlnav/scenario/scenario.hpp"
 #include "hrlnav/skills/collector_link.hpp"
 #include "hrlnav/skills/skill_trainer.hpp"
@@ -106,7 +108,16 @@ void run_with(Config config, const TrainArgs& a, const char* unit,
 /// Loads the phase's config, then as run_with.
 void run_phase(const std::string& phase, const TrainArgs& a,
                const std::function<TrainSummary(const TrainingConfig&, const Scenario&, const TrainOptions&)>& train) {
-  run_with(load_training_config(phase, a.config), a, "epoch", train);
+  const TrainingConfig config = load_training_config(phase, a.config);
+  if (config.sac.encoder_precision == learn::Precision::bfloat16 && a.device == "cpu" &&
+      learn::native_precision() != learn::Precision::bfloat16) {
+    // LibTorch emulates it: 0.8 updates/s against 9.8 in float32 (batch 128), measured on an AVX2 EPYC.
+    spdlog::warn(
+        "{}: sac.encoder_precision is bfloat16, which this CPU (no AVX512-BF16) only emulates, "
+        "about 10x slower; 'auto' chooses float32 here",
+        a.config);
+  }
+  run_with(config, a, "epoch", train);
 }
 
 }  // namespace
@@ -139,8 +150,8 @@ void add_train_command(CLI::App& app) {
     baseline_args->config = "paper";
     add_common(cmd, *baseline_args, false);
     cmd->callback([baseline_args, method = std::string(method)] {
-      run_with<BaselineTrainingConfig>(load_baseline_config(method, baseline_args->config), *baseline_args,
-                                       "iteration", train_baseline);
+      run_with<BaselineTrainingConfig>(load_baseline_config(method, baseline_args->config), *baseline_args, "iteration",
+                                       train_baseline);
     });
   };
   add_baseline("long", "The LONG baseline (Long et al. 2018): PPO on stacked scans, deployed as long:OUT/policy.pt");
