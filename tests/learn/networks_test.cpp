@@ -89,7 +89,9 @@ TEST(Networks, Bfloat16EncoderFollowsFloat32AndTrainsFloat32Weights) {
   EXPECT_FALSE(torch::equal(outputs[0], outputs[1]));  // it did run in bfloat16
   EXPECT_TRUE(torch::allclose(outputs[1], outputs[0], 2e-2, 2e-3));
   const double grad_error = (grads[1] - grads[0]).norm().item<double>() / grads[0].norm().item<double>();
-  EXPECT_LT(grad_error, 5e-2);
+  // Native kernels (AVX512-BF16, AMX) accumulate in float32; LibTorch's emulation on other
+  // CPUs rounds more often (8 % measured on an AVX2 EPYC).
+  EXPECT_LT(grad_error, native_precision() == Precision::bfloat16 ? 5e-2 : 1.5e-1);
   EXPECT_EQ(parse_precision(to_string(Precision::bfloat16)), Precision::bfloat16);
   EXPECT_THROW(parse_precision("float16"), std::invalid_argument);
 }

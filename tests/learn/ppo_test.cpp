@@ -75,7 +75,10 @@ TEST(Ppo, TheClippedObjectiveStopsPushingOnceTheRatioLeavesTheRangeInTheAdvantag
 TEST(Ppo, LearnsAContextualBandit) {
   // One-step episodes: a feature x in [-1, 1], the best action 0.6 x, reward -(a - 0.6 x)^2.
   PpoConfig c = small_config();
-  c.policy_lr = 3e-3;
+  // At 3e-3 the converged policy random-walks away again (Adam scales the normalised
+  // advantages' noise to full-size steps): -0.001 after 20 updates, -0.2 after 60 on an
+  // AVX2 EPYC, where another CPU's rounding happened to stay near the optimum.
+  c.policy_lr = 1e-3;
   c.value_lr = 3e-3;
   c.policy_epochs = 4;
   c.value_epochs = 4;
