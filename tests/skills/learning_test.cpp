@@ -39,7 +39,10 @@ void expect_learning_to_reach_a_near_goal(learn::Precision precision, bool share
 TEST(Learning, SacLearnsToReachANearGoal) { expect_learning_to_reach_a_near_goal(learn::Precision::float32); }
 
 // Trained with the bfloat16 encoder, evaluated in float32 as deployed.
+// Where the CPU lacks it, LibTorch emulates bfloat16 at a tenth of the float32 rate and
+// `auto` never chooses it, so there is no run of ours to be at parity with.
 TEST(Learning, SacLearnsToReachANearGoalWithABfloat16Encoder) {
+  if (learn::native_precision() != learn::Precision::bfloat16) GTEST_SKIP() << "this CPU has no native bfloat16";
   expect_learning_to_reach_a_near_goal(learn::Precision::bfloat16);
 }
 
