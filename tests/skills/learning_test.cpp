@@ -48,10 +48,11 @@ TEST(Learning, SacLearnsToReachANearGoalWithABfloat16Encoder) {
 
 // One encoder for the critics, read detached by the actor (sac.shared_encoder), at the
 // default precision. It learns this task a little worse than separate networks (success
-// 0.84-1.0 over seeds 3-6 in bfloat16 and float32, against 0.96-1.0 over seeds 4-6), so its
-// floor is lower; a broken update stays far below either.
+// 0.84-1.0 over seeds 3-6 in bfloat16 and float32 on an AMX Xeon, 0.74-1.0 over seeds 3-5
+// on an AVX2 EPYC, against 0.96-1.0 over seeds 4-6), so its floor is lower; a broken
+// update stays far below either.
 TEST(Learning, SacLearnsToReachANearGoalWithASharedEncoder) {
-  expect_learning_to_reach_a_near_goal(learn::native_precision(), true, 0.8);
+  expect_learning_to_reach_a_near_goal(learn::native_precision(), true, 0.7);
 }
 
 }  // namespace
