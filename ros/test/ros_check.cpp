@@ -74,7 +74,7 @@ int stop(double latency, double timeout) {
 int goal(double x, double y) {
   ros::NodeHandle nh;
   ros::Publisher pub = nh.advertise<geometry_msgs::PoseStamped>("move_base_simple/goal", 1, true);
-  // A controller that loads its model on a busy machine took over 5 s to subscribe.
+  // A controller starting on a busy machine (training beside the tests) took over 5 s to subscribe.
   const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(20.0);
   while (ros::ok() && pub.getNumSubscribers() == 0 && ros::WallTime::now() < end) ros::WallDuration(0.02).sleep();
   geometry_msgs::PoseStamped g;
