@@ -3,9 +3,10 @@
 # training worlds (worlds/training-slam: the doors mix with ragged walls, stray
 # returns and clutter), with the CPU preset's learning rates, arrival credit, goal
 # curriculum and hindsight relabelling (configs/low_cpu.yaml says why each), the
-# goal distance clipped at 20 m (docs/TRAINING.md), the bfloat16 encoder where the CPU has it (`auto`; as the
-# doors family was trained; 1.7x the float32 update rate here) and the replay buffer
-# kept with every checkpoint, so that the run resumes in one piece.
+# goal distance clipped at 20 m (docs/TRAINING.md), the bfloat16 encoder where the
+# CPU has it (`auto`; as the doors family was trained; 1.7x the float32 update rate on
+# the AMX Xeon) and the replay buffer kept with every checkpoint, so that the run
+# resumes in one piece.
 sac: {actor_lr: 3.0e-4, critic_lr: 3.0e-4, alpha_lr: 3.0e-4, tau: 5.0e-3, gamma: 0.99, batch_size: 256, initial_alpha: 0.2, encoder_precision: auto}
 schedule: {epochs: 121, steps_per_epoch: 5000, updates_per_epoch: 1000, warmup_steps: 5000}
 replay: {capacity: 1000000, save_with_checkpoint: true}

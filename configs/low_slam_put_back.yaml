@@ -3,9 +3,10 @@
 # training worlds (worlds/training-slam: the doors mix with ragged walls, stray
 # returns and clutter), with the CPU preset's learning rates, arrival credit, goal
 # curriculum and hindsight relabelling (configs/low_cpu.yaml says why each), the
-# goal distance clipped at 20 m (docs/TRAINING.md), the bfloat16 encoder where the CPU has it (`auto`; as the
-# doors family was trained; 1.7x the float32 update rate here) and the replay buffer
-# kept with every checkpoint, so that the run resumes in one piece. A crash puts the
+# goal distance clipped at 20 m (docs/TRAINING.md), the bfloat16 encoder where the
+# CPU has it (`auto`; as the doors family was trained; 1.7x the float32 update rate on
+# the AMX Xeon) and the replay buffer kept with every checkpoint, so that the run
+# resumes in one piece. A crash puts the
 # robot back where it was and the episode goes on (env.crash_ends_episode: false).
 # Tried, not adopted: the robot, unable to reverse, is trapped facing walls
 # (docs/experiments/2026-12-20-the-crash-weight-is-no-lever.md).

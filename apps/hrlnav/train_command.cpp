@@ -12,6 +12,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "commands.hpp"
 #include "hrlnav/baselines/ppo_trainer.hpp"
@@ -79,11 +80,28 @@ void add_common(CLI::App* cmd, TrainArgs& a, bool fine_tuning = true) {
                   "for schedule.critic_warmup_updates)");
 }
 
+/// The encoders' precision a config asks for, and the field that says it.
+std::pair<learn::Precision, const char*> encoder_precision(const TrainingConfig& c) {
+  return {c.sac.encoder_precision, "sac.encoder_precision"};
+}
+std::pair<learn::Precision, const char*> encoder_precision(const BaselineTrainingConfig& c) {
+  return {c.ppo.encoder_precision, "ppo.encoder_precision"};
+}
+
 /// Arms Ctrl-C, trains with the config's scenario and reports.
 template <typename Config>
 void run_with(Config config, const TrainArgs& a, const char* unit,
               const std::function<TrainSummary(const Config&, const Scenario&, const TrainOptions&)>& train) {
   if (a.threads) config.threads = *a.threads;
+  const auto [precision, field] = encoder_precision(config);
+  if (precision == learn::Precision::bfloat16 && a.device == "cpu" &&
+      learn::native_precision() != learn::Precision::bfloat16) {
+    // LibTorch emulates it: 0.8 updates/s against 9.8 in float32 (batch 128), measured on an AVX2 EPYC.
+    spdlog::warn(
+        "{}: {} is bfloat16, which this CPU (no AVX512-BF16) only emulates, about 10x slower; "
+        "'auto' chooses float32 here",
+        a.config, field);
+  }
   const Scenario scenario = resolve_scenario(config.scenario);
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
@@ -108,16 +126,7 @@ void run_with(Config config, const TrainArgs& a, const char* unit,
 /// Loads the phase's config, then as run_with.
 void run_phase(const std::string& phase, const TrainArgs& a,
                const std::function<TrainSummary(const TrainingConfig&, const Scenario&, const TrainOptions&)>& train) {
-  const TrainingConfig config = load_training_config(phase, a.config);
-  if (config.sac.encoder_precision == learn::Precision::bfloat16 && a.device == "cpu" &&
-      learn::native_precision() != learn::Precision::bfloat16) {
-    // LibTorch emulates it: 0.8 updates/s against 9.8 in float32 (batch 128), measured on an AVX2 EPYC.
-    spdlog::warn(
-        "{}: sac.encoder_precision is bfloat16, which this CPU (no AVX512-BF16) only emulates, "
-        "about 10x slower; 'auto' chooses float32 here",
-        a.config);
-  }
-  run_with(config, a, "epoch", train);
+  run_with(load_training_config(phase, a.config), a, "epoch", train);
 }
 
 }  // namespace

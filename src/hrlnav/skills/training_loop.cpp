@@ -228,9 +228,8 @@ class TrainingRun {
   /// never farther than the clip, it reads the same inputs with or without it, so it is
   /// fine-tuned as if it had been saved with the clip (and its file then records it).
   void adopt_goal_clip(nlohmann::json& loaded) const {
-    const nlohmann::json expected = task_.policy_info();
-    if (loaded.contains("goal_distance_clip") || !expected.contains("goal_distance_clip")) return;
-    const double clip = expected.at("goal_distance_clip").get<double>();
+    if (loaded.contains("goal_distance_clip") || !policy_info_.contains("goal_distance_clip")) return;
+    const double clip = policy_info_.at("goal_distance_clip").get<double>();
     if (clip == 0.0 || prototype_.config().max_goal_distance <= clip) loaded["goal_distance_clip"] = clip;
   }
 
@@ -239,7 +238,7 @@ class TrainingRun {
       nlohmann::json loaded = sac_.load_actor(options_.init_policy);
       loaded.erase("evaluation");  // a best-policy file says how it scored; the task is the same
       adopt_goal_clip(loaded);
-      if (loaded != task_.policy_info()) {
+      if (loaded != policy_info_) {
         throw InputError(options_.init_policy.string(), "info",
                          "the policy was trained for another phase or robot than this run");
       }
