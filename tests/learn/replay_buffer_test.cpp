@@ -261,6 +261,47 @@ TEST(ReplayBuffer, SnapshotRoundTripsAndRejectsBadFiles) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(ReplayBuffer, SnapshotHoldsTheFilledRowsOnly) {
+  Recorder r;
+  ReplayBuffer buffer(r.layout, 200, 2);
+  float id = 0;
+  fill(buffer, r, 0, 3, 7, id);  // 3 episodes of 8 observations
+  fill(buffer, r, 1, 2, 5, id);  // 2 of 6
+  const auto dir = std::filesystem::temp_directory_path() / "hrlnav_replay_rows_test";
+  std::filesystem::create_directories(dir);
+  const auto file = dir / "replay.bin";
+  buffer.save(file);
+  const std::uintmax_t header = 8 + 7 * 8 + 2 * 4 * 8;
+  EXPECT_EQ(std::filesystem::file_size(file), header + (24 + 12) * buffer.bytes_per_row());
+
+  // Loaded over a buffer holding more (and other) rows, nothing of those stays.
+  ReplayBuffer copy(r.layout, 200, 2);
+  float other = 1000;
+  fill(copy, r, 1, 9, 9, other);
+  copy.load(file);
+  testing::expect_same_samples(buffer, copy);
+  float next = id;
+  fill(buffer, r, 1, 2, 5, id);  // rows the other data had filled: a stale row would count as overwritten
+  fill(copy, r, 1, 2, 5, next);
+  testing::expect_same_samples(buffer, copy);
+
+  // Once the ring has wrapped, every row is filled and the file is version 1's layout:
+  // a version-1 snapshot (a run checkpointed before version 2) loads as it always did.
+  fill(buffer, r, 0, 20, 7, id);
+  fill(buffer, r, 1, 20, 5, id);
+  buffer.save(file);
+  EXPECT_EQ(std::filesystem::file_size(file), header + buffer.capacity() * buffer.bytes_per_row());
+  {
+    std::fstream patch(file, std::ios::in | std::ios::out | std::ios::binary);
+    const std::int64_t version = 1;
+    patch.seekp(8);
+    patch.write(reinterpret_cast<const char*>(&version), sizeof version);
+  }
+  copy.load(file);
+  testing::expect_same_samples(buffer, copy);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(ReplayBuffer, RefusesMisuse) {
   Recorder r;
   ReplayBuffer buffer(r.layout, 100, 1);

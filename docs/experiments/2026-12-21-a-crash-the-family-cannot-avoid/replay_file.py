@@ -1,8 +1,10 @@
 """A saved phase-1 replay buffer (`checkpoint/NNNNNN/replay.bin`) as memory-mapped NumPy arrays,
 for the scripts here and in docs/experiments/2026-12-21-a-longer-horizon/. Layout: magic (8 bytes),
 7 int64 (version, signal length L, features D, actions A, achieved G, rows per stream R, streams S),
-S x 4 int64 stream states, then per row: signal float16 [L], features float32 [D], achieved float32
-[G], action float32 [A], reward float32, terminal uint8, has_transition uint8, episode_last int64."""
+S x 4 int64 stream states, then one array after another: signal float16 [L], features float32 [D],
+achieved float32 [G], action float32 [A], reward float32, terminal uint8, has_transition uint8,
+episode_last int64 per row. Version 1 holds all R rows of every stream; version 2 each stream's
+first min(written, R) rows (read here into zero-filled arrays of all rows)."""
 from types import SimpleNamespace
 
 import numpy as np
@@ -15,18 +17,18 @@ def read(checkpoint_dir):
     version, L, D, A, G, R, S = [int(x) for x in np.frombuffer(raw[8:64], dtype=np.int64)]
     streams = np.frombuffer(raw[64:64 + S * 32], dtype=np.int64).reshape(S, 4)
     rows, off = R * S, 64 + S * 32
+    used = [R if version == 1 else min(int(written), R) for written in streams[:, 1]]
 
-    def take(n, dtype):
+    def take(width, dtype):
         nonlocal off
-        size = n * np.dtype(dtype).itemsize
-        arr = np.frombuffer(raw[off:off + size], dtype=dtype)
-        off += size
+        arr = np.zeros((rows, width), dtype=dtype)
+        for i, n in enumerate(used):
+            size = n * width * np.dtype(dtype).itemsize
+            arr[i * R:i * R + n] = np.frombuffer(raw[off:off + size], dtype=dtype).reshape(n, width)
+            off += size
         return arr
 
-    sig = take(rows * L, np.float16).reshape(rows, L)
-    feat = take(rows * D, np.float32).reshape(rows, D)
-    ach = take(rows * G, np.float32).reshape(rows, G)
-    act = take(rows * A, np.float32).reshape(rows, A)
-    rew, term, has, last = take(rows, np.float32), take(rows, np.uint8), take(rows, np.uint8), take(rows, np.int64)
+    sig, feat, ach, act = take(L, np.float16), take(D, np.float32), take(G, np.float32), take(A, np.float32)
+    rew, term, has, last = (take(1, t)[:, 0] for t in (np.float32, np.uint8, np.uint8, np.int64))
     return SimpleNamespace(sig=sig, feat=feat, ach=ach, act=act, rew=rew, term=term, has=has, last=last, R=R, S=S,
                            streams=streams)

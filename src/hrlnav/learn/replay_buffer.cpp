@@ -244,22 +244,41 @@ TransitionBatch ReplayBuffer::sample(int batch_size, Rng& rng, const GoalRelabel
 namespace {
 
 constexpr char kMagic[8] = {'H', 'R', 'L', 'N', 'R', 'B', 'U', 'F'};
-constexpr std::int64_t kVersion = 1;
+// Version 1 held every row of the ring; version 2 holds each stream's filled rows only,
+// so that a run's checkpoints are as large as its data, not as its capacity (at the
+// reference's phase-1 budget, 605 k of 5 M rows).
+constexpr std::int64_t kVersionFull = 1;
+constexpr std::int64_t kVersion = 2;
 
+/// The rows [0, used[i]) of each stream's block of `rows` rows, in stream order.
 template <class T>
-void write_vector(std::ofstream& out, const std::vector<T>& v) {
-  out.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(v.size() * sizeof(T)));
+void write_rows(std::ofstream& out, const std::vector<T>& v, std::int64_t rows, std::span<const std::int64_t> used) {
+  const std::size_t width = v.size() / static_cast<std::size_t>(rows * std::ssize(used));
+  for (std::size_t i = 0; i < used.size(); ++i) {
+    out.write(reinterpret_cast<const char*>(v.data() + i * static_cast<std::size_t>(rows) * width),
+              static_cast<std::streamsize>(static_cast<std::size_t>(used[i]) * width * sizeof(T)));
+  }
 }
 
+/// Reads what write_rows wrote; the rows past each stream's used ones are cleared.
 template <class T>
-void read_vector(std::ifstream& in, std::vector<T>& v, const std::string& source, const char* field) {
-  in.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(v.size() * sizeof(T)));
-  if (!in) throw InputError(source, field, "file is truncated");
+void read_rows(std::ifstream& in, std::vector<T>& v, std::int64_t rows, std::span<const std::int64_t> used,
+               const std::string& source, const char* field) {
+  const std::size_t width = v.size() / static_cast<std::size_t>(rows * std::ssize(used));
+  for (std::size_t i = 0; i < used.size(); ++i) {
+    T* block = v.data() + i * static_cast<std::size_t>(rows) * width;
+    const std::size_t filled = static_cast<std::size_t>(used[i]) * width;
+    in.read(reinterpret_cast<char*>(block), static_cast<std::streamsize>(filled * sizeof(T)));
+    if (!in) throw InputError(source, field, "file is truncated");
+    std::fill(block + filled, block + static_cast<std::size_t>(rows) * width, T{});
+  }
 }
 
 }  // namespace
 
 void ReplayBuffer::save(const std::filesystem::path& path) const {
+  std::vector<std::int64_t> used;
+  for (const Stream& s : streams_) used.push_back(std::min(s.written, rows_per_stream_));
   write_atomically(path, [&](const std::filesystem::path& tmp) {
     std::ofstream out(tmp, std::ios::binary);
     out.write(kMagic, sizeof kMagic);
@@ -271,14 +290,14 @@ void ReplayBuffer::save(const std::filesystem::path& path) const {
       const std::int64_t state[] = {s.head, s.written, s.episode_start, s.transitions};
       out.write(reinterpret_cast<const char*>(state), sizeof state);
     }
-    write_vector(out, signal_);
-    write_vector(out, features_);
-    write_vector(out, achieved_);
-    write_vector(out, action_);
-    write_vector(out, reward_);
-    write_vector(out, terminal_);
-    write_vector(out, has_transition_);
-    write_vector(out, episode_last_);
+    write_rows(out, signal_, rows_per_stream_, used);
+    write_rows(out, features_, rows_per_stream_, used);
+    write_rows(out, achieved_, rows_per_stream_, used);
+    write_rows(out, action_, rows_per_stream_, used);
+    write_rows(out, reward_, rows_per_stream_, used);
+    write_rows(out, terminal_, rows_per_stream_, used);
+    write_rows(out, has_transition_, rows_per_stream_, used);
+    write_rows(out, episode_last_, rows_per_stream_, used);
     if (!out.flush()) throw std::runtime_error("cannot write " + tmp.string());
   });
 }
@@ -294,7 +313,9 @@ void ReplayBuffer::load(const std::filesystem::path& path) {
   std::int64_t header[7];
   in.read(reinterpret_cast<char*>(header), sizeof header);
   if (!in) throw InputError(source, "header", "file is truncated");
-  if (header[0] != kVersion) throw InputError(source, "version", "unsupported version " + std::to_string(header[0]));
+  const std::int64_t version = header[0];
+  if (version != kVersion && version != kVersionFull)
+    throw InputError(source, "version", "unsupported version " + std::to_string(version));
   const std::int64_t want[] = {layout_.signal_length, layout_.feature_dim, layout_.action_dim,
                                layout_.achieved_dim,  rows_per_stream_,    streams()};
   const char* names[] = {"signal_length", "feature_dim", "action_dim", "achieved_dim", "rows_per_stream", "streams"};
@@ -305,6 +326,7 @@ void ReplayBuffer::load(const std::filesystem::path& path) {
     }
   }
   std::vector<Stream> streams(streams_.size());
+  std::vector<std::int64_t> used;
   for (Stream& s : streams) {
     std::int64_t state[4];
     in.read(reinterpret_cast<char*>(state), sizeof state);
@@ -314,24 +336,26 @@ void ReplayBuffer::load(const std::filesystem::path& path) {
         s.episode_start < -1 || s.episode_start > s.head) {
       throw InputError(source, "streams", "inconsistent stream state");
     }
+    used.push_back(version == kVersionFull ? rows_per_stream_ : std::min(s.written, rows_per_stream_));
   }
   // Check the size before touching the arrays, so a bad file leaves the buffer as it was.
-  const auto expected =
-      static_cast<std::uintmax_t>(in.tellg()) + static_cast<std::uintmax_t>(capacity()) * (bytes_per_row());
+  std::uintmax_t rows = 0;
+  for (const std::int64_t u : used) rows += static_cast<std::uintmax_t>(u);
+  const auto expected = static_cast<std::uintmax_t>(in.tellg()) + rows * bytes_per_row();
   std::error_code ec;
   const std::uintmax_t size = std::filesystem::file_size(path, ec);
   if (ec || size != expected) {
     throw InputError(source, "data",
                      "file has " + std::to_string(size) + " bytes, expected " + std::to_string(expected));
   }
-  read_vector(in, signal_, source, "signal");
-  read_vector(in, features_, source, "features");
-  read_vector(in, achieved_, source, "achieved");
-  read_vector(in, action_, source, "action");
-  read_vector(in, reward_, source, "reward");
-  read_vector(in, terminal_, source, "terminal");
-  read_vector(in, has_transition_, source, "has_transition");
-  read_vector(in, episode_last_, source, "episode_last");
+  read_rows(in, signal_, rows_per_stream_, used, source, "signal");
+  read_rows(in, features_, rows_per_stream_, used, source, "features");
+  read_rows(in, achieved_, rows_per_stream_, used, source, "achieved");
+  read_rows(in, action_, rows_per_stream_, used, source, "action");
+  read_rows(in, reward_, rows_per_stream_, used, source, "reward");
+  read_rows(in, terminal_, rows_per_stream_, used, source, "terminal");
+  read_rows(in, has_transition_, rows_per_stream_, used, source, "has_transition");
+  read_rows(in, episode_last_, rows_per_stream_, used, source, "episode_last");
   streams_ = std::move(streams);
 }
 
