@@ -7,7 +7,10 @@
 # what never arriving is, as in evaluation, where a crash is a failure. With the
 # reference's reward (a crash puts the robot back and costs one step) driving as fast
 # as the progress weight allows is optimal, and the high level learns just that.
-sac: {actor_lr: 3.0e-4, critic_lr: 3.0e-4, alpha_lr: 3.0e-4, tau: 5.0e-3, gamma: 0.99, batch_size: 256, encoder_precision: auto}
+# target_entropy 0, as configs/high_cpu.yaml (SAC's default -5 lets the skill weights run
+# to their bounds; docs/experiments/2026-12-21-phase-2-target-entropy.md, measured there
+# on 20 epochs: this schedule's 81 would only give alpha longer to fall at -5).
+sac: {actor_lr: 3.0e-4, critic_lr: 3.0e-4, alpha_lr: 3.0e-4, tau: 5.0e-3, gamma: 0.99, batch_size: 256, encoder_precision: auto, target_entropy: 0}
 schedule: {epochs: 81, steps_per_epoch: 5000, updates_per_epoch: 1000, warmup_steps: 5000}
 replay: {capacity: 1000000, save_with_checkpoint: true}
 env: {envs: 8, scenario: training-slam, crash_cost: 99, crash_ends_episode: true}
