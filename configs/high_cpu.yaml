@@ -8,7 +8,8 @@
 # target_entropy 0 (SAC's default: -5, one nat below zero per weight): alpha falls at
 # Adam's fixed rate until the entropy reaches the target, and at -5 it falls to 0.004
 # and the pre-tanh means run off until a weight sits at its bound in 41-83 % of the
-# steps; at 0 alpha stops at ~0.016 and no weight sits there in more than 9 %
+# steps of the development worlds; at 0 alpha stops at ~0.016 and no weight sits
+# there in more than 20 %
 # (docs/experiments/2026-12-21-phase-2-target-entropy.md).
 sac: {actor_lr: 3.0e-4, critic_lr: 3.0e-4, alpha_lr: 3.0e-4, tau: 5.0e-3, gamma: 0.99, batch_size: 128, initial_alpha: 0.2, target_entropy: 0}
 schedule: {epochs: 20, steps_per_epoch: 5000, updates_per_epoch: 1000, warmup_steps: 5000}
