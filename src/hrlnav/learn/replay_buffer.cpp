@@ -250,6 +250,9 @@ constexpr char kMagic[8] = {'H', 'R', 'L', 'N', 'R', 'B', 'U', 'F'};
 constexpr std::int64_t kVersionFull = 1;
 constexpr std::int64_t kVersion = 2;
 
+/// Rows of a stream's block that hold data: all of them once its ring has wrapped.
+std::int64_t filled_rows(std::int64_t written, std::int64_t rows) { return std::min(written, rows); }
+
 /// The rows [0, used[i]) of each stream's block of `rows` rows, in stream order.
 template <class T>
 void write_rows(std::ofstream& out, const std::vector<T>& v, std::int64_t rows, std::span<const std::int64_t> used) {
@@ -278,7 +281,7 @@ void read_rows(std::ifstream& in, std::vector<T>& v, std::int64_t rows, std::spa
 
 void ReplayBuffer::save(const std::filesystem::path& path) const {
   std::vector<std::int64_t> used;
-  for (const Stream& s : streams_) used.push_back(std::min(s.written, rows_per_stream_));
+  for (const Stream& s : streams_) used.push_back(filled_rows(s.written, rows_per_stream_));
   write_atomically(path, [&](const std::filesystem::path& tmp) {
     std::ofstream out(tmp, std::ios::binary);
     out.write(kMagic, sizeof kMagic);
@@ -336,7 +339,7 @@ void ReplayBuffer::load(const std::filesystem::path& path) {
         s.episode_start < -1 || s.episode_start > s.head) {
       throw InputError(source, "streams", "inconsistent stream state");
     }
-    used.push_back(version == kVersionFull ? rows_per_stream_ : std::min(s.written, rows_per_stream_));
+    used.push_back(version == kVersionFull ? rows_per_stream_ : filled_rows(s.written, rows_per_stream_));
   }
   // Check the size before touching the arrays, so a bad file leaves the buffer as it was.
   std::uintmax_t rows = 0;
