@@ -59,6 +59,10 @@ add_test(NAME cli.learned_crowd_of_the_wrong_kind COMMAND hrlnav sim --scenario 
 set_tests_properties(cli.learned_crowd_of_the_wrong_kind PROPERTIES PASS_REGULAR_EXPRESSION "models/skills.pt: info.kind")
 add_test(NAME cli.unknown_crowd_model COMMAND hrlnav sim --scenario mall --crowd boids --agent straight)
 set_tests_properties(cli.unknown_crowd_model PROPERTIES PASS_REGULAR_EXPRESSION "--crowd: unknown crowd model \\(orca, social-force, learned:")
+add_test(NAME cli.eval_max_steps COMMAND hrlnav eval --scenario mall --agent idle --episodes 1 --max-steps 5 --json --quiet)
+set_tests_properties(cli.eval_max_steps PROPERTIES PASS_REGULAR_EXPRESSION "\"max_steps\": 5,")
+add_test(NAME cli.eval_max_steps_zero COMMAND hrlnav eval --scenario mall --agent idle --episodes 1 --max-steps 0)
+set_tests_properties(cli.eval_max_steps_zero PROPERTIES PASS_REGULAR_EXPRESSION "--max-steps: Value 0 not in range 1 to 1000000")
 add_test(NAME cli.sim_corridor_random COMMAND hrlnav sim --scenario corridor --agent random --episodes 2 --seed 1
   --gif ${CMAKE_CURRENT_BINARY_DIR}/cli_corridor.gif --png ${CMAKE_CURRENT_BINARY_DIR}/cli_corridor.png)
 set_tests_properties(cli.sim_corridor_random PROPERTIES PASS_REGULAR_EXPRESSION "corridor: 2 episodes of 'random'")

@@ -1,6 +1,7 @@
 #pragma once
 // The options that every episode-running command shares (sim, eval): which
-// scenario, which agent, how many episodes, which seed, which deployment profile.
+// scenario, which agent, how many episodes, which seed, which deployment profile,
+// which step limit.
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -25,6 +26,7 @@ struct EpisodeOptions {
   std::string deploy = "none";
   std::vector<std::string> deploy_settings;
   std::string crowd;  ///< overrides the scenario's crowd model when set
+  int max_steps = 0;  ///< overrides the scenario's step limit when > 0
 
   /// The deployment profile of --deploy and --set (read once per call).
   DeploymentProfile deployment() const { return load_deployment_profile(deploy, deploy_settings); }
@@ -33,6 +35,7 @@ struct EpisodeOptions {
   Scenario load_scenario(const DeploymentProfile& profile) const {
     Scenario s = resolve_scenario(scenario, map_path);
     if (!crowd.empty()) s.crowd_model = crowd;
+    if (max_steps > 0) s.env.max_steps = max_steps;
     s.env.robot = deployed_robot(s.env.robot, profile);
     return s;
   }
@@ -71,6 +74,8 @@ inline void add_episode_options(CLI::App* cmd, EpisodeOptions& o) {
             return is_crowd_model(name) ? std::string() : "unknown crowd model (" + crowd_model_choices() + ")";
           },
           "MODEL"));
+  cmd->add_option("--max-steps", o.max_steps, "override the scenario's step limit (eval records it in summary.json)")
+      ->check(CLI::Range(1, kMaxSteps));
   cmd->add_option("--deploy", o.deploy,
                   "deployment profile: none (the paper's protocol: the agent alone), full (route guide, rotation "
                   "shim, safety shield, back-up recovery; docs/DEPLOYMENT.md) or a profile YAML")

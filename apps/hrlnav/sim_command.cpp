@@ -28,7 +28,6 @@ void add_sim_command(CLI::App& app) {
     std::string png;
     int gif_every = 2;
     double scale = 0.0;
-    int max_steps = 0;
     int record = 0;
   };
   auto args = std::make_shared<Args>();
@@ -43,15 +42,13 @@ void add_sim_command(CLI::App& app) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   cmd->add_option("--scale", args->scale, "pixels per metre (default: fit about 800 px)")->check(positive_finite());
-  cmd->add_option("--max-steps", args->max_steps, "override the scenario's step limit")->check(CLI::PositiveNumber);
   cmd->callback([args] {
     if (args->record >= args->episodes && (!args->gif.empty() || !args->png.empty())) {
       throw CLI::ValidationError("--record", "episode " + std::to_string(args->record) + " is not among the " +
                                                  std::to_string(args->episodes) + " run (--episodes)");
     }
     const DeploymentProfile profile = args->deployment();
-    Scenario scenario = args->load_scenario(profile);
-    if (args->max_steps > 0) scenario.env.max_steps = args->max_steps;
+    const Scenario scenario = args->load_scenario(profile);
     NavEnv env = scenario.make_env();
     const std::unique_ptr<Agent> agent = args->make_agent_for(scenario, profile);
     int counts[3] = {0, 0, 0};

@@ -132,6 +132,23 @@ TEST(Evaluate, SameFilesForOneOrTwoJobs) {
   for (const auto& d : dirs) fs::remove_all(d);
 }
 
+TEST(Evaluate, RecordsTheStepLimitItsEpisodesRanUnder) {
+  Scenario mall = resolve_scenario("mall");
+  EvalOptions o;
+  o.episodes = 2;
+  o.progress = false;
+  const EvalRun full = evaluate(mall, IdleAgent{}, o);
+  EXPECT_EQ(full.max_steps, mall.env.max_steps);
+  mall.env.max_steps = 7;  // as `hrlnav eval --max-steps 7` sets it
+  const EvalRun cut = evaluate(mall, IdleAgent{}, o);
+  EXPECT_EQ(cut.max_steps, 7);
+  for (const EpisodeRecord& e : cut.episodes) {
+    EXPECT_EQ(e.result.outcome, Outcome::kTimeout);
+    EXPECT_EQ(e.result.steps, 7);
+  }
+  EXPECT_EQ(nlohmann::json::parse(summary_json(cut, summarize(cut))).at("max_steps"), 7);
+}
+
 TEST(Evaluate, ShardsRunTheirEpisodesAndTheirRecordsRoundTripExactly) {
   const Scenario mall = resolve_scenario("mall");
   const testing::ExplainingAgent agent;

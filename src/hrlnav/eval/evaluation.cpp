@@ -112,6 +112,7 @@ EvalRun evaluate(const Scenario& scenario, const Agent& agent, const EvalOptions
   run.agent = agent.spec();
   run.scenario = scenario.name;
   run.scenario_source = scenario.source;
+  run.max_steps = scenario.env.max_steps;
   run.options = options;
   if (options.shard_count < 1 || options.shard_index < 0 || options.shard_index >= options.shard_count)
     throw std::invalid_argument("evaluate: shard_index must be in [0, shard_count)");
@@ -234,6 +235,7 @@ std::string summary_json(const EvalRun& run, const EvalSummary& s) {
   j["agent"] = run.agent;
   j["scenario"] = run.scenario;
   j["scenario_source"] = run.scenario_source;
+  j["max_steps"] = run.max_steps;
   j["episodes"] = s.episodes;
   j["seed"] = run.options.seed;
   j["jobs"] = run.options.jobs;

@@ -61,6 +61,7 @@ struct EvalRun {
   std::string agent;
   std::string scenario;
   std::string scenario_source;
+  int max_steps = 0;  ///< the step limit the episodes ran under (the scenario's, or its override)
   EvalOptions options;
   std::vector<std::string> explanation_names;                  ///< empty if the agent does not explain
   std::optional<std::pair<double, double>> explanation_range;  ///< Explanation::range
