@@ -200,7 +200,7 @@ add_test(NAME cli.sim_skill_missing_policy COMMAND hrlnav sim --scenario mall --
 set_tests_properties(cli.sim_skill_missing_policy PROPERTIES PASS_REGULAR_EXPRESSION "/nonexistent/policy.pt: file: does not exist")
 add_test(NAME cli.bench_learn_json COMMAND hrlnav bench learn --json --min-time 0.05)
 set_tests_properties(cli.bench_learn_json PROPERTIES PASS_REGULAR_EXPRESSION "\"sac_updates_per_s\"")
-hrlnav_test(hierarchy SOURCES hierarchy/hierarchy_test.cpp DEPS hrlnav::hierarchy)
+hrlnav_test(hierarchy SOURCES hierarchy/hierarchy_test.cpp hierarchy/travel_memory_test.cpp DEPS hrlnav::hierarchy)
 hrlnav_test(baselines SOURCES baselines/baselines_test.cpp DEPS hrlnav::hierarchy)
 hrlnav_torch_pch(test_hierarchy test_baselines)
 add_test(NAME cli.train_long_tiny COMMAND hrlnav train long --config ${CMAKE_CURRENT_SOURCE_DIR}/data/train_long_tiny.yaml

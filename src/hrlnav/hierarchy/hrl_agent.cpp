@@ -25,13 +25,25 @@ SkillVector skill_from_action(const float* a) {
   return w;
 }
 
-nlohmann::json high_policy_info(const learn::Policy& low, const std::string& low_file, const ObservationEncoding& e) {
+nlohmann::json high_policy_info(const learn::Policy& low, const std::string& low_file, const ObservationEncoding& e,
+                                const TravelMemoryConfig& memory) {
   nlohmann::json info = skill_policy_info(e);
   info["kind"] = "high-level";
   info["low_policy"] = low_file;
   info["low_fingerprint"] = low.fingerprint();
+  if (!memory.lags.empty()) info["travel_memory"] = to_json(memory);
   return info;
 }
+
+namespace {
+
+TravelMemoryConfig travel_memory_of(const learn::Policy& high) {
+  const nlohmann::json& info = high.info();
+  if (!info.contains("travel_memory")) return {};
+  return travel_memory_from_json(info.at("travel_memory"), high.source());
+}
+
+}  // namespace
 
 std::shared_ptr<const learn::Policy> load_matching_low_level(const learn::Policy& high, const std::string& low_file) {
   const std::string& source = high.source();
@@ -62,20 +74,34 @@ std::shared_ptr<const learn::Policy> load_matching_low_level(const learn::Policy
 
 HrlAgent::HrlAgent(std::shared_ptr<const learn::Policy> high, std::shared_ptr<const learn::Policy> low,
                    std::string spec, int rays)
-    : high_(std::move(high)), low_(std::move(low)), encoding_(skill_encoding_of(*low_, rays)), spec_(std::move(spec)) {
-  if (high_->observation().feature_dim != kHighFeatures || high_->action_dim() != 5 ||
+    : high_(std::move(high)),
+      low_(std::move(low)),
+      encoding_(skill_encoding_of(*low_, rays)),
+      spec_(std::move(spec)),
+      memory_(travel_memory_of(*high_)) {
+  const int features = kHighFeatures + memory_.config().features();
+  if (high_->observation().feature_dim != features || high_->action_dim() != 5 ||
       high_->observation().signal_length != rays) {
-    throw InputError(high_->source(), "header", "expects 4 features, 5 actions (a skill vector) and the LiDAR's rays");
+    throw InputError(high_->source(), "header",
+                     "expects " + std::to_string(features) +
+                         " features (goal, velocity and its travel memory), 5 actions (a skill vector) and the "
+                         "LiDAR's rays");
   }
 }
+
+void HrlAgent::reset(std::uint64_t) { memory_.reset(); }
 
 Twist HrlAgent::act(const Observation& obs) {
   const auto rays = static_cast<std::int64_t>(obs.scan.size());
   torch::Tensor signal = torch::empty({1, rays});
+  const int remembered = memory_.config().features();
+  torch::Tensor high_features = torch::empty({1, kHighFeatures + remembered});
   torch::Tensor features = torch::empty({1, kHighFeatures + 5});
   encoding_.encode_scan(obs, {signal.data_ptr<float>(), static_cast<std::size_t>(rays)});
-  encoding_.encode_features(obs, std::nullopt, {features.data_ptr<float>(), kHighFeatures});
-  const torch::Tensor high_action = high_->act(signal, features.narrow(1, 0, kHighFeatures)).contiguous();
+  const std::span<float> high_in{high_features.data_ptr<float>(), static_cast<std::size_t>(kHighFeatures + remembered)};
+  encoding_.encode_features(obs, std::nullopt, high_in.first(kHighFeatures));
+  memory_.observe(obs, high_in.subspan(kHighFeatures));
+  const torch::Tensor high_action = high_->act(signal, high_features).contiguous();
   last_skill_ = skill_from_action(high_action.data_ptr<float>());
   encoding_.encode_features(obs, last_skill_, {features.data_ptr<float>(), kHighFeatures + 5});
   const torch::Tensor a = low_->act(signal, features).contiguous();

@@ -2,7 +2,8 @@
 // The hierarchical agent of PAPER.md §5: every step the high-level policy picks
 // a skill vector from the scan, velocity and goal; the frozen phase-1 network
 // turns (observation, skill) into a velocity command. The skill vector is the
-// explanation. Spec: "hrl:HIGH.pt" (the low level it was trained with) or
+// explanation. A high level trained with a travel memory keeps one here, from the
+// observations' velocities. Spec: "hrl:HIGH.pt" (the low level it was trained with) or
 // "hrl:HIGH.pt:LOW.pt".
 #include <memory>
 #include <string>
@@ -10,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "hrlnav/agents/agent.hpp"
+#include "hrlnav/hierarchy/travel_memory.hpp"
 #include "hrlnav/learn/policy.hpp"
 #include "hrlnav/skills/observation_encoding.hpp"
 #include "hrlnav/skills/skill_vector.hpp"
@@ -19,9 +21,10 @@ namespace hrlnav {
 /// Skill vector from high-level actions in [-1, 1]^5: w = (a + 1) / 2 * 0.2.
 SkillVector skill_from_action(const float* action);
 
-/// What a high-level policy file carries: which low level (file and fingerprint).
+/// What a high-level policy file carries: which low level (file and fingerprint), and
+/// its travel memory where it has one.
 nlohmann::json high_policy_info(const learn::Policy& low, const std::string& low_file,
-                                const ObservationEncoding& encoding);
+                                const ObservationEncoding& encoding, const TravelMemoryConfig& memory = {});
 
 /// Loads the low level recorded in `high` (or `low_file` if given), resolving a
 /// relative path against the high-level file's folder, and refuses weights whose
@@ -35,6 +38,7 @@ class HrlAgent : public Agent {
            int rays);
 
   std::string spec() const override { return spec_; }
+  void reset(std::uint64_t seed) override;
   Twist act(const Observation& observation) override;
   std::optional<Explanation> explanation() const override;
   std::unique_ptr<Agent> clone() const override { return std::make_unique<HrlAgent>(*this); }
@@ -43,6 +47,7 @@ class HrlAgent : public Agent {
   std::shared_ptr<const learn::Policy> high_, low_;
   ObservationEncoding encoding_;
   std::string spec_;
+  TravelMemory memory_;
   SkillVector last_skill_{};
 };
 

@@ -64,7 +64,7 @@ class SkillTask : public TrainingTask {
   }
 
   void encode(int env, const Observation& obs, const Pose2& pose, std::span<float> features,
-              std::span<float> achieved) const override {
+              std::span<float> achieved) override {
     encoding_.encode_features(obs, skills_[static_cast<std::size_t>(env)], features);
     if (!achieved.empty()) encode_achieved_pose_and_goal_distance(pose, obs.goal_distance, achieved);
   }
@@ -112,6 +112,9 @@ class SkillTask : public TrainingTask {
 }  // namespace
 
 TrainSummary train_skills(const TrainingConfig& config, const Scenario& scenario, const TrainOptions& options) {
+  if (!config.travel_memory.empty()) {
+    throw InputError(config.source, "travel_memory", "is phase 2's (the high level's); a skill family has none");
+  }
   Scenario phase1 = scenario;
   // The reference ends an episode at a crash; without, the robot is put back where it was.
   phase1.env.end_on_crash = crash_ends_episode_for(config, "low");

@@ -1,5 +1,7 @@
 #include "hrlnav/skills/training_config.hpp"
 
+#include <cmath>
+
 #include "hrlnav/core/file_reading.hpp"
 #include "hrlnav/core/install_paths.hpp"
 #include "hrlnav/scenario/yaml_reader.hpp"
@@ -50,7 +52,8 @@ TrainingConfig parse_training_config(const std::string& yaml_text, const std::st
   const YamlReader r(source);
   const YAML::Node root = load_config_mapping(r, yaml_text);
   r.only_keys(root, "",
-              {"sac", "schedule", "replay", "env", "skills", "eval", "her_ratio", "her_from_epoch", "threads"});
+              {"sac", "schedule", "replay", "env", "skills", "eval", "her_ratio", "her_from_epoch", "threads",
+               "travel_memory"});
   TrainingConfig c;
   c.source = source;
   if (const YAML::Node n = root["sac"]) {
@@ -150,6 +153,13 @@ TrainingConfig parse_training_config(const std::string& yaml_text, const std::st
   }
   if (root["her_ratio"]) c.her_ratio = r.number_in(root["her_ratio"], "her_ratio", 0.0, 1.0);
   if (root["her_from_epoch"]) c.her_from_epoch = r.positive_integer(root["her_from_epoch"], "her_from_epoch");
+  if (root["travel_memory"]) {
+    // The rules a lag list must keep are TravelMemoryConfig's, checked where phase 2 starts.
+    for (const double lag : r.numbers(root["travel_memory"], "travel_memory", 1, 8)) {
+      if (lag != std::floor(lag) || lag < 1 || lag > 1e9) r.fail("travel_memory", "lags are step counts");
+      c.travel_memory.push_back(static_cast<int>(lag));
+    }
+  }
   if (root["threads"]) c.threads = r.integer(root["threads"], "threads");
   if (c.threads < 0 || c.threads > 1024) r.fail("threads", "must be 0 (all cores) to 1024");
   if (static_cast<std::int64_t>(c.envs) * 4 > c.replay_capacity) r.fail("replay.capacity", "too small for env.envs");

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "hrlnav/learn/sac.hpp"
 #include "hrlnav/skills/goal_curriculum.hpp"
@@ -73,6 +74,10 @@ struct TrainingConfig {
   /// 1: the family first learns from its own goals alone, as models/skills_long.pt did
   /// for 67 epochs (docs/TRAINING.md).
   int her_from_epoch = 1;
+  /// Phase 2: the high level also sees where the robot was this many steps ago, for
+  /// each lag (TravelMemory, our extension); empty, the paper's: it sees what its low
+  /// level sees. Phase 1 refuses it.
+  std::vector<int> travel_memory;
   /// Torch and environment threads. 0: all cores, with the updates' thread count
   /// chosen by measurement each epoch (fewer on a busy machine; learn::ThreadTuner);
   /// N: fixed, for bit-reproducible runs.

@@ -38,9 +38,11 @@ class TrainingTask {
   /// checkpoint so that a resumed run continues the episode exactly (null: nothing).
   virtual nlohmann::json episode_state(int /*env*/) const { return nullptr; }
   virtual void restore_episode_state(int /*env*/, const nlohmann::json& /*state*/, const std::string& /*source*/) {}
-  /// Writes environment i's features (and achieved goal) for an observation taken at `pose`.
+  /// Writes environment i's features (and achieved goal) for an observation taken at
+  /// `pose`: called once for each of the episode's observations, in order (a resumed
+  /// run calls it again for the observation it stopped at), so a task may remember them.
   virtual void encode(int env, const Observation& obs, const Pose2& pose, std::span<float> features,
-                      std::span<float> achieved) const = 0;
+                      std::span<float> achieved) = 0;
   /// Robot commands from the policy's actions [N, A] in [-1, 1], given the batch's inputs.
   virtual std::vector<Twist> commands(const torch::Tensor& actions, const torch::Tensor& signal,
                                       const torch::Tensor& features) = 0;
