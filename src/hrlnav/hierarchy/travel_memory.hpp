@@ -1,13 +1,11 @@
 #pragma once
-// What a memoryless high level cannot know: where the robot was some steps ago.
-// A policy that sees only the scan and the goal's bearing drives the same loop again
-// and again where the bearing leads it into a passage and back (the paper's building,
-// docs/experiments/2026-12-25-a-high-level-that-remembers.md). TravelMemory gives it,
-// for each lag L, the robot's pose L steps ago seen from where it is now, dead-reckoned
-// from the velocity in each observation with the robot's own motion model — what a
-// real robot's odometry gives, and the same in training and deployment. Goal-free, so
-// hindsight relabelling leaves these features as they are. Our extension; the paper's
-// high level sees what its low level sees.
+// What a memoryless high level cannot know: where the robot was some steps ago, and so
+// whether it is driving a loop. TravelMemory gives it, for each lag L, the robot's pose
+// L steps ago seen from where it is now, dead-reckoned from the velocity in each
+// observation with the robot's own motion model — what a real robot's odometry gives,
+// and the same in training and deployment. Goal-free, so hindsight relabelling leaves
+// these inputs as they are. Our extension (the paper's high level sees what its low
+// level sees); what it did: docs/experiments/2026-12-25-a-high-level-that-remembers.md.
 #include <span>
 #include <string>
 #include <vector>
