@@ -15,7 +15,7 @@ namespace {
 
 constexpr int kFeatures = ObservationEncoding::kBaseFeatures;
 
-TravelMemoryConfig travel_memory_of(const TrainingConfig& config, const NavEnvConfig& env) {
+TravelMemoryConfig travel_memory_for(const TrainingConfig& config, const NavEnvConfig& env) {
   TravelMemoryConfig memory{config.travel_memory, env.robot};
   try {
     memory.validate();
@@ -34,7 +34,7 @@ class HighLevelTask : public TrainingTask {
         encoding_(skill_encoding_of(*low_, env.lidar.rays)),
         crash_{config.crash_cost, crash_ends_episode_for(config, "high")},
         relabelling_(goal_relabelling(her_ratio_for(config, "high"), encoding_, env.goal_tolerance, crash_)),
-        memory_(travel_memory_of(config, env)),
+        memory_(travel_memory_for(config, env)),
         memories_(static_cast<std::size_t>(config.envs), TravelMemory(memory_)),
         rays_(env.lidar.rays) {}
 
@@ -105,8 +105,7 @@ TrainSummary train_hierarchy(const TrainingConfig& config, const Scenario& scena
   if (options.resume && std::filesystem::exists(options.out / "policy.pt")) {
     const learn::Policy saved = learn::Policy::load(options.out / "policy.pt");
     (void)load_matching_low_level(saved, low_policy.string());
-    const nlohmann::json memory = saved.info().value("travel_memory", nlohmann::json::object());
-    const std::vector<int> saved_lags = memory.value("lags", std::vector<int>{});
+    const std::vector<int> saved_lags = travel_memory_of(saved).lags;
     if (saved_lags != config.travel_memory) {
       throw InputError(saved.source(), "info.travel_memory",
                        "the run remembers lags " + nlohmann::json(saved_lags).dump() + ", " + config.source +

@@ -35,15 +35,11 @@ nlohmann::json high_policy_info(const learn::Policy& low, const std::string& low
   return info;
 }
 
-namespace {
-
 TravelMemoryConfig travel_memory_of(const learn::Policy& high) {
   const nlohmann::json& info = high.info();
   if (!info.contains("travel_memory")) return {};
   return travel_memory_from_json(info.at("travel_memory"), high.source());
 }
-
-}  // namespace
 
 std::shared_ptr<const learn::Policy> load_matching_low_level(const learn::Policy& high, const std::string& low_file) {
   const std::string& source = high.source();

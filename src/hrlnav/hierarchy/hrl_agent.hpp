@@ -26,6 +26,10 @@ SkillVector skill_from_action(const float* action);
 nlohmann::json high_policy_info(const learn::Policy& low, const std::string& low_file,
                                 const ObservationEncoding& encoding, const TravelMemoryConfig& memory = {});
 
+/// The travel memory a high-level policy file records (none if it has none); InputError
+/// naming the file on a malformed record.
+TravelMemoryConfig travel_memory_of(const learn::Policy& high);
+
 /// Loads the low level recorded in `high` (or `low_file` if given), resolving a
 /// relative path against the high-level file's folder, and refuses weights whose
 /// fingerprint differs from the recorded one (InputError naming the high file).

@@ -1,7 +1,5 @@
 #include "hrlnav/skills/training_config.hpp"
 
-#include <cmath>
-
 #include "hrlnav/core/file_reading.hpp"
 #include "hrlnav/core/install_paths.hpp"
 #include "hrlnav/scenario/yaml_reader.hpp"
@@ -153,12 +151,10 @@ TrainingConfig parse_training_config(const std::string& yaml_text, const std::st
   }
   if (root["her_ratio"]) c.her_ratio = r.number_in(root["her_ratio"], "her_ratio", 0.0, 1.0);
   if (root["her_from_epoch"]) c.her_from_epoch = r.positive_integer(root["her_from_epoch"], "her_from_epoch");
-  if (root["travel_memory"]) {
+  if (const YAML::Node n = root["travel_memory"]) {
     // The rules a lag list must keep are TravelMemoryConfig's, checked where phase 2 starts.
-    for (const double lag : r.numbers(root["travel_memory"], "travel_memory", 1, 8)) {
-      if (lag != std::floor(lag) || lag < 1 || lag > 1e9) r.fail("travel_memory", "lags are step counts");
-      c.travel_memory.push_back(static_cast<int>(lag));
-    }
+    (void)r.numbers(n, "travel_memory", 1, 8);
+    for (std::size_t i = 0; i < n.size(); ++i) c.travel_memory.push_back(r.positive_integer(n[i], "travel_memory"));
   }
   if (root["threads"]) c.threads = r.integer(root["threads"], "threads");
   if (c.threads < 0 || c.threads > 1024) r.fail("threads", "must be 0 (all cores) to 1024");
