@@ -1,13 +1,14 @@
 """A phase-2 run's own steps: the discounted return that followed each step (reward -1 a step,
--1 - crash cost at a crash, gamma 0.99), by the skill chosen and the goal distance, over the steps
-of the second half of the run whose episode ended within the buffer's data.
+-1 - crash cost at a crash, discount GAMMA, default 0.99), by the skill chosen and the goal distance,
+over the steps of the second half of the run whose episode ended within the buffer's data.
 
-    /usr/bin/python3 skill_returns.py runs/high_slam_wide_full/checkpoint/000081
+    /usr/bin/python3 skill_returns.py runs/high_slam_wide_full/checkpoint/000081 [GAMMA]
 """
 import os, sys, numpy as np
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), '..', '2026-12-21-a-crash-the-family-cannot-avoid'))
 import replay_file  # noqa: E402
 buf = replay_file.read(sys.argv[1])
+gamma = float(sys.argv[2]) if len(sys.argv) > 2 else 0.99
 R, S = buf.R, buf.S
 rew, term, has = np.array(buf.rew), np.array(buf.term), np.array(buf.has)
 written = buf.streams[:, 1]
@@ -28,7 +29,7 @@ for k in range(3000):
     nx = nxt[cur]
     alive &= has[nx] == 1
     cur = np.where(alive, nx, cur)
-    disc *= 0.99
+    disc *= gamma
     if not alive.any():
         break
 w = (np.clip(buf.act[idx], -1, 1) + 1) / 2 * 0.2  # crash, progress, forward, rotation, discomfort
