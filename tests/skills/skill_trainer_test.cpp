@@ -72,6 +72,54 @@ TEST(SkillTrainer, WritesCheckpointPolicyMetricsAndCurves) {
   std::filesystem::remove_all(o.out);
 }
 
+/// The metrics' rows (header dropped), each split at its commas, empty trailing fields kept.
+std::vector<std::vector<std::string>> metrics_rows(const std::filesystem::path& csv) {
+  std::ifstream in(csv);
+  std::vector<std::vector<std::string>> rows;
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    std::vector<std::string> fields;
+    std::size_t start = 0;
+    for (std::size_t comma; (comma = line.find(',', start)) != std::string::npos; start = comma + 1) {
+      fields.push_back(line.substr(start, comma - start));
+    }
+    fields.push_back(line.substr(start));
+    rows.push_back(fields);
+  }
+  return rows;
+}
+
+TEST(SkillTrainer, MetricsTimeEachEpochsUpdatesBesideTheRunsAverage) {
+  TrainingConfig c = testing::tiny_training(4);
+  c.updates_per_epoch = 20;
+  c.warmup_steps = 90;  // the first epoch collects only
+  TrainOptions o;
+  o.out = fresh_dir("epoch_rates");
+  o.progress = false;
+  (void)train_skills(c, small_room(), o);
+  const auto rows = metrics_rows(o.out / "metrics.csv");
+  ASSERT_EQ(rows.size(), 4U);
+  constexpr std::size_t updates = 2, run_rate = 12, epoch_rate = 20;
+  double done = 0, seconds = 0;
+  for (const auto& row : rows) {
+    ASSERT_EQ(row.size(), epoch_rate + 1) << "one field per header column";
+    const double in_epoch = std::stod(row[updates]) - done;
+    if (in_epoch == 0) {  // warm-up only
+      EXPECT_TRUE(row[epoch_rate].empty()) << "epoch " << row[0];
+      continue;
+    }
+    const double rate = std::stod(row[epoch_rate]);
+    ASSERT_GT(rate, 0) << "epoch " << row[0];
+    done += in_epoch;
+    seconds += in_epoch / rate;
+    // The run's rate is the update-weighted harmonic mean of the epochs' (to the CSV's rounding).
+    EXPECT_NEAR(std::stod(row[run_rate]), done / seconds, 0.01 * done / seconds + 0.01) << "epoch " << row[0];
+  }
+  EXPECT_EQ(done, 60) << "every update counted in one epoch";
+  std::filesystem::remove_all(o.out);
+}
+
 /// Column `column` (0-based) of the metrics' first epoch.
 double first_epoch_value(const std::filesystem::path& metrics, int column) {
   std::ifstream in(metrics);

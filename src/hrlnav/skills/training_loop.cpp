@@ -400,9 +400,12 @@ class TrainingRun {
       };
       stats_.add_update(tuner_ ? tuner_->run(step) : step());
       ++updates_timed_;
+      ++epoch_updates_timed_;
     }
     if (tuner_) torch::set_num_threads(threads_);  // what runs between tuned units (evaluation) keeps all of them
-    update_seconds_ += seconds_since(update_start);
+    const double seconds = seconds_since(update_start);
+    update_seconds_ += seconds;
+    epoch_update_seconds_ += seconds;
     return update;
   }
 
@@ -419,7 +422,10 @@ class TrainingRun {
     summary_.updates_per_s = updates_timed_ > 0 ? static_cast<double>(updates_timed_) / update_seconds_ : 0;
     summary_.env_steps_per_s = steps_timed_ > 0 ? static_cast<double>(steps_timed_) / collect_seconds_ : 0;
     metrics_.append(epoch + 1, summary_.env_steps, summary_.updates, stats_, sac_.alpha(), summary_.updates_per_s,
-                    summary_.env_steps_per_s, eval_success, eval_crash, summary_.wall_time_s);
+                    summary_.env_steps_per_s, eval_success, eval_crash, summary_.wall_time_s,
+                    epoch_updates_timed_ > 0 ? static_cast<double>(epoch_updates_timed_) / epoch_update_seconds_ : -1);
+    epoch_updates_timed_ = 0;
+    epoch_update_seconds_ = 0;
     metrics_.plot(options_.out);
     save_all({epoch + 1, 0, 0}, EpochStats{});
     if (options_.progress) {
@@ -488,6 +494,8 @@ class TrainingRun {
   Clock::time_point start_;
   double update_seconds_ = 0, collect_seconds_ = 0;
   std::int64_t updates_timed_ = 0, steps_timed_ = 0;
+  double epoch_update_seconds_ = 0;  // this epoch's update phase in this process
+  std::int64_t epoch_updates_timed_ = 0;
   bool collectors_waiting_ = true;  ///< the other processes wait for the next job (not mid-collection)
 
  public:

@@ -93,7 +93,7 @@ const char* TrainingMetrics::header() {
   return "epoch,env_steps,updates,episodes,return_mean,episode_length_mean,success_rate,crash_rate,critic_loss,"
          "actor_loss,q_mean,alpha,updates_per_s,env_steps_per_s,eval_success,eval_crash,wall_s,entropy,pre_tanh_abs_"
          "mean,"
-         "saturated_share";
+         "saturated_share,epoch_updates_per_s";
 }
 
 void TrainingMetrics::start_new() {
@@ -130,14 +130,17 @@ void TrainingMetrics::restore(std::vector<std::string> rows) {
 
 void TrainingMetrics::append(int epoch, std::int64_t env_steps, std::int64_t updates, const EpochStats& s, double alpha,
                              double updates_per_s, double env_steps_per_s, double eval_success, double eval_crash,
-                             double wall_s) {
-  const auto optional = [](double v) { return v < 0 ? std::string() : fmt::format("{:.4f}", v); };
+                             double wall_s, double epoch_updates_per_s) {
+  const auto optional = [](double v, int decimals) {
+    return v < 0 ? std::string() : fmt::format("{:.{}f}", v, decimals);
+  };
   rows_.push_back(fmt::format(
       "{},{},{},{},{:.4f},{:.1f},{:.4f},{:.4f},{:.5g},{:.5g},{:.5g},{:.5g},{:.2f},{:.1f},{},{},{:.1f},{:.4g},{:.4g},{:."
-      "4f}",
+      "4f},{}",
       epoch, env_steps, updates, s.episodes(), s.mean_return(), s.mean_length(), s.success_rate(), s.crash_rate(),
-      s.critic_loss(), s.actor_loss(), s.q_mean(), alpha, updates_per_s, env_steps_per_s, optional(eval_success),
-      optional(eval_crash), wall_s, s.entropy(), s.pre_tanh_abs_mean(), s.saturated_share()));
+      s.critic_loss(), s.actor_loss(), s.q_mean(), alpha, updates_per_s, env_steps_per_s, optional(eval_success, 4),
+      optional(eval_crash, 4), wall_s, s.entropy(), s.pre_tanh_abs_mean(), s.saturated_share(),
+      optional(epoch_updates_per_s, 2)));
   write();
 }
 

@@ -51,8 +51,12 @@ class TrainingMetrics {
   /// The rows so far; a checkpoint keeps them, so the CSV is only ever an output.
   const std::vector<std::string>& rows() const noexcept { return rows_; }
   void restore(std::vector<std::string> rows);
+  /// One epoch's row. `updates_per_s` is the run's rate so far (this process), `epoch_updates_per_s`
+  /// this epoch's alone (negative: no updates timed in it, left empty), so a pause or a
+  /// slow epoch shows where it happened; negative eval rates: not evaluated.
   void append(int epoch, std::int64_t env_steps, std::int64_t updates, const EpochStats& stats, double alpha,
-              double updates_per_s, double env_steps_per_s, double eval_success, double eval_crash, double wall_s);
+              double updates_per_s, double env_steps_per_s, double eval_success, double eval_crash, double wall_s,
+              double epoch_updates_per_s);
   /// learning_curve.png (success/crash rates) and learning_returns.png into `dir`.
   void plot(const std::filesystem::path& dir) const;
 
