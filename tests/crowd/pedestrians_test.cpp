@@ -40,6 +40,37 @@ TEST(Pedestrians, SpawnAwayFromTheRobotAndWalls) {
   EXPECT_EQ(seen.boxes.size(), peds.people().size() - static_cast<std::size_t>(legs));
 }
 
+TEST(Pedestrians, ThoseSentTowardTheRobotWalkAtItFromAfar) {
+  const auto world = indoor_world(1);
+  const Vec2 robot =
+      world->cost_map.geometry().cell_center(world->cost_map.geometry().cell_of(world->cost_map.free_cells()[0]));
+  const auto toward = [&](double share, std::uint64_t seed) {
+    PedestrianConfig pc;
+    pc.min_count = pc.max_count = 20;
+    pc.toward_robot_share = share;
+    Pedestrians peds(pc);
+    Rng rng(seed);
+    peds.reset(*world, {robot.x, robot.y, 0}, rng);
+    EXPECT_EQ(peds.people().size(), 20U);
+    int n = 0;
+    for (const auto& p : peds.people()) {
+      if (distance(p.route_goal, robot) > 1e-9) continue;
+      ++n;
+      EXPECT_GE(distance(p.position, robot), pc.min_goal_distance) << "from afar";
+      EXPECT_LT(distance(p.waypoints.back(), robot), 1e-9) << "the route ends at the robot";
+    }
+    return n;
+  };
+  EXPECT_EQ(toward(1.0, 2), 20);
+  EXPECT_EQ(toward(0.0, 2), 0);
+  const int some = toward(0.5, 3);
+  EXPECT_GT(some, 2);
+  EXPECT_LT(some, 18);
+  PedestrianConfig bad;
+  bad.toward_robot_share = 1.5;
+  EXPECT_THROW(Pedestrians{bad}, std::invalid_argument);
+}
+
 /// The tests every crowd model must pass (the hard rules on top of it hold whatever it asks).
 class EveryCrowdModel : public ::testing::TestWithParam<std::string> {};
 INSTANTIATE_TEST_SUITE_P(Pedestrians, EveryCrowdModel, ::testing::ValuesIn(kCrowdModelNames),

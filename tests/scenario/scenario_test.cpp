@@ -84,6 +84,12 @@ TEST(Scenario, AnEmptyListOfHumansIsAnEmptyWorld) {
   EXPECT_EQ(crowded.population()->bodies().size(), 3U);
 }
 
+TEST(Scenario, HumansTowardTheRobotAreReadIntoTheCrowd) {
+  const Scenario s = parse_scenario(outdoor("humans: {count: 3, toward_robot: 0.25}\n"), "t.yaml", kData);
+  EXPECT_DOUBLE_EQ(s.humans.toward_robot_share, 0.25);
+  EXPECT_DOUBLE_EQ(parse_scenario(outdoor("humans: {count: 3}\n"), "n.yaml", kData).humans.toward_robot_share, 0.0);
+}
+
 TEST(Scenario, TrainingDistributionAndRandomWorlds) {
   const Scenario t = resolve_scenario("training");
   EXPECT_EQ(t.env.world, WorldKind::kMixed);
@@ -288,6 +294,8 @@ TEST(Scenario, ValidationErrorsNameTheKey) {
   expect_error(outdoor("robot: fly\n"), "robot");
   expect_error(outdoor("humans: {count: [9, 3]}\n"), "humans.count");
   expect_error(outdoor("humans: {count: 2.5}\n"), "humans.count");
+  expect_error(outdoor("humans: {count: 3, toward_robot: 1.5}\n"), "humans.toward_robot");
+  expect_error(outdoor("humans: {count: 3, toward_robot: some}\n"), "humans.toward_robot");
   expect_error(outdoor("humans: [{start: [10, 10]}]\n"), "humans[0]");
   expect_error(outdoor("humans: [{start: [0.1, 0.1], goal: [10, 10]}]\n"), "humans[0].start");
   expect_error(outdoor("humans: [{start: [10, 10], goal: [10, 12], speed: -1}]\n"), "humans[0].speed");

@@ -19,6 +19,9 @@ Pedestrians::Pedestrians(PedestrianConfig config, std::unique_ptr<CrowdModel> mo
   if (config_.min_speed < 0.0 || config_.max_speed < config_.min_speed) {
     throw std::invalid_argument("PedestrianConfig: need 0 <= min_speed <= max_speed");
   }
+  if (!(config_.toward_robot_share >= 0.0 && config_.toward_robot_share <= 1.0)) {
+    throw std::invalid_argument("PedestrianConfig: need 0 <= toward_robot_share <= 1");
+  }
 }
 
 Pedestrians::Pedestrians(const Pedestrians& o)
@@ -133,12 +136,17 @@ void Pedestrians::reset(const World& world, const Pose2& robot_start, Rng& rng) 
   } else if (!world.cost_map.free_cells().empty()) {
     const auto count = rng.uniform_int(config_.min_count, config_.max_count);
     for (std::int64_t i = 0; i < count; ++i) {
+      // Drawn only when asked for, so that crowds without it keep their random streams.
+      const bool toward_robot = config_.toward_robot_share > 0.0 && rng.bernoulli(config_.toward_robot_share);
+      const double min_robot_distance = toward_robot
+                                            ? std::max(config_.spawn_min_robot_distance, config_.min_goal_distance)
+                                            : config_.spawn_min_robot_distance;
       for (int attempt = 0; attempt < config_.max_spawn_attempts; ++attempt) {
         const Vec2 at = world.cost_map.random_free_point(rng);
-        if (distance(at, robot_start.position()) < config_.spawn_min_robot_distance) continue;
+        if (distance(at, robot_start.position()) < min_robot_distance) continue;
         if (!position_is_clear(world, at, people_.size())) continue;
         Person p = make_person(at, std::nullopt);
-        if (!random_route(p, world, rng)) continue;
+        if (toward_robot ? !plan_route(p, world, robot_start.position()) : !random_route(p, world, rng)) continue;
         people_.push_back(std::move(p));
         break;
       }

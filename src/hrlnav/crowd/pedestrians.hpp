@@ -34,6 +34,10 @@ struct PedestrianConfig {
   double stride = 0.6;          ///< m walked per full gait cycle
   double spawn_min_robot_distance = 4.0;
   double min_goal_distance = 10.0;
+  /// Share of the random people whose first route leads to where the robot starts, from at
+  /// least min_goal_distance away: people walking at the robot as it sets out, as the
+  /// paper's mall has them (scenario `humans.toward_robot`). Their later routes are random.
+  double toward_robot_share = 0.0;
   double waypoint_spacing = 2.0;
   double waypoint_reached = 0.5;  ///< m: move on to the next waypoint within this
   double stuck_time = 8.0;        ///< s without 0.5 m of progress: pick a new route

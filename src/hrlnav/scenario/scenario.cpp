@@ -205,7 +205,7 @@ void parse_humans(const YAML::Node& node, const YamlReader& r, Scenario& s) {
     }
     return;
   }
-  r.only_keys(node, "humans", {"count", "legs_fraction"});
+  r.only_keys(node, "humans", {"count", "legs_fraction", "toward_robot"});
   if (!node["count"]) r.fail("humans", "expected a list of {start, goal} or {count: N | [lo, hi]}");
   const auto [lo, hi] = r.range(node["count"], "humans.count");
   if (lo < 0 || lo != std::floor(lo) || hi != std::floor(hi) || hi > kMaxHumans) {
@@ -217,6 +217,11 @@ void parse_humans(const YAML::Node& node, const YamlReader& r, Scenario& s) {
     s.humans.legs_fraction = r.number(node["legs_fraction"], "humans.legs_fraction");
     if (s.humans.legs_fraction < 0.0 || s.humans.legs_fraction > 1.0)
       r.fail("humans.legs_fraction", "must be in [0, 1]");
+  }
+  if (node["toward_robot"]) {
+    s.humans.toward_robot_share = r.number(node["toward_robot"], "humans.toward_robot");
+    if (!(s.humans.toward_robot_share >= 0.0 && s.humans.toward_robot_share <= 1.0))
+      r.fail("humans.toward_robot", "must be in [0, 1]");
   }
 }
 
