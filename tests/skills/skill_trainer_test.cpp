@@ -122,14 +122,7 @@ TEST(SkillTrainer, MetricsTimeEachEpochsUpdatesBesideTheRunsAverage) {
 
 /// Column `column` (0-based) of the metrics' first epoch.
 double first_epoch_value(const std::filesystem::path& metrics, int column) {
-  std::ifstream in(metrics);
-  std::string line;
-  std::getline(in, line);  // header
-  std::getline(in, line);
-  std::stringstream row(line);
-  std::string cell;
-  for (int c = 0; c <= column; ++c) std::getline(row, cell, ',');
-  return std::stod(cell);
+  return std::stod(metrics_rows(metrics).at(0).at(static_cast<std::size_t>(column)));
 }
 
 /// Trains `c` on `scenario` in a fresh folder and returns the first epoch's metrics in

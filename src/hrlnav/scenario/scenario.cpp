@@ -213,16 +213,10 @@ void parse_humans(const YAML::Node& node, const YamlReader& r, Scenario& s) {
   }
   s.humans.min_count = static_cast<int>(lo);
   s.humans.max_count = static_cast<int>(hi);
-  if (node["legs_fraction"]) {
-    s.humans.legs_fraction = r.number(node["legs_fraction"], "humans.legs_fraction");
-    if (s.humans.legs_fraction < 0.0 || s.humans.legs_fraction > 1.0)
-      r.fail("humans.legs_fraction", "must be in [0, 1]");
-  }
-  if (node["toward_robot"]) {
-    s.humans.toward_robot_share = r.number(node["toward_robot"], "humans.toward_robot");
-    if (!(s.humans.toward_robot_share >= 0.0 && s.humans.toward_robot_share <= 1.0))
-      r.fail("humans.toward_robot", "must be in [0, 1]");
-  }
+  if (node["legs_fraction"])
+    s.humans.legs_fraction = r.number_in(node["legs_fraction"], "humans.legs_fraction", 0.0, 1.0);
+  if (node["toward_robot"])
+    s.humans.toward_robot_share = r.number_in(node["toward_robot"], "humans.toward_robot", 0.0, 1.0);
 }
 
 /// Fixed start/goal and scripted routes must be usable: checked once, here.
